@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(springbok VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C program
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPRINGBOK_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+option(SPRINGBOK_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# -fno-math-errno lets GCC vectorise sqrt; -ffp-contract=off keeps results
+# identical between builds (no fused multiply-add chosen by the optimiser).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-fno-math-errno -ffp-contract=off -Wall -Wextra -Wpedantic)
+if(SPRINGBOK_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(cli)
+
+if(SPRINGBOK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

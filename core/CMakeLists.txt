@@ -1,0 +1,14 @@
+# The simulator: model, state, forces, integrators, energy, scenes. No MPI, HDF5,
+# cereal or logging here.
+add_library(springbok_core
+  model.cpp
+  primitives.cpp
+  forces.cpp
+  impulses.cpp
+  step.cpp
+  energy.cpp
+  simulation.cpp
+  scene.cpp
+)
+target_include_directories(springbok_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(springbok_core PUBLIC OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus)

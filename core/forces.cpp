@@ -1,0 +1,148 @@
+#include "core/forces.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+#include "core/model.hpp"
+#include "core/parallel_for.hpp"
+#include "core/scratch.hpp"
+
+namespace springbok {
+
+namespace {
+
+// ---------------------------------------------------------------------------
+// spring pass: force on endpoint a of every spring, independently of the others
+
+template <bool Breathing, bool Cables>
+void spring_pass(const Model& m, double t, const PositionsVelocities& in, StepScratch& s) {
+  const std::size_t ns = m.n_springs;
+  const std::int32_t* __restrict a = m.spring_a.data();
+  const std::int32_t* __restrict b = m.spring_b.data();
+  const double* __restrict k = m.spring_k.data();
+  const double* __restrict rest = m.spring_rest.data();
+  const double* __restrict rs = m.rest_sin.data();
+  const double* __restrict rc = m.rest_cos.data();
+  const std::uint8_t* __restrict cable = m.spring_cable.data();
+  const double *__restrict x = in.x, *__restrict y = in.y, *__restrict z = in.z;
+  double *__restrict fx = s.spring_fx.data(), *__restrict fy = s.spring_fy.data(),
+         *__restrict fz = s.spring_fz.data();
+  // one sin and one cos per step: L0(t) = rest + rs*sin(wt) + rc*cos(wt)
+  const double sin_wt = Breathing ? std::sin(m.sim.omega * t) : 0.0;
+  const double cos_wt = Breathing ? std::cos(m.sim.omega * t) : 0.0;
+
+  const auto spring = [&](std::size_t i) {
+    const double dx = x[b[i]] - x[a[i]];
+    const double dy = y[b[i]] - y[a[i]];
+    const double dz = z[b[i]] - z[a[i]];
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    double l0 = rest[i];
+    if constexpr (Breathing) l0 = l0 + rs[i] * sin_wt + rc[i] * cos_wt;
+    double per_length = k[i] * (len - l0) / len;  // tension / L
+    if constexpr (Cables) per_length = (cable[i] && len <= l0) ? 0.0 : per_length;
+    fx[i] = per_length * dx;
+    fy[i] = per_length * dy;
+    fz[i] = per_length * dz;
+  };
+  if (s.parallel) {
+#pragma omp parallel for simd schedule(static)
+    for (std::size_t i = 0; i < ns; ++i) spring(i);
+  } else {
+#pragma omp simd
+    for (std::size_t i = 0; i < ns; ++i) spring(i);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// node pass: gather springs, add gravity, drag and ground reaction
+
+template <bool Ground, bool Drag, bool Normal>
+void node_pass(const Model& m, const PositionsVelocities& in, const ForceOut& out,
+               StepScratch& s) {
+  const std::size_t n = m.n_masses;
+  const std::int32_t* __restrict start = m.node_spring_start.data();
+  const std::int32_t* __restrict list = m.node_spring.data();
+  const double* __restrict sign = m.node_spring_sign.data();
+  const double* __restrict mass = m.mass.data();
+  const double *__restrict sfx = s.spring_fx.data(), *__restrict sfy = s.spring_fy.data(),
+               *__restrict sfz = s.spring_fz.data();
+  const double gx = m.sim.gravity[0], gy = m.sim.gravity[1], gz = m.sim.gravity[2];
+  const double drag = m.sim.drag;
+  const double kg = m.ground.stiffness;
+  const bool reaction_normal = m.ground.normal == FrictionNormal::reaction;
+
+  parallel_for(n, s.parallel, [&](std::size_t i) {
+    double fx = 0.0, fy = 0.0, fz = 0.0;
+    for (std::int32_t j = start[i]; j < start[i + 1]; ++j) {
+      const std::int32_t sp = list[j];
+      fx += sign[j] * sfx[sp];
+      fy += sign[j] * sfy[sp];
+      fz += sign[j] * sfz[sp];
+    }
+    fx += mass[i] * gx;
+    fy += mass[i] * gy;
+    fz += mass[i] * gz;
+    if constexpr (Drag) {
+      const double vx = in.vx[i], vy = in.vy[i], vz = in.vz[i];
+      const double c = drag * std::sqrt(vx * vx + vy * vy + vz * vz);
+      fx -= c * vx;
+      fy -= c * vy;
+      fz -= c * vz;
+    }
+    if constexpr (Ground) {
+      const double zi = in.z[i];
+      if constexpr (Normal) {
+        // friction acts at or below the plane, while the node is pressed into it
+        double load = 0.0;
+        if (zi <= 0.0) load = reaction_normal ? -zi * kg : (fz < 0.0 ? -fz : 0.0);
+        out.normal[i] = load;
+        out.at_rest[i] = (in.vx[i] == 0.0 && in.vy[i] == 0.0) ? 1 : 0;
+      }
+      if (zi < 0.0) fz += -zi * kg;
+    }
+    out.fx[i] = fx;
+    out.fy[i] = fy;
+    out.fz[i] = fz;
+  });
+}
+
+}  // namespace
+
+void evaluate_forces(const Model& m, double t, const PositionsVelocities& in, const ForceOut& out,
+                     StepScratch& s) {
+  const Features& f = m.features;
+  if (f.breathing) {
+    if (f.cables) spring_pass<true, true>(m, t, in, s);
+    else spring_pass<true, false>(m, t, in, s);
+  } else {
+    if (f.cables) spring_pass<false, true>(m, t, in, s);
+    else spring_pass<false, false>(m, t, in, s);
+  }
+
+  const bool normal = f.friction && out.normal != nullptr;
+  if (f.ground) {
+    if (f.drag) {
+      if (normal) node_pass<true, true, true>(m, in, out, s);
+      else node_pass<true, true, false>(m, in, out, s);
+    } else {
+      if (normal) node_pass<true, false, true>(m, in, out, s);
+      else node_pass<true, false, false>(m, in, out, s);
+    }
+  } else {
+    if (f.drag) node_pass<false, true, false>(m, in, out, s);
+    else node_pass<false, false, false>(m, in, out, s);
+  }
+}
+
+void spring_tensions(const Model& m, double t, const double* x, const double* y, const double* z,
+                     double* tension) {
+  for (std::size_t i = 0; i < m.n_springs; ++i) {
+    const auto a = m.spring_a[i], b = m.spring_b[i];
+    const double dx = x[b] - x[a], dy = y[b] - y[a], dz = z[b] - z[a];
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double l0 = m.rest_length(i, t);
+    tension[i] = (m.spring_cable[i] && len <= l0) ? 0.0 : m.spring_k[i] * (len - l0);
+  }
+}
+
+}  // namespace springbok

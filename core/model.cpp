@@ -1,0 +1,199 @@
+#include "core/model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/state.hpp"
+
+namespace springbok {
+
+namespace {
+
+double distance(const Vec3& p, const Vec3& q) {
+  const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+bool finite3(const Vec3& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+}  // namespace
+
+std::string validate(const ModelSpec& spec) {
+  const auto& sim = spec.sim;
+  if (!(sim.dt > 0.0) || !std::isfinite(sim.dt)) return "simulation.dt must be > 0";
+  if (!(sim.duration >= 0.0) || !std::isfinite(sim.duration))
+    return "simulation.duration must be >= 0";
+  if (!finite3(sim.gravity)) return "simulation.gravity must be finite";
+  if (!(sim.damping > 0.0 && sim.damping <= 1.0))
+    return "simulation.damping must be in (0, 1]";
+  if (!(sim.drag >= 0.0) || !std::isfinite(sim.drag)) return "simulation.drag must be >= 0";
+  if (!std::isfinite(sim.omega)) return "simulation.omega must be finite";
+  if (spec.ground.enabled) {
+    const auto& g = spec.ground;
+    if (!(g.stiffness > 0.0) || !std::isfinite(g.stiffness)) return "ground.stiffness must be > 0";
+    if (!(g.mu_s >= 0.0) || !std::isfinite(g.mu_s)) return "ground.mu_s must be >= 0";
+    if (!(g.mu_k >= 0.0) || !std::isfinite(g.mu_k)) return "ground.mu_k must be >= 0";
+  }
+  if (spec.masses.empty()) return "the scene has no masses";
+  for (std::size_t i = 0; i < spec.masses.size(); ++i) {
+    const auto& m = spec.masses[i];
+    const std::string who = "mass " + std::to_string(i);
+    if (!(m.mass > 0.0) || !std::isfinite(m.mass)) return who + ": mass must be > 0";
+    if (!finite3(m.position)) return who + ": position must be finite";
+    if (!finite3(m.velocity)) return who + ": velocity must be finite";
+  }
+  const auto n = static_cast<std::int64_t>(spec.masses.size());
+  for (std::size_t s = 0; s < spec.springs.size(); ++s) {
+    const auto& sp = spec.springs[s];
+    const std::string who = "spring " + std::to_string(s);
+    if (sp.a < 0 || sp.a >= n || sp.b < 0 || sp.b >= n)
+      return who + ": ends [" + std::to_string(sp.a) + ", " + std::to_string(sp.b) +
+             "] name a missing mass (there are " + std::to_string(n) + ")";
+    if (sp.a == sp.b) return who + ": both ends are mass " + std::to_string(sp.a);
+    if (!(sp.k >= 0.0) || !std::isfinite(sp.k)) return who + ": k must be >= 0";
+    if (!(sp.rest > 0.0) || !std::isfinite(sp.rest)) return who + ": rest length must be > 0";
+    if (distance(spec.masses[sp.a].position, spec.masses[sp.b].position) == 0.0)
+      return who + ": zero length (its ends coincide)";
+    if (!std::isfinite(sp.amplitude) || std::abs(sp.amplitude) >= 1.0)
+      return who + ": breathing amplitude b must satisfy |b| < 1";
+    if (!std::isfinite(sp.phase)) return who + ": phase c must be finite";
+  }
+  return {};
+}
+
+double Model::rest_length(std::size_t s, double t) const {
+  const double wt = sim.omega * t;
+  return spring_rest[s] + rest_sin[s] * std::sin(wt) + rest_cos[s] * std::cos(wt);
+}
+
+Model build_model(const ModelSpec& spec) {
+  if (auto problem = validate(spec); !problem.empty()) throw std::invalid_argument(problem);
+
+  Model m;
+  m.sim = spec.sim;
+  m.ground = spec.ground;
+  m.n_masses = spec.masses.size();
+  m.n_springs = spec.springs.size();
+
+  const std::size_t n = m.n_masses, ns = m.n_springs;
+  m.mass.resize(n);
+  m.inv_mass.resize(n);
+  m.free_x.resize(n);
+  m.free_y.resize(n);
+  m.free_z.resize(n);
+  bool constrained = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& ms = spec.masses[i];
+    m.mass[i] = ms.mass;
+    m.inv_mass[i] = ms.fixed ? 0.0 : 1.0 / ms.mass;
+    m.free_x[i] = (ms.fixed || ms.locked_axes[0]) ? 0.0 : 1.0;
+    m.free_y[i] = (ms.fixed || ms.locked_axes[1]) ? 0.0 : 1.0;
+    m.free_z[i] = (ms.fixed || ms.locked_axes[2]) ? 0.0 : 1.0;
+    constrained = constrained || ms.fixed || ms.locked_axes[0] || ms.locked_axes[1] ||
+                  ms.locked_axes[2];
+  }
+
+  m.spring_a.resize(ns);
+  m.spring_b.resize(ns);
+  m.spring_k.resize(ns);
+  m.spring_rest.resize(ns);
+  m.spring_amp.resize(ns);
+  m.spring_phase.resize(ns);
+  m.rest_sin.resize(ns);
+  m.rest_cos.resize(ns);
+  m.spring_cable.resize(ns);
+  bool breathing = false, cables = false;
+  for (std::size_t s = 0; s < ns; ++s) {
+    const auto& sp = spec.springs[s];
+    m.spring_a[s] = sp.a;
+    m.spring_b[s] = sp.b;
+    m.spring_k[s] = sp.k;
+    m.spring_rest[s] = sp.rest;
+    m.spring_amp[s] = sp.amplitude;
+    m.spring_phase[s] = sp.phase;
+    // sin(wt + c) = sin(wt) cos(c) + cos(wt) sin(c)
+    m.rest_sin[s] = sp.rest * sp.amplitude * std::cos(sp.phase);
+    m.rest_cos[s] = sp.rest * sp.amplitude * std::sin(sp.phase);
+    m.spring_cable[s] = sp.cable ? 1 : 0;
+    breathing = breathing || sp.amplitude != 0.0;
+    cables = cables || sp.cable;
+  }
+
+  // CSR: count, prefix-sum, fill in increasing spring order.
+  m.node_spring_start.assign(n + 1, 0);
+  for (std::size_t s = 0; s < ns; ++s) {
+    ++m.node_spring_start[m.spring_a[s] + 1];
+    ++m.node_spring_start[m.spring_b[s] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) m.node_spring_start[i + 1] += m.node_spring_start[i];
+  m.node_spring.resize(2 * ns);
+  m.node_spring_sign.resize(2 * ns);
+  std::vector<std::int32_t> fill(m.node_spring_start.begin(), m.node_spring_start.end() - 1);
+  for (std::size_t s = 0; s < ns; ++s) {
+    const auto a = m.spring_a[s], b = m.spring_b[s];
+    m.node_spring[fill[a]] = static_cast<std::int32_t>(s);
+    m.node_spring_sign[fill[a]++] = +1.0;
+    m.node_spring[fill[b]] = static_cast<std::int32_t>(s);
+    m.node_spring_sign[fill[b]++] = -1.0;
+  }
+
+  Features& f = m.features;
+  f.ground = spec.ground.enabled;
+  f.friction = f.ground && (spec.ground.mu_s > 0.0 || spec.ground.mu_k > 0.0);
+  f.drag = spec.sim.drag > 0.0;
+  f.damping = spec.sim.damping != 1.0;
+  f.breathing = breathing;
+  f.cables = cables;
+  f.constraints = constrained;
+  return m;
+}
+
+State initial_state(const ModelSpec& spec) {
+  State s;
+  const std::size_t n = spec.masses.size();
+  s.x.resize(n);
+  s.y.resize(n);
+  s.z.resize(n);
+  s.vx.resize(n);
+  s.vy.resize(n);
+  s.vz.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& m = spec.masses[i];
+    s.x[i] = m.position[0];
+    s.y[i] = m.position[1];
+    s.z[i] = m.position[2];
+    const bool fixed = m.fixed;
+    s.vx[i] = (fixed || m.locked_axes[0]) ? 0.0 : m.velocity[0];
+    s.vy[i] = (fixed || m.locked_axes[1]) ? 0.0 : m.velocity[1];
+    s.vz[i] = (fixed || m.locked_axes[2]) ? 0.0 : m.velocity[2];
+  }
+  return s;
+}
+
+Vec3 center_of_mass(const Model& model, const State& state) {
+  double mx = 0, my = 0, mz = 0, total = 0;
+  for (std::size_t i = 0; i < model.n_masses; ++i) {
+    const double m = model.mass[i];
+    mx += m * state.x[i];
+    my += m * state.y[i];
+    mz += m * state.z[i];
+    total += m;
+  }
+  return {mx / total, my / total, mz / total};
+}
+
+Vec3 linear_momentum(const Model& model, const State& state) {
+  double px = 0, py = 0, pz = 0;
+  for (std::size_t i = 0; i < model.n_masses; ++i) {
+    const double m = model.mass[i];
+    px += m * state.vx[i];
+    py += m * state.vy[i];
+    pz += m * state.vz[i];
+  }
+  return {px, py, pz};
+}
+
+}  // namespace springbok

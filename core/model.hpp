@@ -1,0 +1,64 @@
+// The compiled, immutable spring-mass model: structure of arrays for the hot loops
+// and a per-mass list of springs (CSR) so that forces are gathered without races,
+// in a fixed order, whatever the number of threads.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/model_spec.hpp"
+
+namespace springbok {
+
+// What a model actually uses; the step skips (and is specialised on) what is absent.
+struct Features {
+  bool ground = false;      // penalty contact with z = 0
+  bool friction = false;    // Coulomb friction at the ground (mu_s or mu_k > 0)
+  bool drag = false;        // viscous drag c > 0
+  bool damping = false;     // velocity multiplier d != 1
+  bool breathing = false;   // some spring has b != 0
+  bool cables = false;      // some spring is tension-only
+  bool constraints = false; // some node is anchored or has a locked axis
+};
+
+struct Model {
+  SimulationParams sim;
+  GroundParams ground;
+  Features features;
+
+  std::size_t n_masses = 0;
+  std::size_t n_springs = 0;
+
+  // masses (n_masses)
+  std::vector<double> mass;        // [kg]
+  std::vector<double> inv_mass;    // 1/m, 0 for anchored nodes [1/kg]
+  std::vector<double> free_x, free_y, free_z;  // 1 where the axis may move, else 0 [-]
+
+  // springs (n_springs)
+  std::vector<std::int32_t> spring_a, spring_b;  // endpoint mass indices
+  std::vector<double> spring_k;        // stiffness [N/m]
+  std::vector<double> spring_rest;     // L0_init [m]
+  std::vector<double> spring_amp;      // breathing amplitude b [-]
+  std::vector<double> spring_phase;    // breathing phase c [rad]
+  // L0(t) = rest + rest_sin*sin(wt) + rest_cos*cos(wt), with
+  // rest_sin = L0_init*b*cos(c) and rest_cos = L0_init*b*sin(c): one sin and one
+  // cos per step instead of one per spring.
+  std::vector<double> rest_sin, rest_cos;  // [m]
+  std::vector<std::uint8_t> spring_cable;  // 1 for tension-only springs
+
+  // per-mass spring lists (CSR): springs of mass i are
+  // node_spring[node_spring_start[i] .. node_spring_start[i+1]), in increasing
+  // spring order, with node_spring_sign +1 where i is endpoint a, -1 where it is b.
+  std::vector<std::int32_t> node_spring_start;  // (n_masses + 1)
+  std::vector<std::int32_t> node_spring;        // (2 n_springs)
+  std::vector<double> node_spring_sign;         // (2 n_springs)
+
+  // rest length of spring s at time t [m]
+  double rest_length(std::size_t s, double t) const;
+};
+
+// Compiles a validated spec; throws std::invalid_argument naming the problem otherwise.
+Model build_model(const ModelSpec& spec);
+
+}  // namespace springbok

@@ -1,0 +1,69 @@
+// Plain description of a spring-mass system before it is compiled into a Model.
+// Scene files, primitives and (later) genome decoders all produce a ModelSpec.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace springbok {
+
+using Vec3 = std::array<double, 3>;
+
+enum class Integrator { explicit_euler, symplectic_euler, verlet, rk4 };
+
+// Which force presses a node into the ground for Coulomb friction.
+//  applied:  the downward component of the node's forces other than the ground's
+//            reaction (gravity, springs, drag) — the course notes' reading.
+//  reaction: the ground's penalty reaction K_G * depth.
+enum class FrictionNormal { applied, reaction };
+
+struct SimulationParams {
+  double dt = 1e-4;                                // time step [s]
+  double duration = 1.0;                           // simulated time [s]
+  Integrator integrator = Integrator::symplectic_euler;
+  Vec3 gravity{0.0, 0.0, -9.81};                   // [m/s^2]
+  double damping = 1.0;                            // velocity multiplier per step [-]
+  double drag = 0.0;                               // c in F = -c|v|v [kg/m]
+  double omega = 2.0 * std::numbers::pi;           // breathing frequency [rad/s]
+};
+
+struct GroundParams {
+  bool enabled = false;
+  double stiffness = 100000.0;                     // K_G [N/m]
+  double mu_s = 1.0;                               // static friction coefficient [-]
+  double mu_k = 0.8;                               // kinetic friction coefficient [-]
+  FrictionNormal normal = FrictionNormal::applied;
+};
+
+struct MassSpec {
+  double mass = 0.1;                               // [kg]
+  Vec3 position{0.0, 0.0, 0.0};                    // [m]
+  Vec3 velocity{0.0, 0.0, 0.0};                    // [m/s]
+  bool fixed = false;                              // anchored: never moves
+  std::array<bool, 3> locked_axes{false, false, false};  // per-axis velocity held at 0
+};
+
+struct SpringSpec {
+  std::int32_t a = 0, b = 0;                       // mass indices
+  double k = 10000.0;                              // stiffness [N/m]
+  double rest = 0.0;                               // L0_init [m]
+  double amplitude = 0.0;                          // breathing b (relative) [-]
+  double phase = 0.0;                              // breathing c [rad]
+  bool cable = false;                              // tension only
+};
+
+struct ModelSpec {
+  SimulationParams sim;
+  GroundParams ground;
+  std::vector<MassSpec> masses;
+  std::vector<SpringSpec> springs;
+};
+
+// Returns a description of the first problem found, or an empty string when the
+// spec can be built (indices in range, m > 0, dt > 0, non-zero spring lengths, ...).
+std::string validate(const ModelSpec& spec);
+
+}  // namespace springbok

@@ -1,0 +1,45 @@
+// Buffers a step works in. Allocated once per model; never part of a snapshot.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace springbok {
+
+struct Model;
+
+struct StepScratch {
+  // per spring: force on endpoint a (endpoint b gets the opposite) [N] (n_springs)
+  std::vector<double> spring_fx, spring_fy, spring_fz;
+
+  // per mass: total force at the start of the step, without friction [N] (n_masses)
+  std::vector<double> fx, fy, fz;
+  // per mass: friction normal load at the start of the step, 0 when not pressed
+  // into the ground [N] (n_masses)
+  std::vector<double> normal;
+  // per mass: 1 where the horizontal velocity was exactly zero at the start of
+  // the step (a node that static friction may hold) (n_masses)
+  std::vector<std::uint8_t> at_rest;
+  // per mass: horizontal position at the start of the step, kept when friction
+  // acts and the integrator moves nodes before the impulses [m] (n_masses)
+  std::vector<double> start_x, start_y;
+  // per mass: kinetic energy removed by this step's friction and damping [J] (n_masses)
+  std::vector<double> dissipated;
+
+  // integrator stages (n_masses each): positions, velocities, forces, sums
+  std::vector<double> px, py, pz, qx, qy, qz;
+  std::vector<double> gx, gy, gz;
+  std::vector<double> sx, sy, sz, svx, svy, svz;
+
+  // Verlet keeps the end-of-step forces for the next step when nothing changed
+  // them afterwards (no impulse, no velocity-dependent force).
+  bool forces_valid = false;
+  double forces_time = 0.0;
+
+  // Run the force and node loops with OpenMP (decided once per run from the size).
+  bool parallel = false;
+};
+
+StepScratch make_scratch(const Model& model);
+
+}  // namespace springbok

@@ -1,0 +1,70 @@
+// Runs a model for its duration: steps, the energy ledger, divergence checks and
+// frames for an observer (a trajectory writer, say). The physics is in step.hpp.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/energy.hpp"
+#include "core/model_spec.hpp"
+
+namespace springbok {
+
+struct Model;
+struct State;
+
+enum class RunStatus { ok, diverged };
+
+// The ledger at one instant: E(t) + dissipated(t) - actuation(t) stays E(0).
+struct LedgerSample {
+  double t = 0.0;              // [s]
+  EnergyTerms terms;           // [J]
+  double dissipated = 0.0;     // by damping, drag and friction since the start [J]
+  double actuation = 0.0;      // work done by breathing springs since the start [J]
+};
+
+class FrameObserver {
+ public:
+  virtual ~FrameObserver() = default;
+  // Called for the initial state and then every RunOptions::frame_every steps.
+  virtual void on_frame(const Model& model, const State& state, const LedgerSample& ledger) = 0;
+};
+
+struct RunOptions {
+  bool track_energy = true;           // keep the ledger (costs a pass per step)
+  std::uint64_t frame_every = 0;      // 0: no frames
+  FrameObserver* observer = nullptr;
+  std::uint64_t parallel_min_springs = 10000;  // OpenMP inside the model from this size
+  // divergence: a node farther than max_distance from where the model started
+  // (plus its initial radius), or faster than max_speed, or total energy off by
+  // more than max_energy_factor times the energy scale of the run
+  double max_distance = 1000.0;       // [m]
+  double max_speed = 1.0e4;           // [m/s]
+  double max_energy_factor = 1.0e3;   // [-]
+};
+
+struct EnergyReport {
+  double initial = 0.0, final = 0.0;  // E(0), E(t_end) [J]
+  double max_rel_drift = 0.0;         // max_t |E + dissipated - actuation - E(0)| / |E(0)|
+  double dissipated = 0.0, actuation = 0.0;  // [J]
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::ok;
+  std::string cause;                  // why it diverged
+  double t_end = 0.0;                 // [s]
+  std::uint64_t steps = 0;
+  std::uint64_t force_evaluations = 0;
+  Vec3 com_start{}, com_end{};        // [m]
+  double displacement = 0.0;          // horizontal distance of the centre of mass [m]
+  EnergyReport energy;                // zeros unless track_energy
+  double momentum_drift = 0.0;        // max_t |P(t) - P(0)| / max_t sum m|v| (0 if at rest)
+  double wall_s = 0.0;
+  double spring_evals_per_s = 0.0;    // springs x steps / wall time
+};
+
+// Runs from the state's current time for model.sim.duration and leaves the final
+// state in `state` (when diverged: the state of the step that was caught).
+RunResult run(const Model& model, State& state, const RunOptions& options = {});
+
+}  // namespace springbok

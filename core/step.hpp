@@ -1,0 +1,27 @@
+// One time step of the model's integrator: step(model, state, scratch).
+// The model never changes during a run, the state is exactly what a snapshot
+// holds, and the scratch is allocated once (make_scratch), so a step allocates nothing.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "core/model_spec.hpp"
+
+namespace springbok {
+
+struct Model;
+struct State;
+struct StepScratch;
+
+// Advances state by model.sim.dt. When track_energy is set, the kinetic energy
+// removed by friction and damping is left per node in scratch.dissipated.
+// Returns the number of force evaluations the step made.
+int step(const Model& model, State& state, StepScratch& scratch, bool track_energy);
+
+std::string_view integrator_name(Integrator integrator);
+
+// The integrator a name stands for (as in scene files), if any.
+std::optional<Integrator> integrator_from_name(std::string_view name);
+
+}  // namespace springbok

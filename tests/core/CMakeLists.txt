@@ -1,0 +1,8 @@
+springbok_add_test(oscillator_test SOURCES oscillator_test.cpp LIBS springbok_core)
+springbok_add_test(energy_test SOURCES energy_test.cpp LIBS springbok_core)
+springbok_add_test(momentum_test SOURCES momentum_test.cpp LIBS springbok_core)
+springbok_add_test(ground_contact_test SOURCES ground_contact_test.cpp LIBS springbok_core)
+springbok_add_test(constraints_test SOURCES constraints_test.cpp LIBS springbok_core)
+springbok_add_test(divergence_test SOURCES divergence_test.cpp LIBS springbok_core)
+springbok_add_test(determinism_test SOURCES determinism_test.cpp LIBS springbok_core)
+springbok_add_test(scene_test SOURCES scene_test.cpp LIBS springbok_core)
