@@ -1,0 +1,591 @@
+// On-disk layout (F frames, N masses, S springs; float64 unless noted):
+//   /springs    (S, 2) int32  endpoint mass indices
+//   /masses     (N)           mass of each node [kg]
+//   /cable      (S) uint8     1 for tension-only springs
+//   /time       (F)           [s]
+//   /positions  (F, N, 3)     [m]
+//   /velocities (F, N, 3)     [m/s]
+//   /tension    (F, S)        signed axial force, > 0 when stretched [N]
+//   /energy/{kinetic, gravity, spring, ground, dissipated, actuation}  (F) [J]
+// The per-frame datasets are chunked along F and grow by one batch of frames at a
+// time. Root attributes: scene, scene_source, dt, duration, integrator, omega,
+// gravity[3], damping, drag, ground_enabled, ground_stiffness, mu_s, mu_k,
+// friction_normal, every, format = "springbok-trajectory", format_version = 1.
+// Every dataset carries a "units" attribute.
+//
+// The XDMF 3 sidecar (run.h5 -> run.xdmf) is a temporal collection with one grid
+// per frame: springs as Polyline cells, that frame's positions as points, and
+// velocity (node), tension (cell), mass (node) and cable (cell) attributes. It names
+// the .h5 file without its directory, so the pair can be moved together.
+//
+// The file keeps HDF5's oldest (default) format: no superblock "open for writing"
+// flag, so a file left behind by a crash opens without h5clear, and any HDF5 1.8+
+// reader (ParaView included) can read it.
+#include "io/trajectory_writer.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "core/forces.hpp"
+#include "core/model.hpp"
+#include "core/state.hpp"
+#include "core/step.hpp"
+
+namespace springbok {
+
+namespace {
+
+constexpr std::size_t kFlushFrames = 64;          // frames between flushes at most
+constexpr double kFlushSeconds = 1.0;             // wall time between flushes at most
+constexpr std::size_t kBatchBytes = 4u << 20;     // memory a batch may take
+constexpr hsize_t kMinChunkBytes = 64u << 10;
+constexpr hsize_t kMaxChunkBytes = 1u << 20;
+
+// Owns one HDF5 id and closes it with the matching H5?close.
+class Hid {
+ public:
+  using Closer = herr_t (*)(hid_t);
+
+  Hid() = default;
+  Hid(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Hid(Hid&& other) noexcept
+      : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
+  Hid& operator=(Hid&& other) noexcept {
+    if (this != &other) {
+      reset();
+      id_ = std::exchange(other.id_, H5I_INVALID_HID);
+      closer_ = other.closer_;
+    }
+    return *this;
+  }
+  Hid(const Hid&) = delete;
+  Hid& operator=(const Hid&) = delete;
+  ~Hid() { reset(); }
+
+  hid_t get() const { return id_; }
+
+  // Closes now; false when HDF5 reported a failure (for the file: its last writes).
+  bool reset() {
+    bool ok = true;
+    if (id_ >= 0) ok = closer_(id_) >= 0;
+    id_ = H5I_INVALID_HID;
+    return ok;
+  }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  Closer closer_ = nullptr;
+};
+
+herr_t keep_innermost(unsigned depth, const H5E_error2_t* error, void* out) {
+  if (depth == 0 && error->desc) *static_cast<std::string*>(out) = error->desc;
+  return 0;
+}
+
+// The most specific message on HDF5's error stack (it carries errno's text for
+// file errors), then clears the stack.
+std::string hdf5_reason() {
+  std::string reason;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost, &reason);
+  H5Eclear2(H5E_DEFAULT);
+  return reason;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  std::string message = "trajectory " + path + ": " + what;
+  if (const std::string reason = hdf5_reason(); !reason.empty()) message += " (" + reason + ")";
+  throw std::runtime_error(message);
+}
+
+Hid checked(hid_t id, Hid::Closer closer, const std::string& path, const std::string& what) {
+  if (id < 0) fail(path, what);
+  return Hid(id, closer);
+}
+
+void check(herr_t status, const std::string& path, const std::string& what) {
+  if (status < 0) fail(path, what);
+}
+
+// ---------------------------------------------------------------------------
+// attributes
+
+void write_attribute(hid_t owner, const char* name, hid_t file_type, hid_t memory_type,
+                     const std::vector<hsize_t>& dims, const void* value, const std::string& path) {
+  const std::string what = std::string("cannot write attribute ") + name;
+  Hid space = dims.empty()
+                  ? checked(H5Screate(H5S_SCALAR), H5Sclose, path, what)
+                  : checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                            H5Sclose, path, what);
+  Hid attribute = checked(H5Acreate2(owner, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                          H5Aclose, path, what);
+  check(H5Awrite(attribute.get(), memory_type, value), path, what);
+}
+
+// Variable-length UTF-8: no size limit (the text lives in the global heap, not in
+// the 64 KiB object header) and h5py reads it back as str.
+void write_string(hid_t owner, const char* name, const std::string& value, const std::string& path) {
+  Hid type = checked(H5Tcopy(H5T_C_S1), H5Tclose, path, "cannot make a string type");
+  check(H5Tset_size(type.get(), H5T_VARIABLE), path, "cannot make a string type");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), path, "cannot make a string type");
+  const char* text = value.c_str();
+  write_attribute(owner, name, type.get(), type.get(), {}, &text, path);
+}
+
+void write_double(hid_t owner, const char* name, double value, const std::string& path) {
+  write_attribute(owner, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &value, path);
+}
+
+void write_int(hid_t owner, const char* name, std::int32_t value, const std::string& path) {
+  write_attribute(owner, name, H5T_STD_I32LE, H5T_NATIVE_INT32, {}, &value, path);
+}
+
+// ---------------------------------------------------------------------------
+// datasets
+
+// Writes a fixed-size dataset in one go.
+void write_dataset(hid_t owner, const char* name, hid_t file_type, hid_t memory_type,
+                   const std::vector<hsize_t>& dims, const void* data, const char* units,
+                   const std::string& path) {
+  const std::string what = std::string("cannot write dataset ") + name;
+  Hid space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                      H5Sclose, path, what);
+  Hid dataset = checked(H5Dcreate2(owner, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                                   H5P_DEFAULT),
+                        H5Dclose, path, what);
+  if (H5Sget_simple_extent_npoints(space.get()) > 0)
+    check(H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path, what);
+  write_string(dataset.get(), "units", units, path);
+}
+
+// Chunk of a per-frame dataset: whole frames, enough of them for at least 64 KiB
+// but no more than the run is expected to have (chunks are allocated whole); a
+// frame above 1 MiB is cut along its first axis (masses or springs) instead.
+std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& frame_dims, hsize_t expected_frames) {
+  std::vector<hsize_t> chunk{1};
+  hsize_t frame_bytes = sizeof(double);
+  for (const hsize_t d : frame_dims) {
+    chunk.push_back(std::max<hsize_t>(d, 1));
+    frame_bytes *= chunk.back();
+  }
+  if (frame_bytes < kMinChunkBytes) {
+    chunk[0] = std::min((kMinChunkBytes + frame_bytes - 1) / frame_bytes,
+                        std::max<hsize_t>(expected_frames, 1));
+  } else if (frame_bytes > kMaxChunkBytes) {
+    const hsize_t row_bytes = frame_bytes / chunk[1];
+    chunk[1] = std::max<hsize_t>(kMaxChunkBytes / row_bytes, 1);
+  }
+  return chunk;
+}
+
+// An extendible float64 dataset with frames along its first axis, and the
+// values of the frames received but not yet written.
+struct Series {
+  const char* name = "";
+  Hid dataset;
+  std::vector<hsize_t> frame_dims;  // shape of one frame
+  std::size_t frame_values = 1;     // values per frame
+  std::vector<double> pending;
+};
+
+Series create_series(hid_t owner, const char* name, const std::vector<hsize_t>& frame_dims,
+                     hsize_t expected_frames, const char* units, const std::string& path) {
+  const std::string what = std::string("cannot create dataset ") + name;
+  Series s;
+  s.name = name;
+  s.frame_dims = frame_dims;
+  std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED};
+  for (const hsize_t d : frame_dims) {
+    s.frame_values *= d;
+    dims.push_back(d);
+    // a chunk must fit inside fixed dimensions, which an empty one cannot
+    max_dims.push_back(d == 0 ? H5S_UNLIMITED : d);
+  }
+  const int rank = static_cast<int>(dims.size());
+  Hid space = checked(H5Screate_simple(rank, dims.data(), max_dims.data()), H5Sclose, path, what);
+  Hid properties = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, what);
+  const std::vector<hsize_t> chunk = chunk_shape(frame_dims, expected_frames);
+  check(H5Pset_chunk(properties.get(), rank, chunk.data()), path, what);
+  s.dataset = checked(H5Dcreate2(owner, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                                 properties.get(), H5P_DEFAULT),
+                      H5Dclose, path, what);
+  write_string(s.dataset.get(), "units", units, path);
+  return s;
+}
+
+// Grows the dataset by `frames` and writes the pending values there.
+void append(Series& s, hsize_t first_frame, hsize_t frames, const std::string& path) {
+  const std::string what = std::string("cannot append to dataset ") + s.name;
+  std::vector<hsize_t> dims{first_frame + frames};
+  dims.insert(dims.end(), s.frame_dims.begin(), s.frame_dims.end());
+  check(H5Dset_extent(s.dataset.get(), dims.data()), path, what);
+  if (s.frame_values > 0) {
+    const int rank = static_cast<int>(dims.size());
+    std::vector<hsize_t> start(dims.size(), 0), count = dims;
+    start[0] = first_frame;
+    count[0] = frames;
+    Hid file_space = checked(H5Dget_space(s.dataset.get()), H5Sclose, path, what);
+    check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                              count.data(), nullptr),
+          path, what);
+    Hid memory_space = checked(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, path, what);
+    check(H5Dwrite(s.dataset.get(), H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(),
+                   H5P_DEFAULT, s.pending.data()),
+          path, what);
+  }
+  s.pending.clear();
+}
+
+// ---------------------------------------------------------------------------
+// the XDMF sidecar
+
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// Shortest text that reads back as the same double.
+std::string exact(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+// A DataItem holding frame `frame` of the dataset `name`, of shape (frames, dims...),
+// as an HDF5 hyperslab in XDMF 3's own notation, "file:/dataset|start:stride:count:
+// dataspace". ParaView's Xdmf3 readers (its default for .xdmf) read this one, and
+// return no points for the ItemType="HyperSlab" wrapper of XDMF 2.
+std::string frame_slab(const std::string& h5_name, const char* name, std::size_t frame,
+                       std::size_t frames, const std::vector<std::size_t>& dims,
+                       const std::string& indent) {
+  std::string result_dims, start = std::to_string(frame), stride = "1", count = "1",
+                           dataspace = std::to_string(frames);
+  for (const std::size_t d : dims) {
+    const std::string n = std::to_string(d);
+    result_dims += (result_dims.empty() ? "" : " ") + n;
+    start += " 0";
+    stride += " 1";
+    count += " " + n;
+    dataspace += " " + n;
+  }
+  return indent + "<DataItem Dimensions=\"" + result_dims +
+         "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + h5_name + ":/" + name + "|" +
+         start + ":" + stride + ":" + count + ":" + dataspace + "</DataItem>\n";
+}
+
+std::string xdmf_text(const std::string& h5_file_name, std::size_t n_masses, std::size_t n_springs,
+                      const std::vector<double>& times) {
+  const std::string h5 = xml_escaped(h5_file_name);
+  const std::string n = std::to_string(n_masses), s = std::to_string(n_springs);
+  const std::size_t frames = times.size();
+  // the same for every frame
+  const std::string topology =
+      "        <Topology TopologyType=\"Polyline\" NumberOfElements=\"" + s +
+      "\" NodesPerElement=\"2\">\n"
+      "          <DataItem Dimensions=\"" + s + " 2\" NumberType=\"Int\" Precision=\"4\" "
+      "Format=\"HDF\">" + h5 + ":/springs</DataItem>\n"
+      "        </Topology>\n";
+  const std::string statics =
+      "        <Attribute Name=\"mass\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+      "          <DataItem Dimensions=\"" + n + "\" NumberType=\"Float\" Precision=\"8\" "
+      "Format=\"HDF\">" + h5 + ":/masses</DataItem>\n"
+      "        </Attribute>\n"
+      "        <Attribute Name=\"cable\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+      "          <DataItem Dimensions=\"" + s + "\" NumberType=\"UChar\" Precision=\"1\" "
+      "Format=\"HDF\">" + h5 + ":/cable</DataItem>\n"
+      "        </Attribute>\n";
+
+  std::string text =
+      "<?xml version=\"1.0\" ?>\n"
+      "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+      "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+      "  <Domain>\n"
+      "    <Grid Name=\"trajectory\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  const std::string slab_indent = "          ";
+  for (std::size_t f = 0; f < frames; ++f) {
+    text += "      <Grid Name=\"frame " + std::to_string(f) + "\" GridType=\"Uniform\">\n";
+    text += "        <Time Value=\"" + exact(times[f]) + "\"/>\n";
+    text += topology;
+    text += "        <Geometry GeometryType=\"XYZ\">\n";
+    text += frame_slab(h5, "positions", f, frames, {n_masses, 3}, slab_indent);
+    text += "        </Geometry>\n";
+    text += "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
+    text += frame_slab(h5, "velocities", f, frames, {n_masses, 3}, slab_indent);
+    text += "        </Attribute>\n";
+    if (n_springs > 0) {
+      text += "        <Attribute Name=\"tension\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
+      text += frame_slab(h5, "tension", f, frames, {n_springs}, slab_indent);
+      text += "        </Attribute>\n";
+    }
+    text += statics;
+    text += "      </Grid>\n";
+  }
+  text +=
+      "    </Grid>\n"
+      "  </Domain>\n"
+      "</Xdmf>\n";
+  return text;
+}
+
+// Written beside its destination and renamed over it, so a reader never sees half a file.
+void write_atomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("trajectory sidecar " + path + ": cannot create " + temporary);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error("trajectory sidecar " + path + ": cannot write " + temporary);
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw std::runtime_error("trajectory sidecar " + path + ": cannot rename " + temporary +
+                             " into place (" + error.message() + ")");
+  }
+}
+
+const char* friction_normal_name(FrictionNormal normal) {
+  return normal == FrictionNormal::reaction ? "reaction" : "applied";
+}
+
+}  // namespace
+
+std::string xdmf_path_for(const std::string& h5_path) {
+  std::filesystem::path sidecar(h5_path);
+  sidecar.replace_extension(".xdmf");
+  // never the trajectory itself
+  if (sidecar == std::filesystem::path(h5_path)) return h5_path + ".xdmf";
+  return sidecar.string();
+}
+
+// ---------------------------------------------------------------------------
+
+struct TrajectoryWriter::Impl {
+  std::string path, xdmf_path;
+  std::size_t n_masses = 0, n_springs = 0;
+
+  Hid file;
+  Series time, positions, velocities, tension;
+  Series kinetic, gravity, spring, ground, dissipated, actuation;
+
+  std::size_t batch_capacity = 1;  // frames held before they are written
+  std::size_t pending_frames = 0;
+  std::uint64_t written_frames = 0;
+  std::vector<double> times;       // of every frame received, for the sidecar
+  std::chrono::steady_clock::time_point last_flush;
+  bool closed = false;
+  bool broken = false;  // a write failed: the datasets may disagree in length
+
+  std::vector<Series*> all_series() {
+    return {&time,   &positions, &velocities, &tension,    &kinetic,
+            &gravity, &spring,   &ground,     &dissipated, &actuation};
+  }
+
+  void write_pending() {
+    if (pending_frames == 0) return;
+    broken = true;
+    for (Series* s : all_series()) append(*s, written_frames, pending_frames, path);
+    written_frames += pending_frames;
+    pending_frames = 0;
+    broken = false;
+  }
+
+  void flush() {
+    write_pending();
+    check(H5Fflush(file.get(), H5F_SCOPE_LOCAL), path, "cannot flush the file");
+    last_flush = std::chrono::steady_clock::now();
+  }
+
+  // Closes every id, the file last; false when any close failed.
+  bool release() {
+    bool ok = true;
+    for (Series* s : all_series()) ok = s->dataset.reset() && ok;
+    return file.reset() && ok;
+  }
+};
+
+TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
+                                   const TrajectoryInfo& info)
+    : impl_(std::make_unique<Impl>()) {
+  // errors are reported as exceptions, not printed by the library
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+
+  Impl& w = *impl_;
+  w.path = path;
+  w.xdmf_path = xdmf_path_for(path);
+  w.n_masses = model.n_masses;
+  w.n_springs = model.n_springs;
+  const hsize_t n = model.n_masses, s = model.n_springs;
+
+  w.file = checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                   path, "cannot create the file");
+  const hid_t root = w.file.get();
+
+  // static data
+  std::vector<std::int32_t> ends(2 * model.n_springs);
+  for (std::size_t i = 0; i < model.n_springs; ++i) {
+    ends[2 * i] = model.spring_a[i];
+    ends[2 * i + 1] = model.spring_b[i];
+  }
+  write_dataset(root, "springs", H5T_STD_I32LE, H5T_NATIVE_INT32, {s, 2}, ends.data(), "1", path);
+  write_dataset(root, "masses", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, model.mass.data(), "kg",
+                path);
+  write_dataset(root, "cable", H5T_STD_U8LE, H5T_NATIVE_UINT8, {s}, model.spring_cable.data(), "1",
+                path);
+
+  // per-frame data; a run longer than expected only gets more chunks
+  const double steps = std::round(model.sim.duration / model.sim.dt);
+  const double expected = info.every > 0 ? std::floor(steps / static_cast<double>(info.every)) + 1 : 1;
+  const auto frames = static_cast<hsize_t>(std::min(expected, 1e9));
+  w.time = create_series(root, "time", {}, frames, "s", path);
+  w.positions = create_series(root, "positions", {n, 3}, frames, "m", path);
+  w.velocities = create_series(root, "velocities", {n, 3}, frames, "m/s", path);
+  w.tension = create_series(root, "tension", {s}, frames, "N", path);
+  {
+    Hid energy = checked(H5Gcreate2(root, "energy", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                         H5Gclose, path, "cannot create group energy");
+    const hid_t group = energy.get();
+    w.kinetic = create_series(group, "kinetic", {}, frames, "J", path);
+    w.gravity = create_series(group, "gravity", {}, frames, "J", path);
+    w.spring = create_series(group, "spring", {}, frames, "J", path);
+    w.ground = create_series(group, "ground", {}, frames, "J", path);
+    w.dissipated = create_series(group, "dissipated", {}, frames, "J", path);
+    w.actuation = create_series(group, "actuation", {}, frames, "J", path);
+  }
+
+  // what the run was
+  const SimulationParams& sim = model.sim;
+  write_string(root, "format", "springbok-trajectory", path);
+  write_int(root, "format_version", 1, path);
+  write_string(root, "scene", info.scene_text, path);
+  write_string(root, "scene_source", info.scene_source, path);
+  write_double(root, "dt", sim.dt, path);
+  write_double(root, "duration", sim.duration, path);
+  write_string(root, "integrator", std::string(integrator_name(sim.integrator)), path);
+  write_double(root, "omega", sim.omega, path);
+  write_attribute(root, "gravity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3}, sim.gravity.data(), path);
+  write_double(root, "damping", sim.damping, path);
+  write_double(root, "drag", sim.drag, path);
+  write_int(root, "ground_enabled", model.ground.enabled ? 1 : 0, path);
+  write_double(root, "ground_stiffness", model.ground.stiffness, path);
+  write_double(root, "mu_s", model.ground.mu_s, path);
+  write_double(root, "mu_k", model.ground.mu_k, path);
+  write_string(root, "friction_normal", friction_normal_name(model.ground.normal), path);
+  write_attribute(root, "every", H5T_STD_U64LE, H5T_NATIVE_UINT64, {}, &info.every, path);
+
+  std::size_t frame_bytes = 0;
+  for (Series* series : w.all_series()) frame_bytes += series->frame_values * sizeof(double);
+  w.batch_capacity = std::clamp<std::size_t>(kBatchBytes / std::max<std::size_t>(frame_bytes, 1), 1,
+                                             kFlushFrames);
+  for (Series* series : w.all_series()) series->pending.reserve(w.batch_capacity * series->frame_values);
+
+  w.flush();
+}
+
+TrajectoryWriter::~TrajectoryWriter() {
+  try {
+    close();
+  } catch (...) {
+    // a destructor must not throw; call close() to hear about failures
+  }
+}
+
+void TrajectoryWriter::on_frame(const Model& model, const State& state, const LedgerSample& ledger) {
+  Impl& w = *impl_;
+  if (w.closed) throw std::logic_error("trajectory " + w.path + ": frame received after close");
+  if (w.broken) throw std::runtime_error("trajectory " + w.path + ": an earlier write failed");
+  if (model.n_masses != w.n_masses || model.n_springs != w.n_springs || state.size() != w.n_masses)
+    throw std::invalid_argument("trajectory " + w.path + ": frame of a model of another size");
+
+  const std::size_t n = w.n_masses;
+  w.time.pending.push_back(state.t);
+  // interleave the state's x, y, z arrays into (mass, axis) rows
+  for (auto [series, x, y, z] : {std::tuple{&w.positions, &state.x, &state.y, &state.z},
+                                 std::tuple{&w.velocities, &state.vx, &state.vy, &state.vz}}) {
+    std::vector<double>& out = series->pending;
+    const std::size_t first = out.size();
+    out.resize(first + 3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      out[first + 3 * i] = (*x)[i];
+      out[first + 3 * i + 1] = (*y)[i];
+      out[first + 3 * i + 2] = (*z)[i];
+    }
+  }
+  {
+    std::vector<double>& out = w.tension.pending;
+    const std::size_t first = out.size();
+    out.resize(first + w.n_springs);
+    spring_tensions(model, state.t, state.x.data(), state.y.data(), state.z.data(),
+                    out.data() + first);
+  }
+  w.kinetic.pending.push_back(ledger.terms.kinetic);
+  w.gravity.pending.push_back(ledger.terms.gravity);
+  w.spring.pending.push_back(ledger.terms.spring);
+  w.ground.pending.push_back(ledger.terms.ground);
+  w.dissipated.pending.push_back(ledger.dissipated);
+  w.actuation.pending.push_back(ledger.actuation);
+  w.times.push_back(state.t);
+  ++w.pending_frames;
+
+  const auto since_flush = std::chrono::steady_clock::now() - w.last_flush;
+  if (w.pending_frames >= w.batch_capacity ||
+      since_flush >= std::chrono::duration<double>(kFlushSeconds))
+    w.flush();
+}
+
+void TrajectoryWriter::flush() {
+  Impl& w = *impl_;
+  if (w.closed) return;
+  if (w.broken) throw std::runtime_error("trajectory " + w.path + ": an earlier write failed");
+  w.flush();
+}
+
+void TrajectoryWriter::close() {
+  Impl& w = *impl_;
+  if (w.closed) return;
+  w.closed = true;
+  if (w.broken) {
+    // the first failure was already reported; only let go of the file
+    w.release();
+    H5Eclear2(H5E_DEFAULT);
+    return;
+  }
+  try {
+    w.flush();
+  } catch (...) {
+    w.release();
+    throw;
+  }
+  if (!w.release()) fail(w.path, "cannot close the file");
+  write_atomically(w.xdmf_path, xdmf_text(std::filesystem::path(w.path).filename().string(),
+                                          w.n_masses, w.n_springs, w.times));
+}
+
+std::uint64_t TrajectoryWriter::frames() const { return impl_->times.size(); }
+
+const std::string& TrajectoryWriter::path() const { return impl_->path; }
+
+const std::string& TrajectoryWriter::xdmf_path() const { return impl_->xdmf_path; }
+
+}  // namespace springbok
