@@ -1,0 +1,20 @@
+# The springbok command line.
+
+# the walking-cube demo is compiled in, so `springbok simulate` runs with no file
+set(SPRINGBOK_DEMO_SCENE ${PROJECT_SOURCE_DIR}/scenes/walking_cube.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SPRINGBOK_DEMO_SCENE})
+file(READ ${SPRINGBOK_DEMO_SCENE} SPRINGBOK_DEMO_SCENE_TEXT)
+configure_file(builtin_scene.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_scene.hpp @ONLY)
+
+add_library(springbok_cli STATIC
+  run_summary.cpp
+  simulate_command.cpp
+)
+target_include_directories(springbok_cli PUBLIC ${PROJECT_SOURCE_DIR}
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+
+add_executable(springbok main.cpp)
+target_link_libraries(springbok PRIVATE springbok_cli)
+set_target_properties(springbok PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,19 @@
+// springbok: evolve soft robots made of masses and springs.
+#include <CLI/CLI.hpp>
+
+#include "cli/simulate_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"springbok: spring-mass soft-robot simulation and evolution"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  springbok::SimulateOptions simulate;
+  springbok::add_simulate_command(app, simulate, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  return exit_code;
+}

@@ -1,0 +1,112 @@
+#include "cli/simulate_command.hpp"
+
+#include <omp.h>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+#include "builtin_scene.hpp"
+#include "cli/run_summary.hpp"
+#include "core/model.hpp"
+#include "core/scene.hpp"
+#include "core/simulation.hpp"
+#include "core/state.hpp"
+#include "core/step.hpp"
+#include "io/trajectory_writer.hpp"
+
+namespace springbok {
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Scene load_scene(const SimulateOptions& o) {
+  if (o.scene_path.empty())
+    return parse_scene(builtin::walking_cube_text, builtin::walking_cube_source);
+  return parse_scene(read_file(o.scene_path), o.scene_path);
+}
+
+void apply_overrides(const SimulateOptions& o, ModelSpec& spec) {
+  if (o.dt) spec.sim.dt = *o.dt;
+  if (o.duration) spec.sim.duration = *o.duration;
+  if (!o.integrator.empty()) {
+    auto integrator = integrator_from_name(o.integrator);
+    if (!integrator)
+      throw SceneError("--integrator: unknown integrator '" + o.integrator +
+                       "' (explicit_euler, symplectic_euler, verlet, rk4)");
+    spec.sim.integrator = *integrator;
+  }
+}
+
+}  // namespace
+
+int run_simulate(const SimulateOptions& o) {
+  Scene scene;
+  Model model;
+  try {
+    scene = load_scene(o);
+    apply_overrides(o, scene.spec);
+    model = build_model(scene.spec);
+  } catch (const std::exception& e) {
+    std::cerr << "springbok simulate: " << e.what() << "\n";
+    return 2;
+  }
+
+  State state = initial_state(scene.spec);
+  RunOptions run_options;
+  std::unique_ptr<TrajectoryWriter> writer;
+  try {
+    if (!o.out.empty()) {
+      writer = std::make_unique<TrajectoryWriter>(o.out, model,
+                                                  TrajectoryInfo{scene.text, scene.source, o.every});
+      run_options.observer = writer.get();
+      run_options.frame_every = o.every;
+    }
+    const RunResult result = run(model, state, run_options);
+    if (writer) writer->close();
+
+    const RunContext context{scene.source, omp_get_max_threads()};
+    if (o.json)
+      std::cout << summary_json(model, result, context).dump(2) << "\n";
+    else
+      std::cout << summary_text(model, result, context);
+    if (writer && !o.json) std::cout << "trajectory   " << o.out << "\n";
+    if (result.status == RunStatus::diverged) {
+      std::cerr << "springbok simulate: diverged: " << result.cause << "\n";
+      return 3;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "springbok simulate: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void add_simulate_command(CLI::App& app, SimulateOptions& o, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Simulate a scene file (default: the built-in walking cube) and summarise it");
+  cmd->add_option("scene", o.scene_path, "Scene TOML file (see docs/SCENES.md)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o.out, "Write the trajectory to this HDF5 file (plus a .xdmf sidecar)");
+  cmd->add_option("--every", o.every, "Keep every N-th step in the trajectory")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", o.json, "Print one JSON object instead of the summary");
+  cmd->add_option("--dt", o.dt, "Override simulation.dt [s]");
+  cmd->add_option("--duration", o.duration, "Override simulation.duration [s]");
+  cmd->add_option("--integrator", o.integrator,
+                  "Override simulation.integrator (explicit_euler, symplectic_euler, verlet, rk4)");
+  cmd->callback([&] { exit_code = run_simulate(o); });
+}
+
+}  // namespace springbok
