@@ -26,7 +26,6 @@ find_package(tomlplusplus REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(spdlog REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(io)
