@@ -44,7 +44,7 @@ nlohmann::json summary_json(const Model& m, const RunResult& r, const RunContext
   j["force_evaluations"] = r.force_evaluations;
   j["wall_s"] = r.wall_s;
   j["spring_evals_per_s"] = r.spring_evals_per_s;
-  j["threads"] = c.threads;
+  j["threads"] = r.threads;
   return j;
 }
 
@@ -68,7 +68,7 @@ std::string summary_text(const Model& m, const RunResult& r, const RunContext& c
                 r.energy.initial, r.energy.final, r.energy.dissipated, r.energy.actuation,
                 r.energy.max_rel_drift);
   out += format("speed        %.3g s wall, %.3g M spring evaluations/s on %d thread%s\n", r.wall_s,
-                r.spring_evals_per_s / 1e6, c.threads, c.threads == 1 ? "" : "s");
+                r.spring_evals_per_s / 1e6, r.threads, r.threads == 1 ? "" : "s");
   return out;
 }
 

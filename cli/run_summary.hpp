@@ -13,7 +13,6 @@ struct RunResult;
 
 struct RunContext {
   std::string scene_source;
-  int threads = 1;
 };
 
 nlohmann::json summary_json(const Model& model, const RunResult& result, const RunContext& context);

@@ -1,7 +1,5 @@
 #include "cli/simulate_command.hpp"
 
-#include <omp.h>
-
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -76,7 +74,7 @@ int run_simulate(const SimulateOptions& o) {
     const RunResult result = run(model, state, run_options);
     if (writer) writer->close();
 
-    const RunContext context{scene.source, omp_get_max_threads()};
+    const RunContext context{scene.source};
     if (o.json)
       std::cout << summary_json(model, result, context).dump(2) << "\n";
     else

@@ -8,6 +8,7 @@ add_library(springbok_core
   step.cpp
   energy.cpp
   simulation.cpp
+  batch.cpp
   scene.cpp
 )
 target_include_directories(springbok_core PUBLIC ${PROJECT_SOURCE_DIR})

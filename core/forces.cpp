@@ -44,8 +44,8 @@ void spring_pass(const Model& m, double t, const PositionsVelocities& in, StepSc
     fy[i] = per_length * dy;
     fz[i] = per_length * dz;
   };
-  if (s.parallel) {
-#pragma omp parallel for simd schedule(static)
+  if (s.threads > 1) {
+#pragma omp parallel for simd schedule(static) num_threads(s.threads)
     for (std::size_t i = 0; i < ns; ++i) spring(i);
   } else {
 #pragma omp simd
@@ -71,7 +71,7 @@ void node_pass(const Model& m, const PositionsVelocities& in, const ForceOut& ou
   const double kg = m.ground.stiffness;
   const bool reaction_normal = m.ground.normal == FrictionNormal::reaction;
 
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     double fx = 0.0, fy = 0.0, fz = 0.0;
     for (std::int32_t j = start[i]; j < start[i + 1]; ++j) {
       const std::int32_t sp = list[j];

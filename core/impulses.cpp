@@ -52,7 +52,7 @@ bool apply_impulses(const Model& m, State& st, StepScratch& s, bool shift_positi
   const double mu_s = m.ground.mu_s, mu_k = m.ground.mu_k;
   const bool friction = f.friction, damping = f.damping;
 
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     const double vx0 = st.vx[i], vy0 = st.vy[i], vz0 = st.vz[i];
     double vx = vx0, vy = vy0, vz = vz0;
     bool held = false;

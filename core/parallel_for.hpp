@@ -7,10 +7,11 @@
 
 namespace springbok {
 
+// threads <= 1: a plain loop.
 template <class Body>
-inline void parallel_for(std::size_t n, bool parallel, Body&& body) {
-  if (parallel) {
-#pragma omp parallel for schedule(static)
+inline void parallel_for(std::size_t n, int threads, Body&& body) {
+  if (threads > 1) {
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t i = 0; i < n; ++i) body(i);
   } else {
     for (std::size_t i = 0; i < n; ++i) body(i);

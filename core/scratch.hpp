@@ -36,8 +36,9 @@ struct StepScratch {
   bool forces_valid = false;
   double forces_time = 0.0;
 
-  // Run the force and node loops with OpenMP (decided once per run from the size).
-  bool parallel = false;
+  // OpenMP threads for the loops over springs and masses; 1 runs them as plain
+  // loops (decided once per run from the model's size).
+  int threads = 1;
 };
 
 StepScratch make_scratch(const Model& model);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <omp.h>
 #include <cmath>
 #include <cstddef>
 #include <sstream>
@@ -73,7 +74,9 @@ double absolute_momentum(const Model& m, const State& st) {
 RunResult run(const Model& m, State& st, const RunOptions& o) {
   RunResult r;
   StepScratch scratch = make_scratch(m);
-  scratch.parallel = m.n_springs >= o.parallel_min_springs;
+  if (m.n_springs >= o.parallel_min_springs)
+    scratch.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  r.threads = scratch.threads;
 
   const auto wall_start = std::chrono::steady_clock::now();
   const double dt = m.sim.dt;

@@ -35,6 +35,7 @@ struct RunOptions {
   std::uint64_t frame_every = 0;      // 0: no frames
   FrameObserver* observer = nullptr;
   std::uint64_t parallel_min_springs = 10000;  // OpenMP inside the model from this size
+  int threads = 0;                    // for such a model; 0: OpenMP's default
   // divergence: a node farther than max_distance from where the model started
   // (plus its initial radius), or faster than max_speed, or total energy off by
   // more than max_energy_factor times the energy scale of the run
@@ -59,6 +60,7 @@ struct RunResult {
   double displacement = 0.0;          // horizontal distance of the centre of mass [m]
   EnergyReport energy;                // zeros unless track_energy
   double momentum_drift = 0.0;        // max_t |P(t) - P(0)| / max_t sum m|v| (0 if at rest)
+  int threads = 1;                    // OpenMP threads the model's loops ran on
   double wall_s = 0.0;
   double spring_evals_per_s = 0.0;    // springs x steps / wall time
 };

@@ -40,7 +40,7 @@ ForceOut stage_forces(StepScratch& s) { return {s.gx.data(), s.gy.data(), s.gz.d
 void remember_start(const Model& m, const State& st, StepScratch& s) {
   if (!m.features.friction) return;
   const std::size_t n = m.n_masses;
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     s.start_x[i] = st.x[i];
     s.start_y[i] = st.y[i];
   });
@@ -54,7 +54,7 @@ int explicit_euler(const Model& m, State& st, StepScratch& s, bool track) {
   evaluate_forces(m, st.t, of(st), start_forces(s), s);
   const double dt = m.sim.dt;
   const std::size_t n = m.n_masses;
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     const double im = m.inv_mass[i];
     st.x[i] += dt * st.vx[i];
     st.y[i] += dt * st.vy[i];
@@ -75,14 +75,14 @@ int symplectic_euler(const Model& m, State& st, StepScratch& s, bool track) {
   evaluate_forces(m, st.t, of(st), start_forces(s), s);
   const double dt = m.sim.dt;
   const std::size_t n = m.n_masses;
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     const double im = m.inv_mass[i];
     st.vx[i] += dt * s.fx[i] * im * m.free_x[i];
     st.vy[i] += dt * s.fy[i] * im * m.free_y[i];
     st.vz[i] += dt * s.fz[i] * im * m.free_z[i];
   });
   apply_impulses(m, st, s, /*shift_positions=*/false, track);
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     st.x[i] += dt * st.vx[i];
     st.y[i] += dt * st.vy[i];
     st.z[i] += dt * st.vz[i];
@@ -106,7 +106,7 @@ int verlet(const Model& m, State& st, StepScratch& s, bool track) {
   }
   const double dt = m.sim.dt, half = 0.5 * dt;
   const std::size_t n = m.n_masses;
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     const double im = m.inv_mass[i];
     st.vx[i] += half * s.fx[i] * im * m.free_x[i];
     st.vy[i] += half * s.fy[i] * im * m.free_y[i];
@@ -118,7 +118,7 @@ int verlet(const Model& m, State& st, StepScratch& s, bool track) {
   const double t_end = st.t + dt;
   evaluate_forces(m, t_end, of(st), stage_forces(s), s);
   ++evaluations;
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     const double im = m.inv_mass[i];
     st.vx[i] += half * s.gx[i] * im * m.free_x[i];
     st.vy[i] += half * s.gy[i] * im * m.free_y[i];
@@ -146,7 +146,7 @@ int rk4(const Model& m, State& st, StepScratch& s, bool track) {
 
   // k1 at (t, x, v); the stage state (p, q) starts as (x, v)
   evaluate_forces(m, t, of(st), start_forces(s), s);
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     const double im = m.inv_mass[i];
     s.gx[i] = s.fx[i];
     s.gy[i] = s.fy[i];
@@ -167,7 +167,7 @@ int rk4(const Model& m, State& st, StepScratch& s, bool track) {
   const double w[3] = {2.0, 2.0, 1.0};
   for (int stage = 0; stage < 3; ++stage) {
     const double hs = h[stage], ws = w[stage];
-    parallel_for(n, s.parallel, [&](std::size_t i) {
+    parallel_for(n, s.threads, [&](std::size_t i) {
       const double im = m.inv_mass[i];
       s.px[i] = st.x[i] + hs * s.qx[i];
       s.py[i] = st.y[i] + hs * s.qy[i];
@@ -179,7 +179,7 @@ int rk4(const Model& m, State& st, StepScratch& s, bool track) {
     const PositionsVelocities stage_in{s.px.data(), s.py.data(), s.pz.data(),
                                        s.qx.data(), s.qy.data(), s.qz.data()};
     evaluate_forces(m, t + hs, stage_in, stage_forces(s), s);
-    parallel_for(n, s.parallel, [&](std::size_t i) {
+    parallel_for(n, s.threads, [&](std::size_t i) {
       const double im = m.inv_mass[i];
       s.sx[i] += ws * s.qx[i];
       s.sy[i] += ws * s.qy[i];
@@ -191,7 +191,7 @@ int rk4(const Model& m, State& st, StepScratch& s, bool track) {
   }
 
   const double sixth = dt / 6.0;
-  parallel_for(n, s.parallel, [&](std::size_t i) {
+  parallel_for(n, s.threads, [&](std::size_t i) {
     st.x[i] += sixth * s.sx[i];
     st.y[i] += sixth * s.sy[i];
     st.z[i] += sixth * s.sz[i];

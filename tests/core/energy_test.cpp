@@ -6,6 +6,7 @@
 
 #include "core/energy.hpp"
 #include "core/step.hpp"
+#include "tests/core/measured.hpp"
 #include "tests/core/test_models.hpp"
 
 namespace springbok {
@@ -33,6 +34,10 @@ TEST(Energy, ConservedWithoutDissipationAndOrderedByIntegrator) {
   const double verlet = drift(Integrator::verlet);
   const double rk4 = drift(Integrator::rk4);
   const double explicit_euler = drift(Integrator::explicit_euler);
+  testing::report("bouncing cube, dt = 1e-5, 1 s: symplectic_euler max_rel_drift", symplectic);
+  testing::report("bouncing cube, dt = 1e-5, 1 s: verlet max_rel_drift", verlet);
+  testing::report("bouncing cube, dt = 1e-5, 1 s: rk4 max_rel_drift", rk4);
+  testing::report("bouncing cube, dt = 1e-5, 1 s: explicit_euler max_rel_drift", explicit_euler);
   EXPECT_LT(symplectic, 0.05);  // bounded: the symplectic scheme's error oscillates
   EXPECT_LT(verlet, symplectic);
   EXPECT_LT(rk4, symplectic);
@@ -61,9 +66,13 @@ double free_lattice_drift(Integrator integrator, double duration) {
 TEST(Energy, SymplecticDriftStaysBoundedWhileExplicitEulerGrows) {
   const double symplectic_short = free_lattice_drift(Integrator::symplectic_euler, 0.5);
   const double symplectic_long = free_lattice_drift(Integrator::symplectic_euler, 2.0);
+  testing::report("free lattice symplectic_euler drift 0.5 s", symplectic_short);
+  testing::report("free lattice symplectic_euler drift 2 s", symplectic_long);
   EXPECT_LT(symplectic_long, 1.1 * symplectic_short);
   const double euler_short = free_lattice_drift(Integrator::explicit_euler, 0.5);
   const double euler_long = free_lattice_drift(Integrator::explicit_euler, 2.0);
+  testing::report("free lattice explicit_euler drift 0.5 s", euler_short);
+  testing::report("free lattice explicit_euler drift 2 s", euler_long);
   EXPECT_GT(euler_long, 4.0 * euler_short);
 }
 
@@ -82,6 +91,9 @@ TEST(Energy, LedgerBalancesWithDampingDragFrictionAndBreathing) {
   const auto& e = run.result.energy;
   EXPECT_GT(e.dissipated, 0.5 * std::abs(e.initial));  // dissipation is a large term
   EXPECT_GT(std::abs(e.actuation), 0.05 * std::abs(e.initial));  // and so is actuation
+  testing::report("dissipative ledger: dissipated / E0", e.dissipated / std::abs(e.initial));
+  testing::report("dissipative ledger: actuation / E0", e.actuation / std::abs(e.initial));
+  testing::report("dissipative ledger: max_rel_drift", e.max_rel_drift);
   EXPECT_LT(e.max_rel_drift, 0.01);
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/scene.hpp"
 #include "core/step.hpp"
+#include "tests/core/measured.hpp"
 #include "tests/core/test_models.hpp"
 
 namespace springbok {
@@ -41,6 +42,9 @@ TEST_P(Settled, BottomNodesSinkByWeightOverFourGroundStiffnesses) {
   for (std::size_t i = 0; i < run.model.n_masses; ++i) {
     if (run.state.z[i] > 0.05) continue;
     ++bottom;
+    if (bottom == 1)
+      testing::report(std::string(integrator_name(GetParam())) + " penetration / (m g / 4 K_G)",
+                      -run.state.z[i] / expected);
     EXPECT_NEAR(-run.state.z[i], expected, 0.01 * expected) << "mass " << i;
   }
   EXPECT_EQ(bottom, 4);
@@ -88,13 +92,17 @@ double slide_distance(FrictionNormal normal, double v0) {
 TEST(Friction, SlidingCubeStopsAtTheRigidBlockDistance) {
   const double v0 = 1.0, mu_k = 0.8;
   const double rigid = v0 * v0 / (2.0 * mu_k * g);
-  EXPECT_NEAR(slide_distance(FrictionNormal::applied, v0), rigid, 0.05 * rigid);
+  const double d = slide_distance(FrictionNormal::applied, v0);
+  testing::report("slide distance / rigid-block distance (applied normal)", d / rigid);
+  EXPECT_NEAR(d, rigid, 0.05 * rigid);
 }
 
 TEST(Friction, ReactionNormalGivesTheSameSlideForARigidishCube) {
   const double v0 = 1.0, mu_k = 0.8;
   const double rigid = v0 * v0 / (2.0 * mu_k * g);
-  EXPECT_NEAR(slide_distance(FrictionNormal::reaction, v0), rigid, 0.05 * rigid);
+  const double d = slide_distance(FrictionNormal::reaction, v0);
+  testing::report("slide distance / rigid-block distance (reaction normal)", d / rigid);
+  EXPECT_NEAR(d, rigid, 0.05 * rigid);
 }
 
 TEST(Friction, RestingCubeStaysPut) {
@@ -125,6 +133,8 @@ TEST_P(SymmetricBreathing, HasNoBiasToWalk) {
   const auto run = testing::simulate(breathing_cube(2.0, GetParam()));
   ASSERT_EQ(run.result.status, RunStatus::ok) << run.result.cause;
   EXPECT_GT(run.result.energy.actuation, 0.0);
+  testing::report(std::string(integrator_name(GetParam())) + " symmetric breathing, 2 s",
+                  run.result.displacement, "m");
   EXPECT_LT(run.result.displacement, 1e-9);
 }
 
@@ -140,6 +150,10 @@ TEST_P(SymmetricBreathing, JittersButDoesNotWalkOverTwentyBreaths) {
   walking.sim.integrator = GetParam();
   const auto walked = testing::simulate(walking);
   ASSERT_EQ(walked.result.status, RunStatus::ok) << walked.result.cause;
+  testing::report(std::string(integrator_name(GetParam())) + " symmetric breathing, 20 s",
+                  symmetric.result.displacement, "m");
+  testing::report(std::string(integrator_name(GetParam())) + " walking cube, 20 s",
+                  walked.result.displacement, "m");
   EXPECT_LT(symmetric.result.displacement, 0.01 * walked.result.displacement);
 }
 

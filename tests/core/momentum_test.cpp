@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/step.hpp"
+#include "tests/core/measured.hpp"
 #include "tests/core/test_models.hpp"
 
 namespace springbok {
@@ -31,6 +32,8 @@ TEST_P(Momentum, ConservedInFreeFlight) {
   for (std::size_t s = 0; s < spec.springs.size(); ++s) spec.springs[s].phase = 0.7 * s;
   const auto run = testing::simulate(spec);
   ASSERT_EQ(run.result.status, RunStatus::ok) << run.result.cause;
+  testing::report(std::string(integrator_name(GetParam())) + " momentum drift",
+                  run.result.momentum_drift);
   EXPECT_LT(run.result.momentum_drift, 1e-12);
   EXPECT_GT(std::abs(run.result.energy.actuation), 1e-4);  // the breathing really worked on it
 }

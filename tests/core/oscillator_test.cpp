@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/step.hpp"
+#include "tests/core/measured.hpp"
 #include "tests/core/test_models.hpp"
 
 namespace springbok {
@@ -71,7 +72,11 @@ class Oscillator : public ::testing::TestWithParam<OrderCase> {};
 TEST_P(Oscillator, PeriodMatchesAnalytic) {
   const double period = 2.0 * std::numbers::pi * std::sqrt(mu / k);
   const ExtensionLog log = simulate_log(GetParam().integrator, 1e-4, 1.0);
-  EXPECT_NEAR(measured_period(log), period, 1e-3 * period)
+  const double measured = measured_period(log);
+  testing::report(std::string(integrator_name(GetParam().integrator)) +
+                      " period relative error at dt = 1e-4",
+                  std::abs(measured - period) / period);
+  EXPECT_NEAR(measured, period, 1e-3 * period)
       << integrator_name(GetParam().integrator);
 }
 
@@ -80,6 +85,7 @@ TEST_P(Oscillator, ErrorShrinksAtTheIntegratorsOrder) {
   const double coarse = max_error(simulate_log(integrator, dt, 1.0));
   const double fine = max_error(simulate_log(integrator, dt / 2.0, 1.0));
   const double observed = std::log2(coarse / fine);
+  testing::report(std::string(integrator_name(integrator)) + " observed order", observed);
   EXPECT_NEAR(observed, order, 0.3) << integrator_name(integrator) << ": errors " << coarse
                                     << " at dt = " << dt << ", " << fine << " at dt/2";
 }
