@@ -31,6 +31,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -133,7 +134,8 @@ void write_attribute(hid_t owner, const char* name, hid_t file_type, hid_t memor
 
 // Variable-length UTF-8: no size limit (the text lives in the global heap, not in
 // the 64 KiB object header) and h5py reads it back as str.
-void write_string(hid_t owner, const char* name, const std::string& value, const std::string& path) {
+void write_string(hid_t owner, const char* name, const std::string& value,
+                  const std::string& path) {
   Hid type = checked(H5Tcopy(H5T_C_S1), H5Tclose, path, "cannot make a string type");
   check(H5Tset_size(type.get(), H5T_VARIABLE), path, "cannot make a string type");
   check(H5Tset_cset(type.get(), H5T_CSET_UTF8), path, "cannot make a string type");
@@ -292,8 +294,8 @@ std::string frame_slab(const std::string& h5_name, const char* name, std::size_t
          start + ":" + stride + ":" + count + ":" + dataspace + "</DataItem>\n";
 }
 
-std::string xdmf_text(const std::string& h5_file_name, std::size_t n_masses, std::size_t n_springs,
-                      const std::vector<double>& times) {
+void write_xdmf(std::ostream& out, const std::string& h5_file_name, std::size_t n_masses,
+                std::size_t n_springs, const std::vector<double>& times) {
   const std::string h5 = xml_escaped(h5_file_name);
   const std::string n = std::to_string(n_masses), s = std::to_string(n_springs);
   const std::size_t frames = times.size();
@@ -313,55 +315,57 @@ std::string xdmf_text(const std::string& h5_file_name, std::size_t n_masses, std
       "          <DataItem Dimensions=\"" + s + "\" NumberType=\"UChar\" Precision=\"1\" "
       "Format=\"HDF\">" + h5 + ":/cable</DataItem>\n"
       "        </Attribute>\n";
-
-  std::string text =
-      "<?xml version=\"1.0\" ?>\n"
-      "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-      "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
-      "  <Domain>\n"
-      "    <Grid Name=\"trajectory\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   const std::string slab_indent = "          ";
+
+  out << "<?xml version=\"1.0\" ?>\n"
+         "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+         "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+         "  <Domain>\n"
+         "    <Grid Name=\"trajectory\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t f = 0; f < frames; ++f) {
-    text += "      <Grid Name=\"frame " + std::to_string(f) + "\" GridType=\"Uniform\">\n";
-    text += "        <Time Value=\"" + exact(times[f]) + "\"/>\n";
-    text += topology;
-    text += "        <Geometry GeometryType=\"XYZ\">\n";
-    text += frame_slab(h5, "positions", f, frames, {n_masses, 3}, slab_indent);
-    text += "        </Geometry>\n";
-    text += "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
-    text += frame_slab(h5, "velocities", f, frames, {n_masses, 3}, slab_indent);
-    text += "        </Attribute>\n";
+    out << "      <Grid Name=\"frame " << f << "\" GridType=\"Uniform\">\n"
+        << "        <Time Value=\"" << exact(times[f]) << "\"/>\n"
+        << topology
+        << "        <Geometry GeometryType=\"XYZ\">\n"
+        << frame_slab(h5, "positions", f, frames, {n_masses, 3}, slab_indent)
+        << "        </Geometry>\n"
+        << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
+        << frame_slab(h5, "velocities", f, frames, {n_masses, 3}, slab_indent)
+        << "        </Attribute>\n";
     if (n_springs > 0) {
-      text += "        <Attribute Name=\"tension\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
-      text += frame_slab(h5, "tension", f, frames, {n_springs}, slab_indent);
-      text += "        </Attribute>\n";
+      out << "        <Attribute Name=\"tension\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+          << frame_slab(h5, "tension", f, frames, {n_springs}, slab_indent)
+          << "        </Attribute>\n";
     }
-    text += statics;
-    text += "      </Grid>\n";
+    out << statics << "      </Grid>\n";
   }
-  text +=
-      "    </Grid>\n"
-      "  </Domain>\n"
-      "</Xdmf>\n";
-  return text;
+  out << "    </Grid>\n"
+         "  </Domain>\n"
+         "</Xdmf>\n";
 }
 
 // Written beside its destination and renamed over it, so a reader never sees half a file.
-void write_atomically(const std::string& path, const std::string& text) {
+template <typename Write>
+void write_atomically(const std::string& path, Write&& write) {
   const std::string temporary = path + ".tmp";
+  std::error_code error;
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("trajectory sidecar " + path + ": cannot create " + temporary);
-    out << text;
+    if (!out)
+      throw std::runtime_error("trajectory sidecar " + path + ": cannot create " + temporary);
+    write(out);
     out.close();
-    if (!out) throw std::runtime_error("trajectory sidecar " + path + ": cannot write " + temporary);
+    if (!out) {
+      std::filesystem::remove(temporary, error);
+      throw std::runtime_error("trajectory sidecar " + path + ": cannot write " + temporary);
+    }
   }
-  std::error_code error;
   std::filesystem::rename(temporary, path, error);
   if (error) {
+    const std::string reason = error.message();
     std::filesystem::remove(temporary, error);
     throw std::runtime_error("trajectory sidecar " + path + ": cannot rename " + temporary +
-                             " into place (" + error.message() + ")");
+                             " into place (" + reason + ")");
   }
 }
 
@@ -456,7 +460,8 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
 
   // per-frame data; a run longer than expected only gets more chunks
   const double steps = std::round(model.sim.duration / model.sim.dt);
-  const double expected = info.every > 0 ? std::floor(steps / static_cast<double>(info.every)) + 1 : 1;
+  const double expected =
+      info.every > 0 ? std::floor(steps / static_cast<double>(info.every)) + 1 : 1;
   const auto frames = static_cast<hsize_t>(std::min(expected, 1e9));
   w.time = create_series(root, "time", {}, frames, "s", path);
   w.positions = create_series(root, "positions", {n, 3}, frames, "m", path);
@@ -484,7 +489,8 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
   write_double(root, "duration", sim.duration, path);
   write_string(root, "integrator", std::string(integrator_name(sim.integrator)), path);
   write_double(root, "omega", sim.omega, path);
-  write_attribute(root, "gravity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3}, sim.gravity.data(), path);
+  write_attribute(root, "gravity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3}, sim.gravity.data(),
+                  path);
   write_double(root, "damping", sim.damping, path);
   write_double(root, "drag", sim.drag, path);
   write_int(root, "ground_enabled", model.ground.enabled ? 1 : 0, path);
@@ -498,7 +504,8 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
   for (Series* series : w.all_series()) frame_bytes += series->frame_values * sizeof(double);
   w.batch_capacity = std::clamp<std::size_t>(kBatchBytes / std::max<std::size_t>(frame_bytes, 1), 1,
                                              kFlushFrames);
-  for (Series* series : w.all_series()) series->pending.reserve(w.batch_capacity * series->frame_values);
+  for (Series* series : w.all_series())
+    series->pending.reserve(w.batch_capacity * series->frame_values);
 
   w.flush();
 }
@@ -511,7 +518,8 @@ TrajectoryWriter::~TrajectoryWriter() {
   }
 }
 
-void TrajectoryWriter::on_frame(const Model& model, const State& state, const LedgerSample& ledger) {
+void TrajectoryWriter::on_frame(const Model& model, const State& state,
+                                const LedgerSample& ledger) {
   Impl& w = *impl_;
   if (w.closed) throw std::logic_error("trajectory " + w.path + ": frame received after close");
   if (w.broken) throw std::runtime_error("trajectory " + w.path + ": an earlier write failed");
@@ -578,8 +586,10 @@ void TrajectoryWriter::close() {
     throw;
   }
   if (!w.release()) fail(w.path, "cannot close the file");
-  write_atomically(w.xdmf_path, xdmf_text(std::filesystem::path(w.path).filename().string(),
-                                          w.n_masses, w.n_springs, w.times));
+  const std::string h5_file_name = std::filesystem::path(w.path).filename().string();
+  write_atomically(w.xdmf_path, [&](std::ostream& out) {
+    write_xdmf(out, h5_file_name, w.n_masses, w.n_springs, w.times);
+  });
 }
 
 std::uint64_t TrajectoryWriter::frames() const { return impl_->times.size(); }

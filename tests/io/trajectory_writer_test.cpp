@@ -336,10 +336,8 @@ TEST(TrajectoryWriter, TensionFollowsTheBreathingRestLengthAtTheFrameTime) {
 TEST(TrajectoryWriter, EnergyDatasetsAreTheLedgerSamples) {
   const Recorded r = record(cube_spec(0.05), 5, scratch_dir() / "run.h5");
   const H5Id file = open_file(r.h5);
-  const std::vector<std::vector<double>> stored = {
-      read_doubles(file.get(), "/energy/kinetic"), read_doubles(file.get(), "/energy/gravity"),
-      read_doubles(file.get(), "/energy/spring"), read_doubles(file.get(), "/energy/ground"),
-      read_doubles(file.get(), "/energy/dissipated"), read_doubles(file.get(), "/energy/actuation")};
+  std::vector<std::vector<double>> stored;
+  for (const char* name : kEnergyNames) stored.push_back(read_doubles(file.get(), name));
   ASSERT_EQ(r.samples.size(), r.result.steps / 5 + 1);
   for (const auto& series : stored) ASSERT_EQ(series.size(), r.samples.size());
   for (std::size_t f = 0; f < r.samples.size(); ++f) {
@@ -374,7 +372,8 @@ TEST(TrajectoryWriter, AttributesDescribeTheRun) {
   EXPECT_EQ(read_integer_attribute(root, "format_version"), 1);
   EXPECT_EQ(read_string_attribute(root, "scene"), scene);
   EXPECT_EQ(read_string_attribute(root, "scene_source"), "test scene");
-  EXPECT_EQ(read_string_attribute(root, "integrator"), std::string(integrator_name(Integrator::rk4)));
+  EXPECT_EQ(read_string_attribute(root, "integrator"),
+            std::string(integrator_name(Integrator::rk4)));
   EXPECT_EQ(read_double_attribute(root, "dt"), std::vector<double>{1e-4});
   EXPECT_EQ(read_double_attribute(root, "duration"), std::vector<double>{0.01});
   EXPECT_EQ(read_double_attribute(root, "omega"), std::vector<double>{spec.sim.omega});
@@ -382,7 +381,8 @@ TEST(TrajectoryWriter, AttributesDescribeTheRun) {
   EXPECT_EQ(read_double_attribute(root, "damping"), std::vector<double>{0.9999});
   EXPECT_EQ(read_double_attribute(root, "drag"), std::vector<double>{0.25});
   EXPECT_EQ(read_integer_attribute(root, "ground_enabled"), 1);
-  EXPECT_EQ(read_double_attribute(root, "ground_stiffness"), std::vector<double>{spec.ground.stiffness});
+  EXPECT_EQ(read_double_attribute(root, "ground_stiffness"),
+            std::vector<double>{spec.ground.stiffness});
   EXPECT_EQ(read_double_attribute(root, "mu_s"), std::vector<double>{0.7});
   EXPECT_EQ(read_double_attribute(root, "mu_k"), std::vector<double>{0.5});
   EXPECT_EQ(read_string_attribute(root, "friction_normal"), "applied");
@@ -496,7 +496,8 @@ TEST(TrajectoryWriter, XdmfSidecarHasOneGridPerFrameReferencingTheFileByName) {
   EXPECT_NE(text.find("run.h5:/positions|0 0 0:1 1 1:1 8 3:" + all + " 8 3<"), std::string::npos);
   EXPECT_NE(text.find("run.h5:/positions|" + last + " 0 0:1 1 1:1 8 3:" + all + " 8 3<"),
             std::string::npos);
-  EXPECT_NE(text.find("run.h5:/tension|" + last + " 0:1 1:1 28:" + all + " 28<"), std::string::npos);
+  EXPECT_NE(text.find("run.h5:/tension|" + last + " 0:1 1:1 28:" + all + " 28<"),
+            std::string::npos);
 }
 
 TEST(TrajectoryWriter, XdmfPathReplacesTheExtension) {
