@@ -6,6 +6,7 @@ add_library(springbok_core
   forces.cpp
   impulses.cpp
   step.cpp
+  symplectic_kernel.cpp
   energy.cpp
   simulation.cpp
   batch.cpp

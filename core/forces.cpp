@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/gather.hpp"
 #include "core/model.hpp"
 #include "core/parallel_for.hpp"
 #include "core/scratch.hpp"
@@ -15,7 +16,8 @@ namespace {
 // spring pass: force on endpoint a of every spring, independently of the others
 
 template <bool Breathing, bool Cables>
-void spring_pass(const Model& m, double t, const PositionsVelocities& in, StepScratch& s) {
+void spring_pass(const Model& m, double t, const double* xs, const double* ys, const double* zs,
+                 StepScratch& s) {
   const std::size_t ns = m.n_springs;
   const std::int32_t* __restrict a = m.spring_a.data();
   const std::int32_t* __restrict b = m.spring_b.data();
@@ -24,7 +26,7 @@ void spring_pass(const Model& m, double t, const PositionsVelocities& in, StepSc
   const double* __restrict rs = m.rest_sin.data();
   const double* __restrict rc = m.rest_cos.data();
   const std::uint8_t* __restrict cable = m.spring_cable.data();
-  const double *__restrict x = in.x, *__restrict y = in.y, *__restrict z = in.z;
+  const double *__restrict x = xs, *__restrict y = ys, *__restrict z = zs;
   double *__restrict fx = s.spring_fx.data(), *__restrict fy = s.spring_fy.data(),
          *__restrict fz = s.spring_fz.data();
   // one sin and one cos per step: L0(t) = rest + rs*sin(wt) + rc*cos(wt)
@@ -60,9 +62,6 @@ template <bool Ground, bool Drag, bool Normal>
 void node_pass(const Model& m, const PositionsVelocities& in, const ForceOut& out,
                StepScratch& s) {
   const std::size_t n = m.n_masses;
-  const std::int32_t* __restrict start = m.node_spring_start.data();
-  const std::int32_t* __restrict list = m.node_spring.data();
-  const double* __restrict sign = m.node_spring_sign.data();
   const double* __restrict mass = m.mass.data();
   const double *__restrict sfx = s.spring_fx.data(), *__restrict sfy = s.spring_fy.data(),
                *__restrict sfz = s.spring_fz.data();
@@ -72,13 +71,8 @@ void node_pass(const Model& m, const PositionsVelocities& in, const ForceOut& ou
   const bool reaction_normal = m.ground.normal == FrictionNormal::reaction;
 
   parallel_for(n, s.threads, [&](std::size_t i) {
-    double fx = 0.0, fy = 0.0, fz = 0.0;
-    for (std::int32_t j = start[i]; j < start[i + 1]; ++j) {
-      const std::int32_t sp = list[j];
-      fx += sign[j] * sfx[sp];
-      fy += sign[j] * sfy[sp];
-      fz += sign[j] * sfz[sp];
-    }
+    const Force3 springs = gather_spring_forces(m, i, sfx, sfy, sfz);
+    double fx = springs.x, fy = springs.y, fz = springs.z;
     fx += mass[i] * gx;
     fy += mass[i] * gy;
     fz += mass[i] * gz;
@@ -108,16 +102,22 @@ void node_pass(const Model& m, const PositionsVelocities& in, const ForceOut& ou
 
 }  // namespace
 
+void evaluate_spring_forces(const Model& m, double t, const double* x, const double* y,
+                            const double* z, StepScratch& s) {
+  const Features& f = m.features;
+  if (f.breathing) {
+    if (f.cables) spring_pass<true, true>(m, t, x, y, z, s);
+    else spring_pass<true, false>(m, t, x, y, z, s);
+  } else {
+    if (f.cables) spring_pass<false, true>(m, t, x, y, z, s);
+    else spring_pass<false, false>(m, t, x, y, z, s);
+  }
+}
+
 void evaluate_forces(const Model& m, double t, const PositionsVelocities& in, const ForceOut& out,
                      StepScratch& s) {
   const Features& f = m.features;
-  if (f.breathing) {
-    if (f.cables) spring_pass<true, true>(m, t, in, s);
-    else spring_pass<true, false>(m, t, in, s);
-  } else {
-    if (f.cables) spring_pass<false, true>(m, t, in, s);
-    else spring_pass<false, false>(m, t, in, s);
-  }
+  evaluate_spring_forces(m, t, in.x, in.y, in.z, s);
 
   const bool normal = f.friction && out.normal != nullptr;
   if (f.ground) {

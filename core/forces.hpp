@@ -27,6 +27,11 @@ struct ForceOut {
 void evaluate_forces(const Model& model, double t, const PositionsVelocities& in,
                      const ForceOut& out, StepScratch& scratch);
 
+// The spring pass alone: each spring's force on its endpoint a, into
+// scratch.spring_f{x,y,z}.
+void evaluate_spring_forces(const Model& model, double t, const double* x, const double* y,
+                            const double* z, StepScratch& scratch);
+
 // Signed axial force k(L - L0(t)) of every spring (0 for a slack cable) [N].
 void spring_tensions(const Model& model, double t, const double* x, const double* y,
                      const double* z, double* tension);

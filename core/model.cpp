@@ -122,22 +122,25 @@ Model build_model(const ModelSpec& spec) {
     cables = cables || sp.cable;
   }
 
-  // CSR: count, prefix-sum, fill in increasing spring order.
-  m.node_spring_start.assign(n + 1, 0);
+  // CSR: count, prefix-sum, then fill each mass's "as a" part before its "as b"
+  // part, both in increasing spring order.
+  std::vector<std::int32_t> as_a(n, 0), as_b(n, 0);
   for (std::size_t s = 0; s < ns; ++s) {
-    ++m.node_spring_start[m.spring_a[s] + 1];
-    ++m.node_spring_start[m.spring_b[s] + 1];
+    ++as_a[m.spring_a[s]];
+    ++as_b[m.spring_b[s]];
   }
-  for (std::size_t i = 0; i < n; ++i) m.node_spring_start[i + 1] += m.node_spring_start[i];
+  m.node_spring_start.assign(n + 1, 0);
+  m.node_spring_split.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    m.node_spring_split[i] = m.node_spring_start[i] + as_a[i];
+    m.node_spring_start[i + 1] = m.node_spring_split[i] + as_b[i];
+  }
   m.node_spring.resize(2 * ns);
-  m.node_spring_sign.resize(2 * ns);
-  std::vector<std::int32_t> fill(m.node_spring_start.begin(), m.node_spring_start.end() - 1);
+  std::vector<std::int32_t> fill_a(m.node_spring_start.begin(), m.node_spring_start.end() - 1);
+  std::vector<std::int32_t> fill_b(m.node_spring_split);
   for (std::size_t s = 0; s < ns; ++s) {
-    const auto a = m.spring_a[s], b = m.spring_b[s];
-    m.node_spring[fill[a]] = static_cast<std::int32_t>(s);
-    m.node_spring_sign[fill[a]++] = +1.0;
-    m.node_spring[fill[b]] = static_cast<std::int32_t>(s);
-    m.node_spring_sign[fill[b]++] = -1.0;
+    m.node_spring[fill_a[m.spring_a[s]]++] = static_cast<std::int32_t>(s);
+    m.node_spring[fill_b[m.spring_b[s]]++] = static_cast<std::int32_t>(s);
   }
 
   Features& f = m.features;

@@ -47,12 +47,13 @@ struct Model {
   std::vector<double> rest_sin, rest_cos;  // [m]
   std::vector<std::uint8_t> spring_cable;  // 1 for tension-only springs
 
-  // per-mass spring lists (CSR): springs of mass i are
-  // node_spring[node_spring_start[i] .. node_spring_start[i+1]), in increasing
-  // spring order, with node_spring_sign +1 where i is endpoint a, -1 where it is b.
+  // per-mass spring lists (CSR): the springs of mass i where it is endpoint a are
+  // node_spring[node_spring_start[i] .. node_spring_split[i]), those where it is
+  // endpoint b follow up to node_spring_start[i+1]; each part in increasing
+  // spring order. A mass adds the first part's forces and subtracts the second's.
   std::vector<std::int32_t> node_spring_start;  // (n_masses + 1)
+  std::vector<std::int32_t> node_spring_split;  // (n_masses)
   std::vector<std::int32_t> node_spring;        // (2 n_springs)
-  std::vector<double> node_spring_sign;         // (2 n_springs)
 
   // rest length of spring s at time t [m]
   double rest_length(std::size_t s, double t) const;

@@ -36,6 +36,14 @@ struct StepScratch {
   bool forces_valid = false;
   double forces_time = 0.0;
 
+  // divergence bounds (set by the run) and the verdict of a step that checked
+  // them itself: a step that leaves `checked` false is checked by the run
+  double bound_x = 0.0, bound_y = 0.0, bound_z = 0.0;  // centre [m]
+  double bound_radius2 = 1e300;                        // [m^2]
+  double bound_speed2 = 1e300;                         // [m^2/s^2]
+  bool checked = false;
+  bool sane = true;
+
   // OpenMP threads for the loops over springs and masses; 1 runs them as plain
   // loops (decided once per run from the model's size).
   int threads = 1;

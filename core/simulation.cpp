@@ -82,6 +82,11 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
   const double dt = m.sim.dt;
   const auto total_steps = static_cast<std::uint64_t>(std::llround(m.sim.duration / dt));
   const Bounds bounds = make_bounds(m, st, o);
+  scratch.bound_x = bounds.origin[0];
+  scratch.bound_y = bounds.origin[1];
+  scratch.bound_z = bounds.origin[2];
+  scratch.bound_radius2 = bounds.radius2;
+  scratch.bound_speed2 = bounds.speed2;
   r.com_start = center_of_mass(m, st);
 
   // ledger state
@@ -107,7 +112,9 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
     r.force_evaluations += step(m, st, scratch, o.track_energy);
     ++r.steps;
 
-    std::string cause = check(m, st, bounds);
+    // a step that checked its own bounds is only looked at closely when it failed
+    std::string cause;
+    if (!scratch.checked || !scratch.sane) cause = check(m, st, bounds);
     if (o.track_energy && cause.empty()) {
       // trapezoidal rule for the power terms; friction and damping report exactly
       // the kinetic energy they removed

@@ -9,6 +9,7 @@
 #include "core/parallel_for.hpp"
 #include "core/scratch.hpp"
 #include "core/state.hpp"
+#include "core/symplectic_kernel.hpp"
 
 namespace springbok {
 
@@ -69,24 +70,10 @@ int explicit_euler(const Model& m, State& st, StepScratch& s, bool track) {
 
 // ---------------------------------------------------------------------------
 // symplectic (semi-implicit) Euler, the notes' scheme: v += dt a(t); friction
-// and damping on v; x += dt v
+// and damping on v; x += dt v (core/symplectic_kernel.cpp)
 
 int symplectic_euler(const Model& m, State& st, StepScratch& s, bool track) {
-  evaluate_forces(m, st.t, of(st), start_forces(s), s);
-  const double dt = m.sim.dt;
-  const std::size_t n = m.n_masses;
-  parallel_for(n, s.threads, [&](std::size_t i) {
-    const double im = m.inv_mass[i];
-    st.vx[i] += dt * s.fx[i] * im * m.free_x[i];
-    st.vy[i] += dt * s.fy[i] * im * m.free_y[i];
-    st.vz[i] += dt * s.fz[i] * im * m.free_z[i];
-  });
-  apply_impulses(m, st, s, /*shift_positions=*/false, track);
-  parallel_for(n, s.threads, [&](std::size_t i) {
-    st.x[i] += dt * st.vx[i];
-    st.y[i] += dt * st.vy[i];
-    st.z[i] += dt * st.vz[i];
-  });
+  symplectic_euler_fused(m, st, s, track);
   return 1;
 }
 
@@ -207,6 +194,7 @@ int rk4(const Model& m, State& st, StepScratch& s, bool track) {
 
 int step(const Model& m, State& st, StepScratch& s, bool track_energy) {
   int evaluations = 0;
+  s.checked = false;
   switch (m.sim.integrator) {
     case Integrator::explicit_euler: evaluations = explicit_euler(m, st, s, track_energy); break;
     case Integrator::symplectic_euler: evaluations = symplectic_euler(m, st, s, track_energy); break;
