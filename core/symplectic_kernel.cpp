@@ -1,5 +1,7 @@
 #include "core/symplectic_kernel.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <cstddef>
 
@@ -15,9 +17,11 @@ namespace springbok {
 
 namespace {
 
+// Masses [first, last); returns 1 if one of them left the bounds (or is NaN,
+// which fails every comparison). A plain loop over restrict pointers, not a
+// lambda, so that the compiler sees the arrays do not alias.
 template <bool Ground, bool Friction, bool Drag, bool Damping, bool Track>
-void mass_pass(const Model& m, State& st, StepScratch& s) {
-  const std::size_t n = m.n_masses;
+int mass_range(const Model& m, State& st, StepScratch& s, std::size_t first, std::size_t last) {
   const double *__restrict sfx = s.spring_fx.data(), *__restrict sfy = s.spring_fy.data(),
                *__restrict sfz = s.spring_fz.data();
   double *__restrict x = st.x.data(), *__restrict y = st.y.data(), *__restrict z = st.z.data();
@@ -34,9 +38,8 @@ void mass_pass(const Model& m, State& st, StepScratch& s) {
   const double radius2 = s.bound_radius2, speed2 = s.bound_speed2;
   double* __restrict dissipated = s.dissipated.data();
 
-  // a mass out of bounds (or NaN, which fails every comparison) clears `sane`
   int insane = 0;
-  const auto update = [&](std::size_t i) {
+  for (std::size_t i = first; i < last; ++i) {
     const Force3 f = gather_spring_forces(m, i, sfx, sfy, sfz);
     double fx = f.x + mass[i] * gx, fy = f.y + mass[i] * gy, fz = f.z + mass[i] * gz;
     double ux = vx[i], uy = vy[i], uz = vz[i];
@@ -79,14 +82,26 @@ void mass_pass(const Model& m, State& st, StepScratch& s) {
     const double rx = px - cx, ry = py - cy, rz = pz - cz;
     const bool ok = (rx * rx + ry * ry + rz * rz <= radius2) &&
                     (ux * ux + uy * uy + uz * uz <= speed2);
-    return ok ? 0 : 1;
-  };
+    insane |= ok ? 0 : 1;
+  }
+  return insane;
+}
 
+template <bool Ground, bool Friction, bool Drag, bool Damping, bool Track>
+void mass_pass(const Model& m, State& st, StepScratch& s) {
+  const std::size_t n = m.n_masses;
+  int insane = 0;
   if (s.threads > 1) {
-#pragma omp parallel for schedule(static) num_threads(s.threads) reduction(| : insane)
-    for (std::size_t i = 0; i < n; ++i) insane |= update(i);
+    // each thread takes one contiguous block of masses
+#pragma omp parallel num_threads(s.threads) reduction(| : insane)
+    {
+      const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
+      insane |= mass_range<Ground, Friction, Drag, Damping, Track>(m, st, s, n * me / threads,
+                                                                 n * (me + 1) / threads);
+    }
   } else {
-    for (std::size_t i = 0; i < n; ++i) insane |= update(i);
+    insane = mass_range<Ground, Friction, Drag, Damping, Track>(m, st, s, 0, n);
   }
   s.checked = true;
   s.sane = insane == 0;
