@@ -42,9 +42,13 @@ double actuation_power(const Model& m, const State& st) {
   if (!m.features.breathing) return 0.0;
   const double w = m.sim.omega, wt = w * st.t;
   const double c = std::cos(wt), s = std::sin(wt);
+  // L0 = rest + ramp(t) (rs sin wt + rc cos wt), so dL0/dt has the ramp's rate too
+  const double ramp = m.breathing_scale(st.t);
+  const double ramp_rate = st.t < m.sim.breathing_ramp ? 1.0 / m.sim.breathing_ramp : 0.0;
   double power = 0.0;
   for (std::size_t i = 0; i < m.n_springs; ++i) {
-    const double rate = w * (m.rest_sin[i] * c - m.rest_cos[i] * s);  // dL0/dt
+    const double rate = ramp * w * (m.rest_sin[i] * c - m.rest_cos[i] * s) +
+                        ramp_rate * (m.rest_sin[i] * s + m.rest_cos[i] * c);  // dL0/dt
     if (rate == 0.0) continue;
     const double stretch = spring_length(m, st, i) - m.rest_length(i, st.t);
     if (m.spring_cable[i] && stretch <= 0.0) continue;

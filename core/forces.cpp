@@ -49,8 +49,10 @@ void spring_pass(const Model& m, double t, const double* x, const double* y, con
                  StepScratch& s) {
   const std::size_t ns = m.n_springs;
   // one sin and one cos per step: L0(t) = rest + rs*sin(wt) + rc*cos(wt)
-  const double sin_wt = Breathing ? std::sin(m.sim.omega * t) : 0.0;
-  const double cos_wt = Breathing ? std::cos(m.sim.omega * t) : 0.0;
+  // (times the ramp's scale, while breathing ramps in)
+  const double ramp = Breathing ? m.breathing_scale(t) : 0.0;
+  const double sin_wt = Breathing ? ramp * std::sin(m.sim.omega * t) : 0.0;
+  const double cos_wt = Breathing ? ramp * std::cos(m.sim.omega * t) : 0.0;
   const auto range = [&](std::size_t first, std::size_t last) {
     spring_range<Breathing, Cables>(first, last, m.spring_a.data(), m.spring_b.data(),
                                     m.spring_k.data(), m.spring_rest.data(), m.rest_sin.data(),

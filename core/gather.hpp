@@ -13,35 +13,29 @@ struct Force3 {
   double x = 0.0, y = 0.0, z = 0.0;
 };
 
-// Sums sf{x,y,z}[list[j]] for j in [first, last) into four interleaved partial
-// sums (j mod 4), then adds them pairwise: a fixed order, and four independent
-// chains of additions instead of one, which is what bounds a mass's gather.
-inline Force3 sum_listed(const std::int32_t* __restrict list, std::int32_t first,
-                         std::int32_t last, const double* __restrict sfx,
-                         const double* __restrict sfy, const double* __restrict sfz) {
-  double x0 = 0, x1 = 0, x2 = 0, x3 = 0, y0 = 0, y1 = 0, y2 = 0, y3 = 0, z0 = 0, z1 = 0, z2 = 0,
-         z3 = 0;
-  std::int32_t j = first;
-  for (; j + 4 <= last; j += 4) {
-    const std::int32_t s0 = list[j], s1 = list[j + 1], s2 = list[j + 2], s3 = list[j + 3];
-    x0 += sfx[s0], y0 += sfy[s0], z0 += sfz[s0];
-    x1 += sfx[s1], y1 += sfy[s1], z1 += sfz[s1];
-    x2 += sfx[s2], y2 += sfy[s2], z2 += sfz[s2];
-    x3 += sfx[s3], y3 += sfy[s3], z3 += sfz[s3];
-  }
-  if (j < last) x0 += sfx[list[j]], y0 += sfy[list[j]], z0 += sfz[list[j]], ++j;
-  if (j < last) x1 += sfx[list[j]], y1 += sfy[list[j]], z1 += sfz[list[j]], ++j;
-  if (j < last) x2 += sfx[list[j]], y2 += sfy[list[j]], z2 += sfz[list[j]];
-  return {(x0 + x1) + (x2 + x3), (y0 + y1) + (y2 + y3), (z0 + z1) + (z2 + z3)};
-}
-
-// spring_f{x,y,z}: each spring's force on its endpoint a.
+// spring_f{x,y,z}: each spring's force on its endpoint a. A mass adds the forces
+// of the springs it is endpoint a of and subtracts those it is endpoint b of, in
+// list order. (Four interleaved partial sums measured no faster on the 10^3
+// lattice and slower on small robots, whose lists are a few springs long.)
 inline Force3 gather_spring_forces(const Model& m, std::size_t i, const double* __restrict sfx,
                                    const double* __restrict sfy, const double* __restrict sfz) {
   const std::int32_t* __restrict list = m.node_spring.data();
-  const Force3 pulled = sum_listed(list, m.node_spring_start[i], m.node_spring_split[i], sfx, sfy, sfz);
-  const Force3 pushed = sum_listed(list, m.node_spring_split[i], m.node_spring_start[i + 1], sfx, sfy, sfz);
-  return {pulled.x - pushed.x, pulled.y - pushed.y, pulled.z - pushed.z};
+  const std::int32_t first = m.node_spring_start[i], split = m.node_spring_split[i],
+                     last = m.node_spring_start[i + 1];
+  Force3 f;
+  for (std::int32_t j = first; j < split; ++j) {
+    const std::int32_t s = list[j];
+    f.x += sfx[s];
+    f.y += sfy[s];
+    f.z += sfz[s];
+  }
+  for (std::int32_t j = split; j < last; ++j) {
+    const std::int32_t s = list[j];
+    f.x -= sfx[s];
+    f.y -= sfy[s];
+    f.z -= sfz[s];
+  }
+  return f;
 }
 
 }  // namespace springbok

@@ -31,6 +31,8 @@ std::string validate(const ModelSpec& spec) {
     return "simulation.damping must be in (0, 1]";
   if (!(sim.drag >= 0.0) || !std::isfinite(sim.drag)) return "simulation.drag must be >= 0";
   if (!std::isfinite(sim.omega)) return "simulation.omega must be finite";
+  if (!(sim.breathing_ramp >= 0.0) || !std::isfinite(sim.breathing_ramp))
+    return "simulation.breathing_ramp must be >= 0";
   if (spec.ground.enabled) {
     const auto& g = spec.ground;
     if (!(g.stiffness > 0.0) || !std::isfinite(g.stiffness)) return "ground.stiffness must be > 0";
@@ -64,9 +66,13 @@ std::string validate(const ModelSpec& spec) {
   return {};
 }
 
+double Model::breathing_scale(double t) const {
+  return t < sim.breathing_ramp ? t / sim.breathing_ramp : 1.0;
+}
+
 double Model::rest_length(std::size_t s, double t) const {
-  const double wt = sim.omega * t;
-  return spring_rest[s] + rest_sin[s] * std::sin(wt) + rest_cos[s] * std::cos(wt);
+  const double wt = sim.omega * t, ramp = breathing_scale(t);
+  return spring_rest[s] + ramp * (rest_sin[s] * std::sin(wt) + rest_cos[s] * std::cos(wt));
 }
 
 Model build_model(const ModelSpec& spec) {

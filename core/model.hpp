@@ -57,6 +57,9 @@ struct Model {
 
   // rest length of spring s at time t [m]
   double rest_length(std::size_t s, double t) const;
+  // how much of the breathing amplitude acts at time t: t / ramp during the
+  // ramp, then 1 [-]
+  double breathing_scale(double t) const;
 };
 
 // Compiles a validated spec; throws std::invalid_argument naming the problem otherwise.

@@ -28,6 +28,9 @@ struct SimulationParams {
   double damping = 1.0;                            // velocity multiplier per step [-]
   double drag = 0.0;                               // c in F = -c|v|v [kg/m]
   double omega = 2.0 * std::numbers::pi;           // breathing frequency [rad/s]
+  // breathing amplitudes grow linearly from 0 to full over this time, so that
+  // rest lengths do not jump at t = 0 (0: full from the start) [s]
+  double breathing_ramp = 0.0;
 };
 
 struct GroundParams {

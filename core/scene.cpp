@@ -312,7 +312,8 @@ SimulationParams read_simulation(const Errors& err, const toml::table& root) {
   const toml::table* table = single_table(err, root, "simulation");
   if (!table) err.fail(kStartOfFile, "simulation", "missing required table [simulation] (it needs dt and duration)");
   const TableReader t(err, *table, "simulation", region_start(table->source(), kStartOfFile),
-                      {"dt", "duration", "integrator", "gravity", "damping", "drag", "omega"});
+                      {"dt", "duration", "integrator", "gravity", "damping", "drag", "omega",
+                       "breathing_ramp"});
   SimulationParams sim;
   sim.dt = t.required_number("dt", Bound::positive);
   sim.duration = t.required_number("duration", Bound::non_negative);
@@ -325,6 +326,7 @@ SimulationParams read_simulation(const Errors& err, const toml::table& root) {
   sim.damping = t.number("damping", sim.damping, Bound::fraction);
   sim.drag = t.number("drag", sim.drag, Bound::non_negative);
   sim.omega = t.number("omega", sim.omega);
+  sim.breathing_ramp = t.number("breathing_ramp", sim.breathing_ramp, Bound::non_negative);
   return sim;
 }
 

@@ -97,6 +97,30 @@ TEST(Energy, LedgerBalancesWithDampingDragFrictionAndBreathing) {
   EXPECT_LT(e.max_rel_drift, 0.01);
 }
 
+TEST(Energy, LedgerBalancesWhileBreathingRampsIn) {
+  // phases c != 0 would make rest lengths jump at t = 0; the ramp starts them at
+  // L0_init and the ledger must count the ramp's own work
+  ModelSpec spec = testing::notes_cube(0.0, 1.0, 1e-5);
+  spec.sim.breathing_ramp = 0.5;
+  for (std::size_t i = 0; i < spec.springs.size(); ++i) {
+    spec.springs[i].amplitude = 0.1;
+    spec.springs[i].phase = 0.4 * static_cast<double>(i);
+  }
+  const Model model = build_model(spec);
+  for (std::size_t s = 0; s < model.n_springs; ++s) {
+    EXPECT_EQ(model.rest_length(s, 0.0), spec.springs[s].rest);
+    const double full = spec.springs[s].rest *
+                        (1.0 + 0.1 * std::sin(spec.sim.omega * 0.75 + spec.springs[s].phase));
+    EXPECT_NEAR(model.rest_length(s, 0.75), full, 1e-15);
+  }
+  const auto run = testing::simulate(spec);
+  ASSERT_EQ(run.result.status, RunStatus::ok) << run.result.cause;
+  EXPECT_EQ(run.result.energy.initial, energy_terms(model, initial_state(spec)).total());
+  EXPECT_GT(std::abs(run.result.energy.actuation), 0.05 * std::abs(run.result.energy.initial));
+  testing::report("ramped ledger: max_rel_drift", run.result.energy.max_rel_drift);
+  EXPECT_LT(run.result.energy.max_rel_drift, 0.01);
+}
+
 TEST(Energy, GravityIsZeroAtTheGroundPlane) {
   ModelSpec spec = testing::notes_cube(0.0, 0.0);
   const Model model = build_model(spec);
