@@ -27,12 +27,16 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
+if(SPRINGBOK_BUILD_TESTS)
+  enable_testing()  # before the folders: bench/ registers correctness checks too
+endif()
+
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(bench)
 add_subdirectory(cli)
 
 if(SPRINGBOK_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

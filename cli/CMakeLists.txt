@@ -9,11 +9,17 @@ configure_file(builtin_scene.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builti
 add_library(springbok_cli STATIC
   run_summary.cpp
   simulate_command.cpp
+  bench_command.cpp
+  tool_commands.cpp
 )
 target_include_directories(springbok_cli PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io CLI11::CLI11
+target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench CLI11::CLI11
   nlohmann_json::nlohmann_json)
+
+# view / render / plot run the scripts in viewer/ of this source tree
+set_source_files_properties(tool_commands.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SPRINGBOK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(springbok main.cpp)
 target_link_libraries(springbok PRIVATE springbok_cli)

@@ -1,7 +1,9 @@
 // springbok: evolve soft robots made of masses and springs.
 #include <CLI/CLI.hpp>
 
+#include "cli/bench_command.hpp"
 #include "cli/simulate_command.hpp"
+#include "cli/tool_commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"springbok: spring-mass soft-robot simulation and evolution"};
@@ -9,6 +11,8 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   springbok::SimulateOptions simulate;
   springbok::add_simulate_command(app, simulate, exit_code);
+  springbok::add_bench_command(app, exit_code);
+  springbok::add_tool_commands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,5 +3,6 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/launch/install-deps.sh"
+bash "$root/viewer/install.sh"   # Chromium, ffmpeg, matplotlib, npm packages for the viewer tests
 "$root/launch/build.sh"
 exec ctest --test-dir "$root/build" --output-on-failure -j"$(nproc)"

@@ -1,0 +1,47 @@
+# Throughput benchmarks (docs/PERFORMANCE.md).
+#  springbok_bench       library: benchmark scenes, the naive baseline, the
+#                        interleaved-median measurement, the standard table and its
+#                        JSON/text report, memory per mass/spring, machine info.
+#                        Used by `springbok bench` (cli/bench_command.cpp).
+#  springbok_benchmarks  Google Benchmark executable, one benchmark per table row,
+#                        feature variant and baseline (not part of ctest).
+#  step_allocations      checks, registered with ctest (correctness, not timings):
+#                        step() allocates nothing after make_scratch
+#                        (step_allocations); the memory field lists cover every heap
+#                        byte of Model, StepScratch and State (memory_field_list).
+#  naive_check           prints how far the naive baseline's trajectory is from
+#                        springbok's on the bouncing cube (not a test).
+find_package(benchmark REQUIRED)
+
+# how this library is compiled, for the report's "machine" section
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _springbok_bt)
+get_property(_springbok_opts DIRECTORY PROPERTY COMPILE_OPTIONS)
+list(JOIN _springbok_opts " " _springbok_opts)
+set(SPRINGBOK_BENCH_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_springbok_bt}} ${_springbok_opts}")
+configure_file(bench_build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bench_build_info.hpp @ONLY)
+
+add_library(springbok_bench STATIC
+  bench_scenes.cpp
+  naive_baseline.cpp
+  throughput.cpp
+  memory.cpp
+  machine.cpp
+  report.cpp
+)
+target_include_directories(springbok_bench PUBLIC ${PROJECT_SOURCE_DIR}
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(springbok_bench PUBLIC springbok_core nlohmann_json::nlohmann_json
+  PRIVATE OpenMP::OpenMP_CXX)
+
+add_executable(springbok_benchmarks springbok_benchmarks.cpp)
+target_link_libraries(springbok_benchmarks PRIVATE springbok_bench benchmark::benchmark)
+set_target_properties(springbok_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_executable(step_allocations step_allocations.cpp)
+target_link_libraries(step_allocations PRIVATE springbok_bench)
+add_test(NAME step_allocations COMMAND step_allocations --steps)
+add_test(NAME memory_field_list COMMAND step_allocations --memory-fields)
+set_tests_properties(step_allocations memory_field_list PROPERTIES LABELS bench TIMEOUT 120)
+
+add_executable(naive_check naive_check.cpp)
+target_link_libraries(naive_check PRIVATE springbok_bench)
