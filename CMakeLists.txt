@@ -32,6 +32,7 @@ if(SPRINGBOK_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(evolution)
 add_subdirectory(io)
 add_subdirectory(bench)
 add_subdirectory(cli)

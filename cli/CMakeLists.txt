@@ -11,10 +11,12 @@ add_library(springbok_cli STATIC
   simulate_command.cpp
   bench_command.cpp
   tool_commands.cpp
+  evolve_command.cpp
+  evolve_summary.cpp
 )
 target_include_directories(springbok_cli PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench CLI11::CLI11
+target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench springbok_evolution CLI11::CLI11
   nlohmann_json::nlohmann_json)
 
 # view / render / plot run the scripts in viewer/ of this source tree

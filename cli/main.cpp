@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/bench_command.hpp"
+#include "cli/evolve_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "cli/tool_commands.hpp"
 
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   springbok::add_simulate_command(app, simulate, exit_code);
   springbok::add_bench_command(app, exit_code);
   springbok::add_tool_commands(app, exit_code);
+  springbok::add_evolve_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,114 @@
+#include "cli/evolve_summary.hpp"
+
+#include <type_traits>
+
+namespace springbok {
+
+namespace {
+
+// an invalid individual has no fitness to report: null, never a number
+nlohmann::json fitness_value(const Fitness& f) { return f.valid ? nlohmann::json(f.value) : nlohmann::json(); }
+
+nlohmann::json table_json(const MaterialTable& t) { return {{"k", t.k}, {"b", t.b}, {"c", t.c}}; }
+
+const char* unit(const FitnessConfig& f) { return f.per_body_length ? "body lengths" : "m"; }
+
+}  // namespace
+
+std::string kind_name(const GenomeConfig& g) {
+  switch (g.kind) {
+    case GenomeKind::gait: return "gait";
+    case GenomeKind::materials: return "materials";
+    case GenomeKind::morphology:
+      return g.encoding == MorphologyEncoding::spheres ? "morphology (spheres)" : "morphology (direct)";
+  }
+  return "?";
+}
+
+std::string algorithm_name(const AlgorithmConfig& a) {
+  switch (a.name) {
+    case Algorithm::ga: return a.survival == Survival::afpo ? "ga (afpo)" : "ga";
+    case Algorithm::hill_climber: return "hill_climber";
+    case Algorithm::random_search: return "random_search";
+  }
+  return "?";
+}
+
+nlohmann::json genome_json(const Genome& genome) {
+  return std::visit(
+      [](const auto& g) -> nlohmann::json {
+        using G = std::decay_t<decltype(g)>;
+        if constexpr (std::is_same_v<G, GaitGenome>)
+          return {{"kind", "gait"}, {"k", g.k}, {"b", g.b}, {"c", g.c}, {"omega", g.omega}};
+        else if constexpr (std::is_same_v<G, MaterialGenome>)
+          return {{"kind", "materials"}, {"table", table_json(g.table)}, {"cell_material", g.cell_material},
+                  {"omega", g.omega}};
+        else if constexpr (std::is_same_v<G, VoxelGenome>)
+          return {{"kind", "morphology"}, {"encoding", "direct"}, {"table", table_json(g.table)},
+                  {"cells", g.cells}, {"omega", g.omega}};
+        else
+          return {{"kind", "morphology"}, {"encoding", "spheres"}, {"table", table_json(g.table)},
+                  {"x", g.x}, {"y", g.y}, {"z", g.z}, {"radius", g.radius}, {"material", g.material},
+                  {"omega", g.omega}};
+      },
+      genome);
+}
+
+nlohmann::json evolve_summary_json(const EvolutionConfig& c, const EvolutionResult& r) {
+  nlohmann::json generations = nlohmann::json::array();
+  for (const auto& g : r.history) {
+    nlohmann::json islands = nlohmann::json::array();
+    for (const auto& s : g.islands)
+      islands.push_back({{"island", s.island},
+                         {"best", fitness_value(s.best)},
+                         {"best_id", id_name(s.best_id)},
+                         {"mean", s.mean ? nlohmann::json(*s.mean) : nlohmann::json()},
+                         {"diversity", s.diversity},
+                         {"evaluations", s.evaluations},
+                         {"invalid", s.invalid}});
+    generations.push_back({{"generation", g.generation},
+                           {"evaluations_total", g.evaluations_total},
+                           {"invalid_total", g.invalid_total},
+                           {"islands", islands}});
+  }
+  nlohmann::json migrations = nlohmann::json::array();
+  for (const auto& m : r.migrations)
+    migrations.push_back({{"generation", m.generation},
+                          {"from", m.from},
+                          {"to", m.to},
+                          {"id", id_name(m.id)},
+                          {"fitness", fitness_value(m.fitness)},
+                          {"replaced", id_name(m.replaced)}});
+  const Individual& best = r.champion;
+  nlohmann::json parents = nlohmann::json::array();
+  for (auto p : best.parents) parents.push_back(id_name(p));
+  nlohmann::json champion = {{"id", id_name(best.id)},
+                             {"parents", parents},
+                             {"valid", best.fitness.valid},
+                             {"fitness", fitness_value(best.fitness)},
+                             {"distance", best.fitness.valid ? nlohmann::json(best.fitness.distance) : nlohmann::json()},
+                             {"body_length", best.fitness.body_length},
+                             {"genome", genome_json(best.genome)}};
+  if (!best.fitness.valid) champion["cause"] = best.fitness.cause;
+
+  return {{"format", "springbok evolve summary"},
+          {"version", 1},
+          {"run",
+           {{"kind", kind_name(c.genome)},
+            {"algorithm", algorithm_name(c.algorithm)},
+            {"seed", c.run.seed},
+            {"islands", c.run.islands},
+            {"population", c.run.population},
+            {"generations", c.run.generations},
+            {"max_evaluations", c.run.max_evaluations},
+            {"settle", c.fitness.settle},
+            {"duration", c.fitness.duration},
+            {"fitness_unit", unit(c.fitness)}}},
+          {"generations", generations},
+          {"migrations", migrations},
+          {"champion", champion},
+          {"evaluations", r.evaluations},
+          {"invalid", r.invalid}};
+}
+
+}  // namespace springbok

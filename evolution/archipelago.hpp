@@ -1,0 +1,102 @@
+// The island model, driven generation by generation: every island breeds, all
+// offspring are evaluated in one batch, every island selects its survivors,
+// then migrants move when due. Pure and deterministic: the run depends only on
+// the config, the seed and the evaluator's results, never on timing or on how
+// the evaluator orders its answers.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "evolution/config.hpp"
+#include "evolution/evaluator.hpp"
+#include "evolution/individual.hpp"
+#include "evolution/migration.hpp"
+
+namespace springbok {
+
+class GenomeSpace;
+
+struct IslandStats {
+  std::uint32_t island = 0;
+  IndividualId best_id = 0;
+  Fitness best;                   // of the population after survival and migration
+  std::optional<double> mean;     // mean fitness of the valid members; none when none is valid
+  double diversity = 0.0;         // mean pairwise genome distance of the members [0, 1]
+  std::uint64_t evaluations = 0;  // made this generation
+  std::uint64_t invalid = 0;      // of those, invalid
+};
+
+struct InvalidIndividual {
+  IndividualId id = 0;
+  std::string cause;
+};
+
+struct GenerationReport {
+  std::uint32_t generation = 0;
+  std::vector<IslandStats> islands;
+  std::vector<InvalidIndividual> invalid;     // this generation's, in id order
+  std::vector<MigrationRecord> migrations;    // made at the end of this generation
+  std::uint64_t evaluations_total = 0;        // since the start, this generation included
+  std::uint64_t invalid_total = 0;
+  Individual champion;                        // best individual evaluated so far
+};
+
+class Archipelago {
+ public:
+  // The config, space and evaluator must outlive the archipelago.
+  Archipelago(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator);
+
+  // Generation 0: random genomes, except that `seeds` (valid genomes, checked)
+  // take the first places of island 0, then of island 1, and so on.
+  GenerationReport initialize(std::span<const Genome> seeds = {});
+
+  // One generation on every island; initialize() first.
+  GenerationReport step();
+
+  std::uint32_t generation() const { return generation_; }
+  std::uint64_t evaluations() const { return evaluations_; }
+  std::uint64_t evaluations_per_generation() const;
+  const std::vector<Island>& islands() const { return islands_; }
+  const Individual& champion() const { return champion_; }
+  const std::vector<MigrationRecord>& migrations() const { return migrations_; }
+
+ private:
+  // evaluates every island's offspring as one batch and stores each result by id
+  void evaluate(std::vector<std::vector<Individual>>& offspring, GenerationReport& report);
+  void finish(GenerationReport& report, const std::vector<std::vector<Individual>>& offspring);
+
+  const EvolutionConfig& config_;
+  const GenomeSpace& space_;
+  Evaluator& evaluator_;
+  std::vector<Island> islands_;
+  Individual champion_;
+  bool has_champion_ = false;
+  std::uint32_t generation_ = 0;
+  std::uint64_t evaluations_ = 0, invalid_ = 0;
+  std::vector<MigrationRecord> migrations_;
+};
+
+struct EvolutionResult {
+  std::vector<GenerationReport> history;   // generation 0 first
+  std::vector<MigrationRecord> migrations;
+  Individual champion;
+  std::uint64_t evaluations = 0, invalid = 0;
+};
+
+class GenerationObserver {
+ public:
+  virtual ~GenerationObserver() = default;
+  virtual void on_generation(const GenerationReport& report, const Archipelago& archipelago) = 0;
+};
+
+// The whole run: generation 0, then config.run.generations more, stopping
+// early before a generation that would take the evaluations past
+// config.run.max_evaluations.
+EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
+                       GenerationObserver* observer = nullptr, std::span<const Genome> seeds = {});
+
+}  // namespace springbok

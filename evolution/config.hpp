@@ -1,0 +1,48 @@
+// A whole evolution run's settings, with defaults and one validation function.
+// config_file.hpp reads them from TOML.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "evolution/algorithm.hpp"
+#include "evolution/fitness.hpp"
+#include "evolution/genome_config.hpp"
+#include "evolution/migration.hpp"
+
+namespace springbok {
+
+struct RunConfig {
+  std::uint64_t seed = 1;
+  int generations = 20;               // after generation 0, the random start
+  std::uint64_t max_evaluations = 0;  // stop before a generation that would pass it; 0: no cap
+  int islands = 2;
+  int population = 16;                // per island
+  int threads = 0;                    // simulation threads; 0: OpenMP's default
+};
+
+struct EvolutionConfig {
+  RunConfig run;
+  AlgorithmConfig algorithm;
+  MigrationConfig migration;
+  FitnessConfig fitness;
+  PhysicsConfig physics;
+  GenomeConfig genome;
+  BodyConfig body;
+};
+
+// The defaults: a morphology-and-control task on a 6 x 6 x 6 grid with the
+// course notes' physics (dt = 1e-4 s, damping 0.999 per step, ground
+// K_G = 1e5 N/m, mu_s = 1, mu_k = 0.8) and materials.
+EvolutionConfig default_config();
+
+// The first bad field, named by its config path ("run.population"), and what is wrong.
+struct ConfigProblem {
+  std::string field;
+  std::string problem;
+};
+
+std::optional<ConfigProblem> validate(const EvolutionConfig& config);
+
+}  // namespace springbok

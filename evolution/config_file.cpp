@@ -1,0 +1,251 @@
+#include "evolution/config_file.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "core/scene.hpp"
+#include "evolution/toml_reader.hpp"
+
+namespace springbok {
+
+namespace {
+
+std::string read_text(const std::filesystem::path& path, const ConfigErrors& err, Position at,
+                      std::string_view key) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) err.fail(at, key, "cannot open " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+const toml::table* table_of(const ConfigErrors& err, const toml::table& root, std::string_view name) {
+  const toml::node* n = root.get(name);
+  if (!n) return nullptr;
+  if (const auto* t = n->as_table()) return t;
+  err.fail(position_of(*n, kStartOfFile), name, "expected a table [" + std::string(name) + "], got " + type_name(*n));
+}
+
+constexpr std::string_view kTables[] = {"meta",  "run",        "algorithm", "migration", "fitness",
+                                        "simulation", "ground", "genome", "body"};
+
+void check_top_level(const ConfigErrors& err, const toml::table& root) {
+  for (const auto& [key, value] : root) {
+    if (std::find(std::begin(kTables), std::end(kTables), key.str()) != std::end(kTables)) continue;
+    const Position at = key.source().begin.line > 0 ? key.source().begin : position_of(value, kStartOfFile);
+    err.fail(at, key.str(),
+             std::string(value.is_table() ? "unknown table" : "unknown top-level key") +
+                 " (valid tables: [meta], [run], [algorithm], [migration], [fitness], [simulation], [ground], "
+                 "[genome], [body])");
+  }
+}
+
+TableReader reader(const ConfigErrors& err, const toml::table& root, std::string_view name,
+                   std::initializer_list<std::string_view> keys) {
+  return TableReader(err, table_of(err, root, name), std::string(name), kStartOfFile, keys);
+}
+
+// ---------------------------------------------------------------- tables
+
+void read_meta(const ConfigErrors& err, const toml::table& root) {
+  const TableReader t = reader(err, root, "meta", {"name", "description"});
+  t.string("name");
+  t.string("description");
+}
+
+void read_run(const ConfigErrors& err, const toml::table& root, RunConfig& r) {
+  const TableReader t = reader(err, root, "run",
+                               {"seed", "generations", "max_evaluations", "islands", "population", "threads"});
+  const std::int64_t seed = t.integer("seed", static_cast<std::int64_t>(r.seed));
+  if (seed < 0) t.fail("seed", "must be >= 0, got " + std::to_string(seed));
+  r.seed = static_cast<std::uint64_t>(seed);
+  r.generations = t.small_integer("generations", r.generations);
+  const std::int64_t cap = t.integer("max_evaluations", static_cast<std::int64_t>(r.max_evaluations));
+  if (cap < 0) t.fail("max_evaluations", "must be >= 0 (0: no cap), got " + std::to_string(cap));
+  r.max_evaluations = static_cast<std::uint64_t>(cap);
+  r.islands = t.small_integer("islands", r.islands);
+  r.population = t.small_integer("population", r.population);
+  r.threads = t.small_integer("threads", r.threads);
+}
+
+void read_algorithm(const ConfigErrors& err, const toml::table& root, AlgorithmConfig& a) {
+  const TableReader t = reader(err, root, "algorithm",
+                               {"name", "tournament", "elitism", "crossover_rate", "mutation_rate", "survival"});
+  a.name = t.choice("name", a.name,
+                    {{"ga", Algorithm::ga}, {"hill_climber", Algorithm::hill_climber},
+                     {"random_search", Algorithm::random_search}});
+  a.tournament = t.small_integer("tournament", a.tournament);
+  a.elitism = t.small_integer("elitism", a.elitism);
+  a.crossover_rate = t.number("crossover_rate", a.crossover_rate);
+  a.mutation_rate = t.number("mutation_rate", a.mutation_rate);
+  a.survival = t.choice("survival", a.survival, {{"generational", Survival::generational}, {"afpo", Survival::afpo}});
+}
+
+void read_migration(const ConfigErrors& err, const toml::table& root, MigrationConfig& m) {
+  const TableReader t = reader(err, root, "migration", {"every", "migrants", "topology", "emigrants", "replace"});
+  m.every = t.small_integer("every", m.every);
+  m.migrants = t.small_integer("migrants", m.migrants);
+  m.topology = t.choice("topology", m.topology,
+                        {{"ring", Topology::ring}, {"fully_connected", Topology::fully_connected},
+                         {"random", Topology::random}});
+  m.emigrants = t.choice("emigrants", m.emigrants, {{"best", EmigrantPolicy::best}, {"random", EmigrantPolicy::random}});
+  m.replace = t.choice("replace", m.replace,
+                       {{"worst", ReplacementPolicy::worst}, {"random", ReplacementPolicy::random},
+                        {"if_better", ReplacementPolicy::if_better}});
+}
+
+void read_fitness(const ConfigErrors& err, const toml::table& root, FitnessConfig& f) {
+  const TableReader t = reader(err, root, "fitness", {"settle", "duration", "per_body_length"});
+  f.settle = t.number("settle", f.settle);
+  f.duration = t.number("duration", f.duration);
+  f.per_body_length = t.boolean("per_body_length", f.per_body_length);
+}
+
+void read_physics(const ConfigErrors& err, const toml::table& root, PhysicsConfig& p) {
+  const TableReader s = reader(err, root, "simulation", {"dt", "integrator", "gravity", "damping", "drag", "duration", "omega"});
+  s.forbid("duration", "set by the fitness: use fitness.settle and fitness.duration");
+  s.forbid("omega", "a gene: use genome.omega (a number keeps it fixed)");
+  p.sim.dt = s.number("dt", p.sim.dt);
+  p.sim.integrator = s.choice("integrator", p.sim.integrator,
+                              {{"explicit_euler", Integrator::explicit_euler},
+                               {"symplectic_euler", Integrator::symplectic_euler},
+                               {"verlet", Integrator::verlet},
+                               {"rk4", Integrator::rk4}});
+  p.sim.gravity = s.vec3("gravity", p.sim.gravity);
+  p.sim.damping = s.number("damping", p.sim.damping);
+  p.sim.drag = s.number("drag", p.sim.drag);
+
+  const TableReader g = reader(err, root, "ground", {"enabled", "stiffness", "mu_s", "mu_k", "normal"});
+  p.ground.enabled = g.boolean("enabled", p.ground.enabled);
+  p.ground.stiffness = g.number("stiffness", p.ground.stiffness);
+  p.ground.mu_s = g.number("mu_s", p.ground.mu_s);
+  p.ground.mu_k = g.number("mu_k", p.ground.mu_k);
+  p.ground.normal = g.choice("normal", p.ground.normal,
+                             {{"applied", FrictionNormal::applied}, {"reaction", FrictionNormal::reaction}});
+}
+
+void read_genome(const ConfigErrors& err, const toml::table& root, GenomeConfig& g) {
+  const TableReader t = reader(err, root, "genome",
+                               {"kind", "k", "b", "c", "omega", "sigma", "materials", "evolve_table", "encoding",
+                                "grid", "fill", "spheres", "radius"});
+  if (!t.present()) err.fail(kStartOfFile, "genome", "missing required table [genome] (it needs kind)");
+  if (!t.has("kind")) err.fail(t.position(), "genome.kind", "missing required key (gait, materials or morphology)");
+  g.kind = t.choice("kind", g.kind,
+                    {{"gait", GenomeKind::gait}, {"materials", GenomeKind::materials},
+                     {"morphology", GenomeKind::morphology}});
+  g.k = t.range("k", g.k);
+  g.b = t.range("b", g.b);
+  g.c = t.range("c", g.c);
+  g.omega = t.range_or_value("omega", g.omega);
+  g.sigma = t.number("sigma", g.sigma);
+
+  if (g.kind == GenomeKind::gait) {
+    for (const auto key : {"materials", "evolve_table"}) t.forbid(key, "not used by kind \"gait\"");
+  }
+  g.materials = t.small_integer("materials", g.materials);
+  g.evolve_table = t.boolean("evolve_table", g.evolve_table);
+
+  if (g.kind != GenomeKind::morphology) {
+    for (const auto key : {"encoding", "grid", "fill", "spheres", "radius"})
+      t.forbid(key, "used by kind \"morphology\" only (the body is [body] cells)");
+    return;
+  }
+  g.encoding = t.choice("encoding", g.encoding,
+                        {{"direct", MorphologyEncoding::direct}, {"spheres", MorphologyEncoding::spheres}});
+  g.grid = t.int3("grid", g.grid);
+  if (g.encoding == MorphologyEncoding::direct) {
+    for (const auto key : {"spheres", "radius"}) t.forbid(key, "used by encoding \"spheres\" only");
+    g.fill = t.number("fill", g.fill);
+  } else {
+    t.forbid("fill", "used by encoding \"direct\" only");
+    const auto [lo, hi] = t.int_pair("spheres", {g.min_spheres, g.max_spheres});
+    g.min_spheres = lo;
+    g.max_spheres = hi;
+    g.radius = t.range("radius", g.radius);
+  }
+}
+
+void read_body(const ConfigErrors& err, const toml::table& root, GenomeKind kind,
+               const std::filesystem::path& base_dir, BodyConfig& b) {
+  const TableReader t = reader(err, root, "body", {"scene", "cells", "cell_size", "mass_per_node"});
+  switch (kind) {
+    case GenomeKind::gait:
+      if (t.has("scene"))
+        for (const auto key : {"cells", "cell_size", "mass_per_node"})
+          t.forbid(key, "not used with body.scene (the scene gives the body)");
+      break;
+    case GenomeKind::materials:
+      t.forbid("scene", "kind \"materials\" needs a block of cells (body.cells), not a scene");
+      if (!t.has("cells")) err.fail(t.position(), "body.cells", "missing required key: kind \"materials\" colours a block of [nx, ny, nz] cells");
+      break;
+    case GenomeKind::morphology:
+      t.forbid("scene", "kind \"morphology\" grows its own body (genome.grid)");
+      t.forbid("cells", "kind \"morphology\" grows its own body: its grid is genome.grid");
+      break;
+  }
+  b.cells = t.int3("cells", b.cells);
+  b.cell_size = t.number("cell_size", b.cell_size);
+  b.mass_per_node = t.number("mass_per_node", b.mass_per_node);
+
+  // the scene's masses and springs are the body; its [simulation] and [ground]
+  // give way to the config's, so that one file holds a run's physics
+  if (const auto scene = t.string("scene")) {
+    b.scene = *scene;
+    const std::filesystem::path path = base_dir / *scene;
+    const toml::node* n = root.get("body")->as_table()->get("scene");
+    const Position at = position_of(*n, t.position());
+    try {
+      const Scene parsed = parse_scene(read_text(path, err, at, "body.scene"), path.string());
+      b.scene_body.masses = parsed.spec.masses;
+      b.scene_body.springs = parsed.spec.springs;
+    } catch (const SceneError& e) {
+      err.fail(at, "body.scene", e.what());
+    }
+  }
+}
+
+toml::table parse_toml(const ConfigErrors& err, std::string_view text, std::string_view source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    err.fail(e.source().begin.line > 0 ? e.source().begin : kStartOfFile, "syntax error", e.description());
+  }
+}
+
+// where validate()'s field is in the file; its table, or the top, when the key is absent
+Position field_position(const toml::table& root, const std::string& field) {
+  if (const toml::node* n = root.at_path(field).node()) return position_of(*n, kStartOfFile);
+  const std::string table = field.substr(0, field.find('.'));
+  if (const toml::node* n = root.get(table)) return position_of(*n, kStartOfFile);
+  return kStartOfFile;
+}
+
+}  // namespace
+
+EvolutionConfig parse_config(std::string_view text, std::string_view source, const std::filesystem::path& base_dir) {
+  const ConfigErrors err(source);
+  const toml::table root = parse_toml(err, text, source);
+  check_top_level(err, root);
+
+  EvolutionConfig c = default_config();
+  read_meta(err, root);
+  read_run(err, root, c.run);
+  read_algorithm(err, root, c.algorithm);
+  read_migration(err, root, c.migration);
+  read_fitness(err, root, c.fitness);
+  read_physics(err, root, c.physics);
+  read_genome(err, root, c.genome);
+  read_body(err, root, c.genome.kind, base_dir, c.body);
+
+  if (const auto problem = validate(c)) err.fail(field_position(root, problem->field), problem->field, problem->problem);
+  return c;
+}
+
+EvolutionConfig load_config(const std::filesystem::path& path) {
+  const ConfigErrors err(path.string());
+  const std::string text = read_text(path, err, kStartOfFile, "");
+  return parse_config(text, path.string(), path.parent_path());
+}
+
+}  // namespace springbok

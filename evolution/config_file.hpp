@@ -1,0 +1,28 @@
+// Run configs in TOML (see launch/configs/ and docs/EVOLUTION.md): strict like
+// scene files: an unknown table or key, a wrong type, a key that does not
+// apply to the genome kind, or an invalid value stops the parse with
+// "SOURCE:LINE:COLUMN: KEY: problem".
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string_view>
+
+#include "evolution/config.hpp"
+
+namespace springbok {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses a config; a body.scene path is read relative to base_dir. Starts
+// from default_config(), so an absent key keeps its default. Throws ConfigError.
+EvolutionConfig parse_config(std::string_view text, std::string_view source,
+                             const std::filesystem::path& base_dir);
+
+// Reads and parses a config file (scene paths relative to the file's folder).
+EvolutionConfig load_config(const std::filesystem::path& path);
+
+}  // namespace springbok

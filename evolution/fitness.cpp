@@ -1,0 +1,133 @@
+#include "evolution/fitness.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <utility>
+
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+#include "core/state.hpp"
+
+namespace springbok {
+
+Fitness Fitness::invalid(std::string cause) {
+  Fitness f;
+  f.cause = std::move(cause);
+  return f;
+}
+
+double body_length(const ModelSpec& spec) {
+  if (spec.masses.empty()) return 0.0;
+  double lo[2] = {spec.masses[0].position[0], spec.masses[0].position[1]};
+  double hi[2] = {lo[0], lo[1]};
+  for (const MassSpec& m : spec.masses)
+    for (int a = 0; a < 2; ++a) {
+      lo[a] = std::min(lo[a], m.position[a]);
+      hi[a] = std::max(hi[a], m.position[a]);
+    }
+  return std::max(hi[0] - lo[0], hi[1] - lo[1]);
+}
+
+namespace {
+
+// The settle phase: run() leaves each final state in place, which
+// evaluate_batch (whose runs keep their state to themselves) cannot. Shares
+// the work out the way evaluate_batch does: large models alone, spread over
+// the threads; small ones one per thread.
+std::vector<RunResult> settle(const std::vector<Model>& models, std::vector<State>& states,
+                              const BatchOptions& options) {
+  RunOptions run_options;
+  run_options.track_energy = false;
+  run_options.parallel_min_springs = options.parallel_min_springs;
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  run_options.threads = threads;
+  std::vector<RunResult> results(models.size());
+  std::vector<std::size_t> small;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    if (models[i].n_springs < options.parallel_min_springs)
+      small.push_back(i);
+    else
+      results[i] = run(models[i], states[i], run_options);
+  }
+  const auto n_small = static_cast<std::int64_t>(small.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::int64_t j = 0; j < n_small; ++j) {
+    const std::size_t i = small[static_cast<std::size_t>(j)];
+    results[i] = run(models[i], states[i], run_options);
+  }
+  return results;
+}
+
+}  // namespace
+
+std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
+                                     const BatchOptions& options) {
+  std::vector<Fitness> out(specs.size());
+
+  // 1. build every model for its settle phase; a spec that does not build is invalid
+  std::vector<Model> models;
+  std::vector<State> states;
+  std::vector<std::size_t> which;   // spec index of models[j]
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    ModelSpec spec = specs[i];
+    spec.sim.duration = config.settle;
+    spec.sim.breathing_ramp = config.settle;
+    out[i].body_length = body_length(spec);
+    if (config.per_body_length && !(out[i].body_length > 0.0)) {
+      out[i] = Fitness::invalid("the body has no horizontal extent");
+      continue;
+    }
+    try {
+      models.push_back(build_model(spec));
+    } catch (const std::exception& e) {
+      out[i] = Fitness::invalid(std::string("model: ") + e.what());
+      continue;
+    }
+    states.push_back(initial_state(spec));
+    which.push_back(i);
+  }
+
+  // 2. settle
+  const std::vector<RunResult> settled = settle(models, states, options);
+
+  // 3. measure, from the settled states, the models that survived settling
+  std::vector<Model> measured;
+  std::vector<State> measured_states;
+  std::vector<std::size_t> measured_which;
+  for (std::size_t j = 0; j < models.size(); ++j) {
+    const std::size_t i = which[j];
+    if (settled[j].status == RunStatus::diverged) {
+      out[i] = Fitness::invalid("diverged while settling: " + settled[j].cause);
+      continue;
+    }
+    models[j].sim.duration = config.duration;
+    measured.push_back(std::move(models[j]));
+    measured_states.push_back(std::move(states[j]));
+    measured_which.push_back(i);
+  }
+  const std::vector<Evaluation> evaluations = evaluate_batch(measured, measured_states, options);
+
+  // 4. fitness
+  for (std::size_t j = 0; j < evaluations.size(); ++j) {
+    Fitness& f = out[measured_which[j]];
+    const Evaluation& e = evaluations[j];
+    if (e.status == RunStatus::diverged) {
+      f = Fitness::invalid("diverged: " + e.cause);
+      continue;
+    }
+    if (!std::isfinite(e.displacement)) {
+      f = Fitness::invalid("non-finite displacement");
+      continue;
+    }
+    f.valid = true;
+    f.distance = e.displacement;
+    f.value = config.per_body_length ? e.displacement / f.body_length : e.displacement;
+  }
+  return out;
+}
+
+}  // namespace springbok

@@ -1,0 +1,46 @@
+// Fitness: how far a robot's centre of mass moves horizontally over T
+// simulated seconds after a settle time. The settle phase lets a body drop
+// onto the ground and its breathing ramp in (breathing_ramp = settle), so
+// neither the landing nor a first violent breath counts as walking.
+#pragma once
+
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/batch.hpp"
+#include "core/model_spec.hpp"
+
+namespace springbok {
+
+struct FitnessConfig {
+  double settle = 0.5;            // simulated before measuring; breathing ramps in over it [s]
+  double duration = 3.0;          // T, the measured time [s]
+  bool per_body_length = false;   // divide the distance by the body length
+};
+
+// A diverged simulation is an invalid individual: `valid` is false and
+// `value` is -inf, which no valid result can rank below.
+struct Fitness {
+  bool valid = false;
+  double value = -std::numeric_limits<double>::infinity();  // what selection ranks: m or body lengths
+  double distance = 0.0;      // net horizontal COM distance over the measured time [m]
+  double body_length = 0.0;   // horizontal extent of the undeformed body [m]
+  std::string cause;          // why it is invalid
+
+  static Fitness invalid(std::string cause);
+};
+
+// The larger of the body's x and y extents, from its masses' initial positions [m].
+double body_length(const ModelSpec& spec);
+
+// One Fitness per spec, in order; each spec's sim.duration and
+// sim.breathing_ramp are replaced by the settle and measured phases'. Runs
+// the settle phase of every model, then the measured phase with
+// evaluate_batch from the settled states; bit-identical whatever
+// options.threads is.
+std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
+                                     const BatchOptions& options);
+
+}  // namespace springbok

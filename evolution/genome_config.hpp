@@ -1,0 +1,67 @@
+// What the genome spaces are configured with: the genome kind and its ranges,
+// the body, and the physics every decoded model runs with.
+#pragma once
+
+#include <array>
+#include <numbers>
+#include <string>
+
+#include "core/model_spec.hpp"
+#include "evolution/gene_operators.hpp"
+
+namespace springbok {
+
+enum class GenomeKind {
+  gait,         // per-spring k, b, c on a fixed body
+  materials,    // a material per cell of a fixed voxel body, from an evolved table
+  morphology,   // which cells of a grid are filled, and with what material
+};
+
+enum class MorphologyEncoding {
+  direct,    // the cell array itself
+  spheres,   // cells take the material of the spheres they lie in
+};
+
+// Physics of every evaluation; durations come from the fitness settings.
+struct PhysicsConfig {
+  SimulationParams sim;   // sim.duration and sim.omega are not used (omega is a gene)
+  GroundParams ground = [] {
+    GroundParams g;
+    g.enabled = true;
+    return g;
+  }();
+};
+
+// The fixed body of the gait and materials genomes, and the cell geometry of
+// every voxel body.
+struct BodyConfig {
+  std::string scene;               // gait: a scene file providing masses and springs; empty: a block
+  ModelSpec scene_body;            // what the loader read from `scene` (masses and springs only)
+  std::array<int, 3> cells{1, 1, 1};   // the block of cells (gait without a scene, materials)
+  double cell_size = 0.1;          // [m]
+  double mass_per_node = 0.1;      // [kg]
+};
+
+struct GenomeConfig {
+  GenomeKind kind = GenomeKind::morphology;
+  // gene ranges; the phase range is periodic: [lo, hi), hi folding onto lo
+  Range k{1000.0, 20000.0};                                 // [N/m]
+  Range b{0.0, 0.25};                                       // [-]
+  Range c{0.0, 2.0 * std::numbers::pi};                     // [rad]
+  Range omega{2.0 * std::numbers::pi, 2.0 * std::numbers::pi};  // [rad/s]; lo == hi: fixed
+  double sigma = 0.1;              // Gaussian mutation step, as a fraction of a range's width
+  // materials and morphology
+  int materials = 4;               // table size (the notes' four to start)
+  bool evolve_table = true;        // false: the table stays the starting one
+  // morphology
+  MorphologyEncoding encoding = MorphologyEncoding::direct;
+  std::array<int, 3> grid{6, 6, 6};    // cells along x, y, z
+  double fill = 0.5;               // direct: chance a random genome's cell is filled
+  int min_spheres = 1, max_spheres = 8;
+  Range radius{0.9, 2.5};          // [cells]
+};
+
+constexpr int kMaxGridCells = 6;          // per axis: a 6 x 6 x 6 grid at most
+constexpr int kMaxMaterials = 16;
+
+}  // namespace springbok

@@ -1,0 +1,42 @@
+#include "evolution/genome_space.hpp"
+
+#include "core/primitives.hpp"
+#include "evolution/gait_space.hpp"
+#include "evolution/material_space.hpp"
+#include "evolution/sphere_space.hpp"
+#include "evolution/voxel_space.hpp"
+
+namespace springbok {
+
+namespace {
+
+// the gait's body: the scene's masses and springs, or a block of cells resting
+// on the ground, centred on x = y = 0
+ModelSpec gait_body(const BodyConfig& body) {
+  if (!body.scene.empty()) return body.scene_body;
+  ModelSpec spec;
+  LatticeParams p;
+  p.cells = body.cells;
+  p.cell_size = body.cell_size;
+  p.mass_per_node = body.mass_per_node;
+  p.center = {0.0, 0.0, 0.5 * body.cells[2] * body.cell_size};
+  add_lattice(spec, p);
+  return spec;
+}
+
+}  // namespace
+
+std::unique_ptr<GenomeSpace> make_genome_space(const GenomeConfig& genome, const BodyConfig& body,
+                                               const PhysicsConfig& physics) {
+  switch (genome.kind) {
+    case GenomeKind::gait: return std::make_unique<GaitSpace>(gait_body(body), genome, physics);
+    case GenomeKind::materials: return std::make_unique<MaterialSpace>(genome, body, physics);
+    case GenomeKind::morphology:
+      if (genome.encoding == MorphologyEncoding::spheres)
+        return std::make_unique<SphereSpace>(genome, body, physics);
+      return std::make_unique<VoxelSpace>(genome, body, physics);
+  }
+  return nullptr;
+}
+
+}  // namespace springbok

@@ -1,0 +1,60 @@
+// Individuals: a genome with a stable id, its parents' ids, its fitness and
+// (for age-fitness Pareto selection) its age; how individuals rank; an
+// island's population.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "evolution/fitness.hpp"
+#include "evolution/genome.hpp"
+
+namespace springbok {
+
+// (island, generation, index) packed as 16 | 24 | 24 bits: the id says where
+// and when an individual was made, the same in every run of the same config
+// and seed. A migrant keeps its id: it is the same individual.
+using IndividualId = std::uint64_t;
+
+constexpr std::uint32_t kMaxIslands = (1u << 16) - 1;
+constexpr std::uint32_t kMaxGenerations = (1u << 24) - 1;
+constexpr std::uint32_t kMaxIndex = (1u << 24) - 1;
+
+struct IdParts {
+  std::uint32_t island = 0, generation = 0, index = 0;
+};
+
+constexpr IndividualId make_id(std::uint32_t island, std::uint32_t generation, std::uint32_t index) {
+  return (static_cast<IndividualId>(island) << 48) | (static_cast<IndividualId>(generation) << 24) | index;
+}
+
+constexpr IdParts split_id(IndividualId id) {
+  return {static_cast<std::uint32_t>(id >> 48), static_cast<std::uint32_t>((id >> 24) & kMaxIndex),
+          static_cast<std::uint32_t>(id & kMaxIndex)};
+}
+
+// "i<island>.g<generation>.n<index>"
+std::string id_name(IndividualId id);
+
+struct Individual {
+  IndividualId id = 0;
+  std::vector<IndividualId> parents;   // none for a random genome; one for a mutant; two after crossover
+  Genome genome;
+  Fitness fitness;
+  std::uint32_t age = 0;               // AFPO: generations since its oldest ancestor was made
+};
+
+// True when a ranks strictly above b: valid before invalid, then the higher
+// fitness, then the lower id, so ties break the same way everywhere.
+bool ranks_above(const Individual& a, const Individual& b);
+
+// Best first.
+void sort_by_rank(std::vector<Individual>& individuals);
+
+struct Island {
+  std::uint32_t index = 0;
+  std::vector<Individual> population;  // kept sorted by rank, best first
+};
+
+}  // namespace springbok

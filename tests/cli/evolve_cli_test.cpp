@@ -1,0 +1,114 @@
+// `springbok evolve` as a user runs it: every example config starts, the
+// same config and seed write the same summary byte for byte at one and two
+// threads, the summary has the documented fields, and bad input exits 2
+// naming the key and line.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+Outcome springbok(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / "springbok_evolve_cli_test_stderr.txt";
+  const std::string command = std::string(SPRINGBOK_EXE) + " " + args + " 2>" + err_file.string();
+  Outcome o;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return o;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) o.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  o.err.assign(std::istreambuf_iterator<char>(err), {});
+  return o;
+}
+
+std::string config(const std::string& name) {
+  return (fs::path(SPRINGBOK_SOURCE_DIR) / "launch" / "configs" / name).string();
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("springbok_evolve_" + name); }
+
+TEST(EvolveCli, SameConfigAndSeedWriteTheSameSummaryAtAnyThreadCount) {
+  const std::string base = "evolve --config " + config("gait.toml") + " --generations 3";
+  const std::string args = base + " --seed 5";
+  const Outcome a = springbok(args + " --threads 1 --summary " + temp("a.json").string());
+  const Outcome b = springbok(args + " --threads 2 --summary " + temp("b.json").string());
+  const Outcome c = springbok(args + " --threads 2 --summary " + temp("c.json").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const std::string sa = read(temp("a.json"));
+  EXPECT_FALSE(sa.empty());
+  EXPECT_EQ(sa, read(temp("b.json")));
+  EXPECT_EQ(sa, read(temp("c.json")));
+  const Outcome other = springbok(base + " --seed 6 --summary " + temp("d.json").string());
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_NE(sa, read(temp("d.json")));
+}
+
+TEST(EvolveCli, SummaryHasTheDocumentedFields) {
+  const Outcome o = springbok("evolve --config " + config("gait.toml") + " --generations 2 --summary " +
+                              temp("fields.json").string());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto j = nlohmann::json::parse(read(temp("fields.json")));
+  EXPECT_EQ(j["run"]["kind"], "gait");
+  EXPECT_EQ(j["run"]["seed"], 1);
+  ASSERT_EQ(j["generations"].size(), 3u);   // generation 0, then 2
+  const auto& island = j["generations"][2]["islands"][1];
+  for (const auto* key : {"island", "best", "best_id", "mean", "diversity", "evaluations", "invalid"})
+    EXPECT_TRUE(island.contains(key)) << key;
+  EXPECT_EQ(j["generations"][0]["islands"][0]["evaluations"], 16);
+  EXPECT_EQ(j["generations"][2]["evaluations_total"], 32 + 2 * 30);
+  const auto& champion = j["champion"];
+  EXPECT_TRUE(champion["valid"].get<bool>());
+  EXPECT_GT(champion["fitness"].get<double>(), 0.0);
+  EXPECT_EQ(champion["genome"]["kind"], "gait");
+  EXPECT_EQ(champion["genome"]["k"].size(), 28u);
+  EXPECT_EQ(j.dump().find("wall"), std::string::npos);   // no timings
+  // the log: a line per generation per island
+  EXPECT_NE(o.out.find("gen 2/2  island 1  best"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("eval/s  ETA"), std::string::npos);
+}
+
+TEST(EvolveCli, EveryExampleConfigStarts) {
+  for (const auto* name : {"gait.toml", "materials.toml", "morphology.toml"}) {
+    const Outcome o = springbok("evolve --config " + config(name) + " --generations 0");
+    EXPECT_EQ(o.exit_code, 0) << name << "\n" << o.err;
+    EXPECT_NE(o.out.find("champion"), std::string::npos) << name;
+  }
+}
+
+TEST(EvolveCli, BadInputExitsTwoNamingKeyAndLine) {
+  const fs::path bad = temp("bad.toml");
+  std::ofstream(bad) << "[genome]\nkind = \"gait\"\n\n[run]\npopulation = 8\nislnds = 2\n";
+  const Outcome o = springbok("evolve --config " + bad.string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find(bad.string() + ":6:1: run.islnds: unknown key"), std::string::npos) << o.err;
+
+  const Outcome algorithm = springbok("evolve --config " + config("gait.toml") + " --algorithm annealing");
+  EXPECT_EQ(algorithm.exit_code, 2);
+  EXPECT_NE(algorithm.err.find("--algorithm"), std::string::npos);
+  EXPECT_EQ(springbok("evolve").exit_code, 2);   // --config is required
+}
+
+}  // namespace

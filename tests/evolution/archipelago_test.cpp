@@ -1,0 +1,269 @@
+// The island GA as a whole: the same config and seed give the same run; the
+// thread count changes nothing; results are matched by id whatever order the
+// evaluator answers in; a planted diverging genome is counted invalid while the
+// run goes on; on a rugged toy fitness the GA finds the optimum that random
+// search misses at the same budget.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <set>
+
+#include "core/primitives.hpp"
+#include "evolution/archipelago.hpp"
+#include "evolution/gait_space.hpp"
+#include "evolution/genome_space.hpp"
+#include "fixtures.hpp"
+
+namespace springbok {
+namespace {
+
+EvolutionResult physics_run(const EvolutionConfig& c, std::span<const Genome> seeds = {}) {
+  const auto space = make_genome_space(c.genome, c.body, c.physics);
+  LocalEvaluator evaluator(*space, c.fitness, {c.run.threads, 10000});
+  return evolve(c, *space, evaluator, nullptr, seeds);
+}
+
+TEST(Archipelago, SameConfigAndSeedGiveTheSameRun) {
+  EvolutionConfig c = test::small_gait_config();
+  const std::string a = test::fingerprint(physics_run(c));
+  EXPECT_EQ(a, test::fingerprint(physics_run(c)));
+  c.run.seed = 2;
+  EXPECT_NE(a, test::fingerprint(physics_run(c)));
+}
+
+TEST(Archipelago, ThreadCountChangesNothing) {
+  EvolutionConfig c = test::small_gait_config();
+  c.run.threads = 1;
+  const std::string one = test::fingerprint(physics_run(c));
+  c.run.threads = 2;
+  EXPECT_EQ(one, test::fingerprint(physics_run(c)));
+}
+
+TEST(Archipelago, EveryKindRunsDeterministically) {
+  for (const auto kind : {GenomeKind::materials, GenomeKind::morphology}) {
+    EvolutionConfig c = test::small_gait_config();
+    c.genome.kind = kind;
+    c.body.cells = {2, 1, 1};
+    c.genome.grid = {3, 2, 2};
+    c.run.population = 4;
+    c.run.generations = 2;
+    c.fitness.duration = 0.3;
+    const auto r = physics_run(c);
+    EXPECT_EQ(r.evaluations, 2u * (4 + 2 * 3));
+    EXPECT_EQ(test::fingerprint(r), test::fingerprint(physics_run(c)));
+  }
+}
+
+TEST(Archipelago, RecordsIdsParentsAndCounts) {
+  EvolutionConfig c = test::small_gait_config();
+  c.run.generations = 4;
+  const auto space = make_genome_space(c.genome, c.body, c.physics);
+  LocalEvaluator evaluator(*space, c.fitness, {});
+  Archipelago a(c, *space, evaluator);
+  a.initialize();
+  for (int g = 0; g < 4; ++g) a.step();
+  EXPECT_EQ(a.generation(), 4u);
+  EXPECT_EQ(a.evaluations(), 2u * 6 + 4u * 2 * 5);   // elitism 1: 5 offspring per island
+  std::set<IndividualId> ids;
+  for (const auto& island : a.islands()) {
+    EXPECT_EQ(island.population.size(), 6u);
+    for (const auto& m : island.population) {
+      ids.insert(m.id);
+      const IdParts p = split_id(m.id);
+      EXPECT_LE(p.generation, 4u);
+      if (p.generation > 0) {
+        ASSERT_FALSE(m.parents.empty());
+        for (auto parent : m.parents) EXPECT_LT(split_id(parent).generation, p.generation);
+      }
+    }
+  }
+  // migration every 2 generations on a ring of 2: one migrant each way, at 2 and 4
+  ASSERT_EQ(a.migrations().size(), 4u);
+  EXPECT_EQ(a.migrations()[0].generation, 2u);
+  EXPECT_EQ(a.migrations()[2].generation, 4u);
+}
+
+// an evaluator that loses one result: the archipelago refuses to go on
+class LossyEvaluator final : public Evaluator {
+ public:
+  std::vector<Result> evaluate(std::span<const Candidate> batch) override {
+    std::vector<Result> out;
+    for (std::size_t i = 1; i < batch.size(); ++i) out.push_back({batch[i].id, {}});
+    out.push_back({batch[1].id, {}});
+    return out;
+  }
+};
+
+TEST(Archipelago, ResultsMustCoverTheBatchById) {
+  const EvolutionConfig c = test::small_gait_config();
+  const auto space = make_genome_space(c.genome, c.body, c.physics);
+  LossyEvaluator lossy;
+  Archipelago a(c, *space, lossy);
+  EXPECT_THROW(a.initialize(), std::runtime_error);
+}
+
+// The gait space of the config for drawing and varying genomes, but one that
+// accepts springs up to 1e9 N/m: so a planted genome of such springs is valid,
+// while the genomes the GA makes itself stay tame.
+class AcceptsStiffSprings final : public GenomeSpace {
+ public:
+  explicit AcceptsStiffSprings(const EvolutionConfig& c)
+      : tame_(test::cube_body(), c.genome, c.physics), wide_(test::cube_body(), widen(c.genome), c.physics) {}
+  std::string_view kind() const override { return "gait"; }
+  Genome random(Rng& rng) const override { return tame_.random(rng); }
+  std::string check(const Genome& g) const override { return wide_.check(g); }
+  void mutate(Genome& g, double rate, Rng& rng) const override { tame_.mutate(g, rate, rng); }
+  Genome crossover(const Genome& a, const Genome& b, Rng& rng) const override { return tame_.crossover(a, b, rng); }
+  ModelSpec decode(const Genome& g) const override { return wide_.decode(g); }
+  double distance(const Genome& a, const Genome& b) const override { return tame_.distance(a, b); }
+
+ private:
+  static GenomeConfig widen(GenomeConfig g) {
+    g.k.hi = 1e9;
+    return g;
+  }
+  GaitSpace tame_, wide_;
+};
+
+TEST(Archipelago, APlantedDivergingGenomeIsInvalidAndTheRunGoesOn) {
+  EvolutionConfig c = test::small_gait_config();
+  c.run.generations = 2;
+  const AcceptsStiffSprings space(c);
+  Rng rng({41, 0, 0, 0, Stream::initial});
+  auto planted = std::get<GaitGenome>(space.random(rng));
+  std::fill(planted.k.begin(), planted.k.end(), 1e9);   // dt * sqrt(k / m) = 10: far past stability
+  const std::vector<Genome> seeds{planted};
+  LocalEvaluator evaluator(space, c.fitness, {});
+  const auto r = evolve(c, space, evaluator, nullptr, seeds);
+
+  ASSERT_EQ(r.history.size(), 3u);
+  const auto& first = r.history[0];
+  ASSERT_FALSE(first.invalid.empty());
+  EXPECT_EQ(first.invalid[0].id, make_id(0, 0, 0));
+  EXPECT_NE(first.invalid[0].cause.find("diverged"), std::string::npos);
+  EXPECT_GE(first.islands[0].invalid, 1u);
+  std::cout << "[ measured ] planted genome " << id_name(first.invalid[0].id) << ": " << first.invalid[0].cause
+            << "; invalid over the run: " << r.invalid << " of " << r.evaluations << "\n";
+  // never ranked above a valid individual
+  for (const auto& g : r.history)
+    for (const auto& s : g.islands)
+      if (s.mean) {
+        EXPECT_TRUE(s.best.valid);
+      }
+  EXPECT_TRUE(r.champion.fitness.valid);
+  EXPECT_NE(r.champion.id, make_id(0, 0, 0));
+}
+
+TEST(Archipelago, SeedsMustBeValid) {
+  const EvolutionConfig c = test::small_gait_config();
+  const auto space = make_genome_space(c.genome, c.body, c.physics);
+  LocalEvaluator evaluator(*space, c.fitness, {});
+  Archipelago a(c, *space, evaluator);
+  const std::vector<Genome> bad{GaitGenome{}};
+  EXPECT_THROW(a.initialize(bad), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------- the toy problem
+
+// A tetrahedron's gait: 6 springs, 18 genes in [0, 1] after normalisation.
+struct Toy {
+  EvolutionConfig config;
+  std::unique_ptr<GaitSpace> space;
+};
+
+Toy toy(Algorithm algorithm, std::uint64_t seed) {
+  Toy t;
+  EvolutionConfig& c = t.config;
+  c = default_config();
+  c.genome.kind = GenomeKind::gait;
+  c.genome.sigma = 0.05;
+  c.run.seed = seed;
+  c.run.islands = 4;
+  c.run.population = 20;
+  c.run.generations = 1000;
+  c.run.max_evaluations = 10000;
+  c.algorithm.name = algorithm;
+  c.algorithm.mutation_rate = 1.0 / 18.0;
+  c.migration.every = 5;
+  ModelSpec body;
+  add_tetrahedron(body, {});
+  t.space = std::make_unique<GaitSpace>(body, c.genome, c.physics);
+  return t;
+}
+
+struct ToyOutcome {
+  double loss = 0.0;            // the champion's mean loss (0 at the optimum)
+  double worst_gene = 0.0;      // its largest |u - 0.7| over the 18 genes
+};
+
+ToyOutcome toy_best(Algorithm algorithm, std::uint64_t seed, Survival survival = Survival::generational) {
+  Toy t = toy(algorithm, seed);
+  t.config.algorithm.survival = survival;
+  test::ToyEvaluator evaluator(t.config.genome);
+  const auto r = evolve(t.config, *t.space, evaluator);
+  EXPECT_LE(r.evaluations, 10000u);
+  EXPECT_GE(r.evaluations, 9900u);
+  const auto& g = std::get<GaitGenome>(r.champion.genome);
+  const GenomeConfig& gc = t.config.genome;
+  ToyOutcome out{-r.champion.fitness.value, 0.0};
+  for (std::size_t s = 0; s < g.k.size(); ++s)
+    for (const double u : {(g.k[s] - gc.k.lo) / gc.k.width(), (g.b[s] - gc.b.lo) / gc.b.width(),
+                           (g.c[s] - gc.c.lo) / gc.c.width()})
+      out.worst_gene = std::max(out.worst_gene, std::abs(u - 0.7));
+  return out;
+}
+
+TEST(ToyProblem, GaFindsTheOptimumThatRandomSearchMisses) {
+  // The ripple's crests nearest the optimum are at |u - 0.7| = 0.05: a genome
+  // with every gene closer than that lies in the optimum's own basin, from
+  // which plain descent reaches it; each gene beyond sits behind a crest.
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const ToyOutcome ga = toy_best(Algorithm::ga, seed);
+    const ToyOutcome afpo = toy_best(Algorithm::ga, seed, Survival::afpo);
+    const ToyOutcome climber = toy_best(Algorithm::hill_climber, seed);
+    const ToyOutcome random = toy_best(Algorithm::random_search, seed);
+    std::cout << "[ measured ] seed " << seed << ", 10000 evaluations: champion's mean loss (largest gene offset) GA "
+              << ga.loss << " (" << ga.worst_gene << "), GA+AFPO " << afpo.loss << " (" << afpo.worst_gene
+              << "), hill climber " << climber.loss << " (" << climber.worst_gene << "), random search "
+              << random.loss << " (" << random.worst_gene << ")\n";
+    EXPECT_LT(ga.worst_gene, 0.02) << "seed " << seed;
+    EXPECT_LT(afpo.worst_gene, 0.02) << "seed " << seed;
+    EXPECT_GT(random.worst_gene, 0.05) << "seed " << seed;
+    EXPECT_GT(random.loss, 0.1) << "seed " << seed;
+  }
+}
+
+TEST(ToyProblem, AfpoKeepsThePopulationAndAges) {
+  Toy t = toy(Algorithm::ga, 5);
+  t.config.algorithm.survival = Survival::afpo;
+  t.config.run.max_evaluations = 2000;
+  test::ToyEvaluator evaluator(t.config.genome);
+  Archipelago a(t.config, *t.space, evaluator);
+  a.initialize();
+  for (int g = 0; g < 10; ++g) a.step();
+  bool young = false, old = false;
+  for (const auto& island : a.islands()) {
+    EXPECT_EQ(island.population.size(), 20u);
+    for (const auto& m : island.population) {
+      young = young || m.age < 3;
+      old = old || m.age >= 8;
+      EXPECT_LE(m.age, 10u);
+    }
+  }
+  EXPECT_TRUE(young);
+  EXPECT_TRUE(old);
+  EXPECT_EQ(evaluator.calls, 11);   // one batch per generation, all islands together
+}
+
+TEST(ToyProblem, MaxEvaluationsStopsBeforeTheBudgetIsPassed) {
+  Toy t = toy(Algorithm::ga, 1);
+  t.config.run.max_evaluations = 200;   // 80 at generation 0, then 76 per generation
+  test::ToyEvaluator evaluator(t.config.genome);
+  const auto r = evolve(t.config, *t.space, evaluator);
+  EXPECT_EQ(r.evaluations, 156u);
+  EXPECT_EQ(r.history.size(), 2u);
+}
+
+}  // namespace
+}  // namespace springbok

@@ -1,0 +1,116 @@
+// Run configs: the examples parse; every problem names its key and line;
+// keys that do not apply to the genome kind are refused.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "evolution/config_file.hpp"
+
+namespace springbok {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path configs() { return fs::path(SPRINGBOK_SOURCE_DIR) / "launch" / "configs"; }
+
+EvolutionConfig parse(const std::string& text) { return parse_config(text, "run.toml", configs()); }
+
+// the message of the ConfigError text raises, or "" when it parses
+std::string error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigFile, ExampleConfigsParse) {
+  for (const auto* name : {"gait.toml", "materials.toml", "morphology.toml", "default.toml"}) {
+    SCOPED_TRACE(name);
+    EvolutionConfig c;
+    ASSERT_NO_THROW(c = load_config(configs() / name));
+    EXPECT_FALSE(validate(c).has_value());
+  }
+  const EvolutionConfig gait = load_config(configs() / "gait.toml");
+  EXPECT_EQ(gait.genome.kind, GenomeKind::gait);
+  EXPECT_EQ(gait.body.scene_body.masses.size(), 8u);
+  EXPECT_EQ(gait.body.scene_body.springs.size(), 28u);
+  EXPECT_TRUE(gait.genome.omega.fixed());
+  const EvolutionConfig def = load_config(configs() / "default.toml");
+  EXPECT_EQ(def.genome.kind, GenomeKind::morphology);
+  EXPECT_EQ(def.genome.encoding, MorphologyEncoding::spheres);
+  EXPECT_EQ(def.algorithm.survival, Survival::afpo);
+}
+
+TEST(ConfigFile, MinimalConfigKeepsTheDefaults) {
+  const EvolutionConfig c = parse("[genome]\nkind = \"morphology\"\n");
+  const EvolutionConfig d = default_config();
+  EXPECT_EQ(c.run.population, d.run.population);
+  EXPECT_EQ(c.physics.sim.damping, 0.999);
+  EXPECT_TRUE(c.physics.ground.enabled);
+  EXPECT_EQ(c.genome.grid, (std::array<int, 3>{6, 6, 6}));
+}
+
+TEST(ConfigFile, UnknownKeysAndTablesNameKeyAndLine) {
+  EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[run]\nseed = 3\npopulaton = 4\n"),
+            "run.toml:5:1: run.populaton: unknown key (valid keys: seed, generations, max_evaluations, islands, "
+            "population, threads)");
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[islands]\n").find("run.toml:3:2: islands: unknown table"),
+            std::string::npos);
+}
+
+TEST(ConfigFile, WrongTypesAndValues) {
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[run]\nislands = 2.0\n").find("run.toml:4:11: run.islands: expected an integer"),
+            std::string::npos)
+      << error_of("[genome]\nkind = \"gait\"\n[run]\nislands = 2.0\n");
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\nk = [1, 2, 3]\n").find("run.toml:3:5: genome.k: expected an array of 2 numbers"),
+            std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"walker\"\n").find("genome.kind: unknown value \"walker\""), std::string::npos);
+  EXPECT_NE(error_of("[run]\nseed = 1\n").find("genome: missing required table"), std::string::npos);
+  EXPECT_NE(error_of("[genome]\nk = [1.0, 2.0]\n").find("genome.kind: missing required key"), std::string::npos);
+}
+
+TEST(ConfigFile, ValidationPointsAtTheBadField) {
+  // elitism must leave room for offspring: the message points at line 5
+  EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[run]\npopulation = 4\n[algorithm]\nelitism = 4\n"),
+            "run.toml:6:11: algorithm.elitism: must be in [0, 3], got 4");
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\nb = [0.0, 1.5]\n").find("run.toml:3:5: genome.b: hi must be in"),
+            std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\ngrid = [7, 2, 2]\n").find("genome.grid: must be in [1, 6], got 7"),
+            std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\nencoding = \"spheres\"\nradius = [0.5, 2.0]\n").find("genome.radius"),
+            std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[simulation]\ndt = 0\n").find("run.toml:4:6: simulation.dt"),
+            std::string::npos);
+}
+
+TEST(ConfigFile, KeysMustApplyToTheKind) {
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\ngrid = [2, 2, 2]\n").find("run.toml:3:8: genome.grid: used by kind \"morphology\" only"),
+            std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\nspheres = [1, 3]\n").find("genome.spheres: used by encoding \"spheres\" only"),
+            std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"materials\"\n").find("body.cells: missing required key"), std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\n[body]\ncells = [2, 2, 2]\n").find("body.cells"), std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[simulation]\nomega = 3.0\n").find("simulation.omega: a gene"),
+            std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[body]\nscene = \"../../scenes/walking_cube.toml\"\ncells = [1, 1, 1]\n")
+                .find("body.cells: not used with body.scene"),
+            std::string::npos);
+}
+
+TEST(ConfigFile, OmegaIsFixedOrEvolved) {
+  EXPECT_TRUE(parse("[genome]\nkind = \"gait\"\nomega = 3.0\n").genome.omega.fixed());
+  const Range evolved = parse("[genome]\nkind = \"gait\"\nomega = [2.0, 8.0]\n").genome.omega;
+  EXPECT_EQ(evolved.lo, 2.0);
+  EXPECT_EQ(evolved.hi, 8.0);
+}
+
+TEST(ConfigFile, SceneProblemsAreReportedAtTheSceneKey) {
+  const std::string missing = error_of("[genome]\nkind = \"gait\"\n[body]\nscene = \"no_such_scene.toml\"\n");
+  EXPECT_NE(missing.find("run.toml:4:9: body.scene: cannot open"), std::string::npos) << missing;
+}
+
+}  // namespace
+}  // namespace springbok

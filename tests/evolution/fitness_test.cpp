@@ -1,0 +1,149 @@
+// Fitness over the physics: the measured phase starts after the settle time,
+// a diverging genome is invalid without disturbing the rest of its batch, and
+// results do not depend on the thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/scene.hpp"
+#include "evolution/config.hpp"
+#include "evolution/evaluator.hpp"
+#include "evolution/fitness.hpp"
+#include "evolution/gait_space.hpp"
+#include "fixtures.hpp"
+
+namespace springbok {
+namespace {
+
+ModelSpec walking_cube() {
+  const std::filesystem::path path = std::filesystem::path(SPRINGBOK_SOURCE_DIR) / "scenes" / "walking_cube.toml";
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path.string()).spec;
+}
+
+PhysicsConfig notes_physics() { return default_config().physics; }
+
+// the walking cube's own gait, as a genome on its own body
+struct Walker {
+  GenomeConfig genome;
+  std::unique_ptr<GaitSpace> space;
+  GaitGenome gait;
+};
+
+Walker walker() {
+  Walker w;
+  w.genome = default_config().genome;
+  w.genome.kind = GenomeKind::gait;
+  const ModelSpec scene = walking_cube();
+  w.space = std::make_unique<GaitSpace>(scene, w.genome, notes_physics());
+  for (const auto& s : scene.springs) {
+    w.gait.k.push_back(s.k);
+    w.gait.b.push_back(s.amplitude);
+    w.gait.c.push_back(s.phase);
+  }
+  w.gait.omega = scene.sim.omega;
+  return w;
+}
+
+TEST(Fitness, TheWalkingCubeWalksAndAStillCubeDoesNot) {
+  const Walker w = walker();
+  ASSERT_EQ(w.space->check(w.gait), "");
+  GaitGenome still = w.gait;
+  std::fill(still.b.begin(), still.b.end(), 0.0);
+  const FitnessConfig fitness{0.5, 3.0, false};
+  const std::vector<ModelSpec> specs{w.space->decode(w.gait), w.space->decode(still)};
+  const auto f = measure_fitness(specs, fitness, {});
+  ASSERT_TRUE(f[0].valid && f[1].valid);
+  std::cout << "[ measured ] walking cube " << f[0].distance << " m in 3 s after 0.5 s settle; still cube "
+            << f[1].distance << " m\n";
+  EXPECT_GT(f[0].distance, 0.03);
+  EXPECT_LT(f[1].distance, 1e-6);   // it only settles onto the ground, straight down
+  EXPECT_DOUBLE_EQ(f[0].body_length, 0.1);
+}
+
+TEST(Fitness, MeasuresFromTheSettledStateNotFromTheStart) {
+  // a cube given a horizontal push slides during the settle time and stops;
+  // the measured phase starts after it has stopped
+  ModelSpec pushed = test::cube_body();
+  for (auto& m : pushed.masses) m.velocity = {0.5, 0.0, 0.0};
+  pushed.sim = notes_physics().sim;
+  pushed.ground = notes_physics().ground;
+  const std::vector<ModelSpec> specs{pushed};
+  const auto short_settle = measure_fitness(specs, {0.0, 1.0, false}, {});
+  const auto long_settle = measure_fitness(specs, {1.0, 1.0, false}, {});
+  ASSERT_TRUE(short_settle[0].valid && long_settle[0].valid);
+  std::cout << "[ measured ] pushed cube: " << short_settle[0].distance << " m measured from t = 0, "
+            << long_settle[0].distance << " m from t = 1 s\n";
+  EXPECT_GT(short_settle[0].distance, 0.005);
+  EXPECT_LT(long_settle[0].distance, 1e-3 * short_settle[0].distance);
+}
+
+TEST(Fitness, PerBodyLengthDividesByTheHorizontalExtent) {
+  const Walker w = walker();
+  const std::vector<ModelSpec> specs{w.space->decode(w.gait)};
+  const auto metres = measure_fitness(specs, {0.5, 1.0, false}, {});
+  const auto lengths = measure_fitness(specs, {0.5, 1.0, true}, {});
+  EXPECT_EQ(metres[0].distance, lengths[0].distance);
+  EXPECT_DOUBLE_EQ(lengths[0].value, metres[0].value / 0.1);
+}
+
+TEST(Fitness, ADivergingGenomeIsInvalidAndLeavesTheOthersAlone) {
+  Walker w = walker();
+  // huge springs with a large step: far past the stability limit
+  GenomeConfig wide = w.genome;
+  wide.k = {1000.0, 1e9};
+  PhysicsConfig coarse = notes_physics();
+  coarse.sim.dt = 1e-3;
+  GaitSpace space(walking_cube(), wide, coarse);
+  GaitGenome planted = w.gait;
+  std::fill(planted.k.begin(), planted.k.end(), 1e9);
+  GaitGenome soft = w.gait;
+  std::fill(soft.k.begin(), soft.k.end(), 2000.0);
+
+  LocalEvaluator evaluator(space, {0.2, 1.0, false}, {});
+  const std::vector<Candidate> batch{{7, soft}, {8, planted}, {9, soft}};
+  const auto results = evaluator.evaluate(batch);
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_EQ(results[1].id, 8u);
+  EXPECT_FALSE(results[1].fitness.valid);
+  EXPECT_TRUE(std::isinf(results[1].fitness.value) && results[1].fitness.value < 0);
+  EXPECT_NE(results[1].fitness.cause.find("diverged"), std::string::npos) << results[1].fitness.cause;
+  std::cout << "[ measured ] planted genome: " << results[1].fitness.cause << "\n";
+  ASSERT_TRUE(results[0].fitness.valid);
+  const std::vector<Candidate> alone{{7, soft}};
+  EXPECT_EQ(evaluator.evaluate(alone)[0].fitness.value, results[0].fitness.value);
+  EXPECT_EQ(results[2].fitness.value, results[0].fitness.value);
+}
+
+TEST(Fitness, BitIdenticalOnOneAndTwoThreads) {
+  const Walker w = walker();
+  std::vector<Candidate> batch;
+  for (std::uint32_t i = 0; i < 6; ++i) {
+    Rng rng({31, 0, 0, i, Stream::initial});
+    batch.push_back({i, w.space->random(rng)});
+  }
+  const FitnessConfig fitness{0.2, 0.5, false};
+  LocalEvaluator one(*w.space, fitness, {1, 10000});
+  LocalEvaluator two(*w.space, fitness, {2, 10000});
+  const auto a = one.evaluate(batch), b = two.evaluate(batch);
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    EXPECT_EQ(a[i].fitness.valid, b[i].fitness.valid);
+    EXPECT_EQ(test::hex(a[i].fitness.value), test::hex(b[i].fitness.value));
+  }
+  // every model spread over two threads (the path of large models); short, as
+  // threads synchronise every step
+  const FitnessConfig brief{0.05, 0.05, false};
+  const std::span<const Candidate> two_candidates(batch.data(), 2);
+  const auto serial = LocalEvaluator(*w.space, brief, {1, 10000}).evaluate(two_candidates);
+  const auto spread = LocalEvaluator(*w.space, brief, {2, 1}).evaluate(two_candidates);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(test::hex(serial[i].fitness.value), test::hex(spread[i].fitness.value));
+}
+
+}  // namespace
+}  // namespace springbok
