@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/evolve_summary.hpp"
+#include "core/scene_writer.hpp"
 #include "evolution/archipelago.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/evaluator.hpp"
@@ -104,6 +105,22 @@ class ProgressLog final : public GenerationObserver {
   double stepping_ = 0.0;
 };
 
+// The champion's robot as a scene: its settle and measured phases in one run,
+// with breathing ramping in over the settle time as during evaluation.
+void write_champion_scene(const std::string& path, const EvolutionConfig& config,
+                          const GenomeSpace& space, const Individual& champion) {
+  ModelSpec spec = space.decode(champion.genome);
+  spec.sim.duration = config.fitness.settle + config.fitness.duration;
+  spec.sim.breathing_ramp = config.fitness.settle;
+  const std::string description =
+      "champion " + id_name(champion.id) + " of seed " + std::to_string(config.run.seed) + ": " +
+      fitness_text(champion.fitness, config.fitness.per_body_length ? "body lengths" : "m") +
+      " measured from t = " + format("%g", config.fitness.settle) + " s";
+  std::ofstream out(path, std::ios::binary);
+  out << write_scene(spec, "champion", description);
+  if (!out) throw std::runtime_error("cannot write the champion scene " + path);
+}
+
 }  // namespace
 
 int run_evolve(const EvolveOptions& o) {
@@ -137,6 +154,10 @@ int run_evolve(const EvolveOptions& o) {
     std::cout << " after " << result.evaluations << " evaluations (" << result.invalid << " invalid) in "
               << format("%.1f", wall) << " s\n";
 
+    if (!o.champion_scene.empty()) {
+      write_champion_scene(o.champion_scene, config, *space, result.champion);
+      std::cout << "champion scene " << o.champion_scene << "\n";
+    }
     if (!o.summary.empty()) {
       std::ofstream out(o.summary, std::ios::binary);
       out << evolve_summary_json(config, result).dump(2) << "\n";
@@ -162,6 +183,8 @@ void add_evolve_command(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--algorithm", options->algorithm, "Override algorithm.name (ga, hill_climber, random_search)");
   cmd->add_option("--summary", options->summary, "Write a JSON summary of the run (no timings)");
+  cmd->add_option("--champion-scene", options->champion_scene,
+                  "Write the champion as a scene file, to simulate, view or render");
   cmd->callback([options, &exit_code] { exit_code = run_evolve(*options); });
 }
 

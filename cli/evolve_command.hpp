@@ -1,5 +1,6 @@
 // `springbok evolve --config CONFIG.toml [--seed S] [--generations G]
-//  [--summary FILE.json] [--algorithm A] [--max-evaluations N] [--threads N]`
+//  [--summary FILE.json] [--champion-scene FILE.toml] [--algorithm A]
+//  [--max-evaluations N] [--threads N]`
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,7 @@ struct EvolveOptions {
   std::optional<int> threads;            // overrides run.threads
   std::string algorithm;                 // overrides algorithm.name
   std::string summary;                   // JSON summary, empty for none
+  std::string champion_scene;            // the champion as a scene file, empty for none
 };
 
 // Exit codes: 0 done, 1 an error while running (e.g. the summary cannot be

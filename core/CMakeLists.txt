@@ -11,6 +11,7 @@ add_library(springbok_core
   simulation.cpp
   batch.cpp
   scene.cpp
+  scene_writer.cpp
 )
 target_include_directories(springbok_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(springbok_core PUBLIC OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus)
