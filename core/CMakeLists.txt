@@ -10,8 +10,10 @@ add_library(springbok_core
   energy.cpp
   simulation.cpp
   batch.cpp
+  strict_toml.cpp
   scene.cpp
   scene_writer.cpp
 )
 target_include_directories(springbok_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(springbok_core PUBLIC OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus)
+# PUBLIC: strict_toml.hpp, which evolution/ reads its configs with, speaks toml++ types
+target_link_libraries(springbok_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)

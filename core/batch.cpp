@@ -38,6 +38,14 @@ std::vector<Evaluation> evaluate_batch(std::span<const Model> models,
                                   std::to_string(models[i].n_masses));
 
   std::vector<Evaluation> results(models.size());
+  for_each_model(models, options, [&](std::size_t i, const RunOptions& run_options) {
+    results[i] = evaluate_one(models[i], initial[i], run_options);
+  });
+  return results;
+}
+
+void for_each_model(std::span<const Model> models, const BatchOptions& options,
+                    const std::function<void(std::size_t i, const RunOptions& run_options)>& job) {
   RunOptions run_options;
   run_options.track_energy = false;
   run_options.parallel_min_springs = options.parallel_min_springs;
@@ -51,17 +59,13 @@ std::vector<Evaluation> evaluate_batch(std::span<const Model> models,
       small.push_back(i);
       continue;
     }
-    results[i] = evaluate_one(models[i], initial[i], run_options);
+    job(i, run_options);
   }
 
   // small models: one per thread, handed out as threads come free
   const auto n_small = static_cast<std::int64_t>(small.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (std::int64_t j = 0; j < n_small; ++j) {
-    const std::size_t i = small[static_cast<std::size_t>(j)];
-    results[i] = evaluate_one(models[i], initial[i], run_options);
-  }
-  return results;
+  for (std::int64_t j = 0; j < n_small; ++j) job(small[static_cast<std::size_t>(j)], run_options);
 }
 
 }  // namespace springbok

@@ -6,7 +6,9 @@
 // the order of the batch.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,5 +37,12 @@ struct BatchOptions {
 std::vector<Evaluation> evaluate_batch(std::span<const Model> models,
                                        std::span<const State> initial,
                                        const BatchOptions& options = {});
+
+// The scheduling under evaluate_batch, for runs that keep their final state:
+// calls job(i, run_options) once for every model i, shared out as above, with
+// run_options set from options and the energy ledger off. Jobs run
+// concurrently, so each may touch only what belongs to its own i.
+void for_each_model(std::span<const Model> models, const BatchOptions& options,
+                    const std::function<void(std::size_t i, const RunOptions& run_options)>& job);
 
 }  // namespace springbok

@@ -5,13 +5,14 @@
 #include <sstream>
 
 #include "core/scene.hpp"
+#include "core/strict_toml.hpp"
 #include "evolution/toml_reader.hpp"
 
 namespace springbok {
 
 namespace {
 
-std::string read_text(const std::filesystem::path& path, const ConfigErrors& err, Position at,
+std::string read_text(const std::filesystem::path& path, const Errors& err, Position at,
                       std::string_view key) {
   std::ifstream in(path, std::ios::binary);
   if (!in) err.fail(at, key, "cannot open " + path.string());
@@ -20,43 +21,30 @@ std::string read_text(const std::filesystem::path& path, const ConfigErrors& err
   return text.str();
 }
 
-const toml::table* table_of(const ConfigErrors& err, const toml::table& root, std::string_view name) {
-  const toml::node* n = root.get(name);
-  if (!n) return nullptr;
-  if (const auto* t = n->as_table()) return t;
-  err.fail(position_of(*n, kStartOfFile), name, "expected a table [" + std::string(name) + "], got " + type_name(*n));
-}
-
 constexpr std::string_view kTables[] = {"meta",  "run",        "algorithm", "migration", "fitness",
                                         "simulation", "ground", "genome", "body"};
 
-void check_top_level(const ConfigErrors& err, const toml::table& root) {
+void check_top_level(const Errors& err, const toml::table& root) {
   for (const auto& [key, value] : root) {
     if (std::find(std::begin(kTables), std::end(kTables), key.str()) != std::end(kTables)) continue;
-    const Position at = key.source().begin.line > 0 ? key.source().begin : position_of(value, kStartOfFile);
-    err.fail(at, key.str(),
+    err.fail(position_or(key.source(), position_or(value, kStartOfFile)), key.str(),
              std::string(value.is_table() ? "unknown table" : "unknown top-level key") +
                  " (valid tables: [meta], [run], [algorithm], [migration], [fitness], [simulation], [ground], "
                  "[genome], [body])");
   }
 }
 
-TableReader reader(const ConfigErrors& err, const toml::table& root, std::string_view name,
-                   std::initializer_list<std::string_view> keys) {
-  return TableReader(err, table_of(err, root, name), std::string(name), kStartOfFile, keys);
-}
-
 // ---------------------------------------------------------------- tables
 
-void read_meta(const ConfigErrors& err, const toml::table& root) {
-  const TableReader t = reader(err, root, "meta", {"name", "description"});
+void read_meta(const Errors& err, const toml::table& root) {
+  const TableReader t = top_level_table(err, root, "meta", {"name", "description"});
   t.string("name");
   t.string("description");
 }
 
-void read_run(const ConfigErrors& err, const toml::table& root, RunConfig& r) {
-  const TableReader t = reader(err, root, "run",
-                               {"seed", "generations", "max_evaluations", "islands", "population", "threads"});
+void read_run(const Errors& err, const toml::table& root, RunConfig& r) {
+  const TableReader t = top_level_table(err, root, "run",
+                                        {"seed", "generations", "max_evaluations", "islands", "population", "threads"});
   const std::int64_t seed = t.integer("seed", static_cast<std::int64_t>(r.seed));
   if (seed < 0) t.fail("seed", "must be >= 0, got " + std::to_string(seed));
   r.seed = static_cast<std::uint64_t>(seed);
@@ -69,45 +57,49 @@ void read_run(const ConfigErrors& err, const toml::table& root, RunConfig& r) {
   r.threads = t.small_integer("threads", r.threads);
 }
 
-void read_algorithm(const ConfigErrors& err, const toml::table& root, AlgorithmConfig& a) {
-  const TableReader t = reader(err, root, "algorithm",
-                               {"name", "tournament", "elitism", "crossover_rate", "mutation_rate", "survival"});
-  a.name = t.choice("name", a.name,
+void read_algorithm(const Errors& err, const toml::table& root, AlgorithmConfig& a) {
+  const TableReader t = top_level_table(err, root, "algorithm",
+                                        {"name", "tournament", "elitism", "crossover_rate", "mutation_rate", "survival"});
+  a.name = t.choice("name", a.name, "value",
                     {{"ga", Algorithm::ga}, {"hill_climber", Algorithm::hill_climber},
                      {"random_search", Algorithm::random_search}});
   a.tournament = t.small_integer("tournament", a.tournament);
   a.elitism = t.small_integer("elitism", a.elitism);
   a.crossover_rate = t.number("crossover_rate", a.crossover_rate);
   a.mutation_rate = t.number("mutation_rate", a.mutation_rate);
-  a.survival = t.choice("survival", a.survival, {{"generational", Survival::generational}, {"afpo", Survival::afpo}});
+  a.survival = t.choice("survival", a.survival, "value",
+                        {{"generational", Survival::generational}, {"afpo", Survival::afpo}});
 }
 
-void read_migration(const ConfigErrors& err, const toml::table& root, MigrationConfig& m) {
-  const TableReader t = reader(err, root, "migration", {"every", "migrants", "topology", "emigrants", "replace"});
+void read_migration(const Errors& err, const toml::table& root, MigrationConfig& m) {
+  const TableReader t =
+      top_level_table(err, root, "migration", {"every", "migrants", "topology", "emigrants", "replace"});
   m.every = t.small_integer("every", m.every);
   m.migrants = t.small_integer("migrants", m.migrants);
-  m.topology = t.choice("topology", m.topology,
+  m.topology = t.choice("topology", m.topology, "value",
                         {{"ring", Topology::ring}, {"fully_connected", Topology::fully_connected},
                          {"random", Topology::random}});
-  m.emigrants = t.choice("emigrants", m.emigrants, {{"best", EmigrantPolicy::best}, {"random", EmigrantPolicy::random}});
-  m.replace = t.choice("replace", m.replace,
+  m.emigrants = t.choice("emigrants", m.emigrants, "value",
+                         {{"best", EmigrantPolicy::best}, {"random", EmigrantPolicy::random}});
+  m.replace = t.choice("replace", m.replace, "value",
                        {{"worst", ReplacementPolicy::worst}, {"random", ReplacementPolicy::random},
                         {"if_better", ReplacementPolicy::if_better}});
 }
 
-void read_fitness(const ConfigErrors& err, const toml::table& root, FitnessConfig& f) {
-  const TableReader t = reader(err, root, "fitness", {"settle", "duration", "per_body_length"});
+void read_fitness(const Errors& err, const toml::table& root, FitnessConfig& f) {
+  const TableReader t = top_level_table(err, root, "fitness", {"settle", "duration", "per_body_length"});
   f.settle = t.number("settle", f.settle);
   f.duration = t.number("duration", f.duration);
   f.per_body_length = t.boolean("per_body_length", f.per_body_length);
 }
 
-void read_physics(const ConfigErrors& err, const toml::table& root, PhysicsConfig& p) {
-  const TableReader s = reader(err, root, "simulation", {"dt", "integrator", "gravity", "damping", "drag", "duration", "omega"});
+void read_physics(const Errors& err, const toml::table& root, PhysicsConfig& p) {
+  const TableReader s = top_level_table(err, root, "simulation",
+                                        {"dt", "integrator", "gravity", "damping", "drag", "duration", "omega"});
   s.forbid("duration", "set by the fitness: use fitness.settle and fitness.duration");
   s.forbid("omega", "a gene: use genome.omega (a number keeps it fixed)");
   p.sim.dt = s.number("dt", p.sim.dt);
-  p.sim.integrator = s.choice("integrator", p.sim.integrator,
+  p.sim.integrator = s.choice("integrator", p.sim.integrator, "value",
                               {{"explicit_euler", Integrator::explicit_euler},
                                {"symplectic_euler", Integrator::symplectic_euler},
                                {"verlet", Integrator::verlet},
@@ -116,28 +108,28 @@ void read_physics(const ConfigErrors& err, const toml::table& root, PhysicsConfi
   p.sim.damping = s.number("damping", p.sim.damping);
   p.sim.drag = s.number("drag", p.sim.drag);
 
-  const TableReader g = reader(err, root, "ground", {"enabled", "stiffness", "mu_s", "mu_k", "normal"});
+  const TableReader g = top_level_table(err, root, "ground", {"enabled", "stiffness", "mu_s", "mu_k", "normal"});
   p.ground.enabled = g.boolean("enabled", p.ground.enabled);
   p.ground.stiffness = g.number("stiffness", p.ground.stiffness);
   p.ground.mu_s = g.number("mu_s", p.ground.mu_s);
   p.ground.mu_k = g.number("mu_k", p.ground.mu_k);
-  p.ground.normal = g.choice("normal", p.ground.normal,
+  p.ground.normal = g.choice("normal", p.ground.normal, "value",
                              {{"applied", FrictionNormal::applied}, {"reaction", FrictionNormal::reaction}});
 }
 
-void read_genome(const ConfigErrors& err, const toml::table& root, GenomeConfig& g) {
-  const TableReader t = reader(err, root, "genome",
-                               {"kind", "k", "b", "c", "omega", "sigma", "materials", "evolve_table", "encoding",
-                                "grid", "fill", "spheres", "radius"});
+void read_genome(const Errors& err, const toml::table& root, GenomeConfig& g) {
+  const TableReader t = top_level_table(err, root, "genome",
+                                        {"kind", "k", "b", "c", "omega", "sigma", "materials", "evolve_table",
+                                         "encoding", "grid", "fill", "spheres", "radius"});
   if (!t.present()) err.fail(kStartOfFile, "genome", "missing required table [genome] (it needs kind)");
   if (!t.has("kind")) err.fail(t.position(), "genome.kind", "missing required key (gait, materials or morphology)");
-  g.kind = t.choice("kind", g.kind,
+  g.kind = t.choice("kind", g.kind, "value",
                     {{"gait", GenomeKind::gait}, {"materials", GenomeKind::materials},
                      {"morphology", GenomeKind::morphology}});
-  g.k = t.range("k", g.k);
-  g.b = t.range("b", g.b);
-  g.c = t.range("c", g.c);
-  g.omega = t.range_or_value("omega", g.omega);
+  g.k = range(t, "k", g.k);
+  g.b = range(t, "b", g.b);
+  g.c = range(t, "c", g.c);
+  g.omega = range_or_value(t, "omega", g.omega);
   g.sigma = t.number("sigma", g.sigma);
 
   if (g.kind == GenomeKind::gait) {
@@ -151,24 +143,24 @@ void read_genome(const ConfigErrors& err, const toml::table& root, GenomeConfig&
       t.forbid(key, "used by kind \"morphology\" only (the body is [body] cells)");
     return;
   }
-  g.encoding = t.choice("encoding", g.encoding,
+  g.encoding = t.choice("encoding", g.encoding, "value",
                         {{"direct", MorphologyEncoding::direct}, {"spheres", MorphologyEncoding::spheres}});
-  g.grid = t.int3("grid", g.grid);
+  g.grid = int3(t, "grid", g.grid);
   if (g.encoding == MorphologyEncoding::direct) {
     for (const auto key : {"spheres", "radius"}) t.forbid(key, "used by encoding \"spheres\" only");
     g.fill = t.number("fill", g.fill);
   } else {
     t.forbid("fill", "used by encoding \"direct\" only");
-    const auto [lo, hi] = t.int_pair("spheres", {g.min_spheres, g.max_spheres});
+    const auto [lo, hi] = int_pair(t, "spheres", {g.min_spheres, g.max_spheres});
     g.min_spheres = lo;
     g.max_spheres = hi;
-    g.radius = t.range("radius", g.radius);
+    g.radius = range(t, "radius", g.radius);
   }
 }
 
-void read_body(const ConfigErrors& err, const toml::table& root, GenomeKind kind,
+void read_body(const Errors& err, const toml::table& root, GenomeKind kind,
                const std::filesystem::path& base_dir, BodyConfig& b) {
-  const TableReader t = reader(err, root, "body", {"scene", "cells", "cell_size", "mass_per_node"});
+  const TableReader t = top_level_table(err, root, "body", {"scene", "cells", "cell_size", "mass_per_node"});
   switch (kind) {
     case GenomeKind::gait:
       if (t.has("scene"))
@@ -184,7 +176,7 @@ void read_body(const ConfigErrors& err, const toml::table& root, GenomeKind kind
       t.forbid("cells", "kind \"morphology\" grows its own body: its grid is genome.grid");
       break;
   }
-  b.cells = t.int3("cells", b.cells);
+  b.cells = int3(t, "cells", b.cells);
   b.cell_size = t.number("cell_size", b.cell_size);
   b.mass_per_node = t.number("mass_per_node", b.mass_per_node);
 
@@ -193,8 +185,7 @@ void read_body(const ConfigErrors& err, const toml::table& root, GenomeKind kind
   if (const auto scene = t.string("scene")) {
     b.scene = *scene;
     const std::filesystem::path path = base_dir / *scene;
-    const toml::node* n = root.get("body")->as_table()->get("scene");
-    const Position at = position_of(*n, t.position());
+    const Position at = t.position_of(*t.find("scene"));
     try {
       const Scene parsed = parse_scene(read_text(path, err, at, "body.scene"), path.string());
       b.scene_body.masses = parsed.spec.masses;
@@ -205,26 +196,18 @@ void read_body(const ConfigErrors& err, const toml::table& root, GenomeKind kind
   }
 }
 
-toml::table parse_toml(const ConfigErrors& err, std::string_view text, std::string_view source) {
-  try {
-    return toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    err.fail(e.source().begin.line > 0 ? e.source().begin : kStartOfFile, "syntax error", e.description());
-  }
-}
-
 // where validate()'s field is in the file; its table, or the top, when the key is absent
 Position field_position(const toml::table& root, const std::string& field) {
-  if (const toml::node* n = root.at_path(field).node()) return position_of(*n, kStartOfFile);
+  if (const toml::node* n = root.at_path(field).node()) return position_or(*n, kStartOfFile);
   const std::string table = field.substr(0, field.find('.'));
-  if (const toml::node* n = root.get(table)) return position_of(*n, kStartOfFile);
+  if (const toml::node* n = root.get(table)) return position_or(*n, kStartOfFile);
   return kStartOfFile;
 }
 
 }  // namespace
 
 EvolutionConfig parse_config(std::string_view text, std::string_view source, const std::filesystem::path& base_dir) {
-  const ConfigErrors err(source);
+  const ErrorsAs<ConfigError> err(source);
   const toml::table root = parse_toml(err, text, source);
   check_top_level(err, root);
 
@@ -243,7 +226,7 @@ EvolutionConfig parse_config(std::string_view text, std::string_view source, con
 }
 
 EvolutionConfig load_config(const std::filesystem::path& path) {
-  const ConfigErrors err(path.string());
+  const ErrorsAs<ConfigError> err(path.string());
   const std::string text = read_text(path, err, kStartOfFile, "");
   return parse_config(text, path.string(), path.parent_path());
 }

@@ -1,10 +1,7 @@
 #include "evolution/fitness.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <exception>
 #include <utility>
 
@@ -35,30 +32,13 @@ double body_length(const ModelSpec& spec) {
 namespace {
 
 // The settle phase: run() leaves each final state in place, which
-// evaluate_batch (whose runs keep their state to themselves) cannot. Shares
-// the work out the way evaluate_batch does: large models alone, spread over
-// the threads; small ones one per thread.
+// evaluate_batch (whose runs keep their state to themselves) cannot.
 std::vector<RunResult> settle(const std::vector<Model>& models, std::vector<State>& states,
                               const BatchOptions& options) {
-  RunOptions run_options;
-  run_options.track_energy = false;
-  run_options.parallel_min_springs = options.parallel_min_springs;
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-  run_options.threads = threads;
   std::vector<RunResult> results(models.size());
-  std::vector<std::size_t> small;
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    if (models[i].n_springs < options.parallel_min_springs)
-      small.push_back(i);
-    else
-      results[i] = run(models[i], states[i], run_options);
-  }
-  const auto n_small = static_cast<std::int64_t>(small.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (std::int64_t j = 0; j < n_small; ++j) {
-    const std::size_t i = small[static_cast<std::size_t>(j)];
+  for_each_model(models, options, [&](std::size_t i, const RunOptions& run_options) {
     results[i] = run(models[i], states[i], run_options);
-  }
+  });
   return results;
 }
 

@@ -7,34 +7,28 @@ namespace springbok {
 
 MaterialSpace::MaterialSpace(const GenomeConfig& genome, const BodyConfig& body,
                              const PhysicsConfig& physics)
-    : dims_(body.cells), materials_(static_cast<std::size_t>(genome.materials)),
-      evolve_table_(genome.evolve_table), ranges_{genome.k, genome.b, genome.c}, omega_(genome.omega),
-      sigma_(genome.sigma), voxel_{body.cell_size, body.mass_per_node}, physics_(physics) {}
-
-std::size_t MaterialSpace::cells() const {
-  return static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
-}
+    : enc_(body.cells, genome, body, physics) {}
 
 Genome MaterialSpace::random(Rng& rng) const {
   MaterialGenome g;
-  g.table = starting_table(materials_, ranges_, rng);
+  g.table = starting_table(enc_.materials, enc_.ranges, rng);
   g.cell_material.resize(cells());
-  for (auto& m : g.cell_material) m = static_cast<std::int32_t>(uniform_below(rng, materials_));
-  g.omega = uniform_real(rng, omega_.lo, omega_.hi);
+  for (auto& m : g.cell_material) m = static_cast<std::int32_t>(uniform_below(rng, enc_.materials));
+  g.omega = uniform_real(rng, enc_.omega.lo, enc_.omega.hi);
   return g;
 }
 
 std::string MaterialSpace::check(const Genome& genome) const {
   const auto* g = std::get_if<MaterialGenome>(&genome);
   if (!g) return "not a materials genome";
-  if (auto problem = check_table(g->table, materials_, ranges_); !problem.empty()) return problem;
+  if (auto problem = check_table(g->table, enc_.materials, enc_.ranges); !problem.empty()) return problem;
   if (g->cell_material.size() != cells())
     return "expected " + std::to_string(cells()) + " cells, got " + std::to_string(g->cell_material.size());
   for (std::size_t c = 0; c < cells(); ++c)
-    if (g->cell_material[c] < 0 || static_cast<std::size_t>(g->cell_material[c]) >= materials_)
+    if (g->cell_material[c] < 0 || static_cast<std::size_t>(g->cell_material[c]) >= enc_.materials)
       return "cell " + std::to_string(c) + ": material " + std::to_string(g->cell_material[c]) +
-             " is not in the table of " + std::to_string(materials_);
-  if (!omega_.contains(g->omega)) return out_of_range("omega", g->omega, omega_);
+             " is not in the table of " + std::to_string(enc_.materials);
+  if (!enc_.omega.contains(g->omega)) return out_of_range("omega", g->omega, enc_.omega);
   return {};
 }
 
@@ -42,16 +36,16 @@ std::string MaterialSpace::check(const Genome& genome) const {
 void MaterialSpace::mutate(Genome& genome, double rate, Rng& rng) const {
   auto& g = std::get<MaterialGenome>(genome);
   const std::size_t n_cells = cells();
-  const std::size_t n_table = evolve_table_ ? table_genes(materials_) : 0;
-  const std::size_t genes = n_cells + n_table + (omega_.fixed() ? 0 : 1);
-  const auto n = static_cast<std::int32_t>(materials_);
+  const std::size_t n_table = enc_.evolve_table ? table_genes(enc_.materials) : 0;
+  const std::size_t genes = n_cells + n_table + (enc_.omega.fixed() ? 0 : 1);
+  const auto n = static_cast<std::int32_t>(enc_.materials);
   for_mutated_genes(genes, rate, rng, [&](std::size_t i) {
     if (i < n_cells)
       g.cell_material[i] = other_value(g.cell_material[i], n, rng);
     else if (i < n_cells + n_table)
-      mutate_table_gene(g.table, i - n_cells, ranges_, sigma_, rng);
+      mutate_table_gene(g.table, i - n_cells, enc_.ranges, enc_.sigma, rng);
     else
-      g.omega = gaussian_step(g.omega, omega_, sigma_, rng);
+      g.omega = gaussian_step(g.omega, enc_.omega, enc_.sigma, rng);
   });
 }
 
@@ -59,8 +53,8 @@ Genome MaterialSpace::crossover(const Genome& ga, const Genome& gb, Rng& rng) co
   const auto& a = std::get<MaterialGenome>(ga);
   const auto& b = std::get<MaterialGenome>(gb);
   MaterialGenome child;
-  child.cell_material = plane_crossover(a.cell_material, b.cell_material, dims_, rng);
-  child.table = evolve_table_ ? crossover_tables(a.table, b.table, rng) : a.table;
+  child.cell_material = plane_crossover(a.cell_material, b.cell_material, enc_.dims, rng);
+  child.table = enc_.evolve_table ? crossover_tables(a.table, b.table, rng) : a.table;
   child.omega = bernoulli(rng, 0.5) ? b.omega : a.omega;
   return child;
 }
@@ -68,14 +62,14 @@ Genome MaterialSpace::crossover(const Genome& ga, const Genome& gb, Rng& rng) co
 ModelSpec MaterialSpace::decode(const Genome& genome) const {
   const auto& g = std::get<MaterialGenome>(genome);
   VoxelGrid grid;
-  grid.dims = dims_;
+  grid.dims = enc_.dims;
   grid.cells.resize(cells());
   for (std::size_t c = 0; c < cells(); ++c) grid.cells[c] = g.cell_material[c] + 1;
   ModelSpec spec;
-  spec.sim = physics_.sim;
+  spec.sim = enc_.physics.sim;
   spec.sim.omega = g.omega;
-  spec.ground = physics_.ground;
-  add_voxels(spec, grid, g.table, voxel_);
+  spec.ground = enc_.physics.ground;
+  add_voxels(spec, grid, g.table, enc_.voxel);
   return spec;
 }
 

@@ -2,10 +2,8 @@
 // of cells names one material of a small table, and the table evolves too.
 #pragma once
 
-#include "evolution/genome_config.hpp"
 #include "evolution/genome_space.hpp"
-#include "evolution/material_table.hpp"
-#include "evolution/voxel_body.hpp"
+#include "evolution/voxel_encoding.hpp"
 
 namespace springbok {
 
@@ -21,17 +19,10 @@ class MaterialSpace final : public GenomeSpace {
   ModelSpec decode(const Genome& g) const override;
   double distance(const Genome& a, const Genome& b) const override;
 
-  std::size_t cells() const;
+  std::size_t cells() const { return enc_.cells(); }
 
  private:
-  std::array<int, 3> dims_;
-  std::size_t materials_;
-  bool evolve_table_;
-  MaterialRanges ranges_;
-  Range omega_;
-  double sigma_;
-  VoxelBodyParams voxel_;
-  PhysicsConfig physics_;
+  VoxelEncoding enc_;   // its grid is body.cells
 };
 
 }  // namespace springbok

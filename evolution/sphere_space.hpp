@@ -4,10 +4,8 @@
 // blobby and connected, and a genome of a few dozen numbers spans the grid.
 #pragma once
 
-#include "evolution/genome_config.hpp"
 #include "evolution/genome_space.hpp"
-#include "evolution/material_table.hpp"
-#include "evolution/voxel_body.hpp"
+#include "evolution/voxel_encoding.hpp"
 
 namespace springbok {
 
@@ -31,16 +29,10 @@ class SphereSpace final : public GenomeSpace {
  private:
   void add_random_sphere(SphereGenome& g, Rng& rng) const;
 
-  std::array<int, 3> dims_;
-  std::size_t materials_;
-  bool evolve_table_;
-  MaterialRanges ranges_;
-  Range omega_, radius_;
+  VoxelEncoding enc_;   // its grid is genome.grid
+  Range radius_;
   std::array<Range, 3> centre_;   // [0, n] along each axis [cells]
   std::size_t min_spheres_, max_spheres_;
-  double sigma_;
-  VoxelBodyParams voxel_;
-  PhysicsConfig physics_;
 };
 
 }  // namespace springbok

@@ -26,40 +26,33 @@ ModelSpec decode_grid(const VoxelGrid& grid, const MaterialTable& table, double 
 }
 
 VoxelSpace::VoxelSpace(const GenomeConfig& genome, const BodyConfig& body, const PhysicsConfig& physics)
-    : dims_(genome.grid), materials_(static_cast<std::size_t>(genome.materials)),
-      evolve_table_(genome.evolve_table), ranges_{genome.k, genome.b, genome.c}, omega_(genome.omega),
-      sigma_(genome.sigma), fill_(genome.fill), voxel_{body.cell_size, body.mass_per_node},
-      physics_(physics) {}
-
-std::size_t VoxelSpace::cells() const {
-  return static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
-}
+    : enc_(genome.grid, genome, body, physics), fill_(genome.fill) {}
 
 Genome VoxelSpace::random(Rng& rng) const {
   VoxelGenome g;
-  g.table = starting_table(materials_, ranges_, rng);
+  g.table = starting_table(enc_.materials, enc_.ranges, rng);
   g.cells.resize(cells());
   for (auto& c : g.cells)
-    c = bernoulli(rng, fill_) ? static_cast<std::int32_t>(1 + uniform_below(rng, materials_)) : 0;
+    c = bernoulli(rng, fill_) ? static_cast<std::int32_t>(1 + uniform_below(rng, enc_.materials)) : 0;
   // a genome has at least one filled cell
   if (!any_filled(g.cells))
-    g.cells[uniform_below(rng, cells())] = static_cast<std::int32_t>(1 + uniform_below(rng, materials_));
-  g.omega = uniform_real(rng, omega_.lo, omega_.hi);
+    g.cells[uniform_below(rng, cells())] = static_cast<std::int32_t>(1 + uniform_below(rng, enc_.materials));
+  g.omega = uniform_real(rng, enc_.omega.lo, enc_.omega.hi);
   return g;
 }
 
 std::string VoxelSpace::check(const Genome& genome) const {
   const auto* g = std::get_if<VoxelGenome>(&genome);
   if (!g) return "not a direct morphology genome";
-  if (auto problem = check_table(g->table, materials_, ranges_); !problem.empty()) return problem;
+  if (auto problem = check_table(g->table, enc_.materials, enc_.ranges); !problem.empty()) return problem;
   if (g->cells.size() != cells())
     return "expected " + std::to_string(cells()) + " cells, got " + std::to_string(g->cells.size());
   for (std::size_t c = 0; c < cells(); ++c)
-    if (g->cells[c] < 0 || static_cast<std::size_t>(g->cells[c]) > materials_)
+    if (g->cells[c] < 0 || static_cast<std::size_t>(g->cells[c]) > enc_.materials)
       return "cell " + std::to_string(c) + ": " + std::to_string(g->cells[c]) + " is neither empty (0) nor a material 1.." +
-             std::to_string(materials_);
+             std::to_string(enc_.materials);
   if (!any_filled(g->cells)) return "no filled cell";
-  if (!omega_.contains(g->omega)) return out_of_range("omega", g->omega, omega_);
+  if (!enc_.omega.contains(g->omega)) return out_of_range("omega", g->omega, enc_.omega);
   return {};
 }
 
@@ -67,39 +60,39 @@ std::string VoxelSpace::check(const Genome& genome) const {
 void VoxelSpace::mutate(Genome& genome, double rate, Rng& rng) const {
   auto& g = std::get<VoxelGenome>(genome);
   const std::size_t n_cells = cells();
-  const std::size_t n_table = evolve_table_ ? table_genes(materials_) : 0;
-  const std::size_t genes = n_cells + n_table + (omega_.fixed() ? 0 : 1);
-  const auto values = static_cast<std::int32_t>(materials_ + 1);   // empty or a material
+  const std::size_t n_table = enc_.evolve_table ? table_genes(enc_.materials) : 0;
+  const std::size_t genes = n_cells + n_table + (enc_.omega.fixed() ? 0 : 1);
+  const auto values = static_cast<std::int32_t>(enc_.materials + 1);   // empty or a material
   std::size_t last_cell = n_cells;
   for_mutated_genes(genes, rate, rng, [&](std::size_t i) {
     if (i < n_cells) {
       g.cells[i] = other_value(g.cells[i], values, rng);
       last_cell = i;
     } else if (i < n_cells + n_table) {
-      mutate_table_gene(g.table, i - n_cells, ranges_, sigma_, rng);
+      mutate_table_gene(g.table, i - n_cells, enc_.ranges, enc_.sigma, rng);
     } else {
-      g.omega = gaussian_step(g.omega, omega_, sigma_, rng);
+      g.omega = gaussian_step(g.omega, enc_.omega, enc_.sigma, rng);
     }
   });
   // emptied the grid: the last cell it emptied is filled again, with a random material
   if (!any_filled(g.cells))
-    g.cells[last_cell] = static_cast<std::int32_t>(1 + uniform_below(rng, materials_));
+    g.cells[last_cell] = static_cast<std::int32_t>(1 + uniform_below(rng, enc_.materials));
 }
 
 Genome VoxelSpace::crossover(const Genome& ga, const Genome& gb, Rng& rng) const {
   const auto& a = std::get<VoxelGenome>(ga);
   const auto& b = std::get<VoxelGenome>(gb);
   VoxelGenome child;
-  child.cells = plane_crossover(a.cells, b.cells, dims_, rng);
+  child.cells = plane_crossover(a.cells, b.cells, enc_.dims, rng);
   if (!any_filled(child.cells)) child.cells = a.cells;   // both halves empty: a's cells
-  child.table = evolve_table_ ? crossover_tables(a.table, b.table, rng) : a.table;
+  child.table = enc_.evolve_table ? crossover_tables(a.table, b.table, rng) : a.table;
   child.omega = bernoulli(rng, 0.5) ? b.omega : a.omega;
   return child;
 }
 
 ModelSpec VoxelSpace::decode(const Genome& genome) const {
   const auto& g = std::get<VoxelGenome>(genome);
-  return decode_grid(VoxelGrid{dims_, g.cells}, g.table, g.omega, voxel_, physics_);
+  return decode_grid(VoxelGrid{enc_.dims, g.cells}, g.table, g.omega, enc_.voxel, enc_.physics);
 }
 
 double VoxelSpace::distance(const Genome& ga, const Genome& gb) const {

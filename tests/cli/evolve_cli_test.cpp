@@ -2,40 +2,22 @@
 // same config and seed write the same summary byte for byte at one and two
 // threads, the summary has the documented fields, and bad input exits 2
 // naming the key and line.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-Outcome springbok(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / "springbok_evolve_cli_test_stderr.txt";
-  const std::string command = std::string(SPRINGBOK_EXE) + " " + args + " 2>" + err_file.string();
-  Outcome o;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return o;
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) o.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  o.err.assign(std::istreambuf_iterator<char>(err), {});
-  return o;
-}
+using cli_test::Outcome;
+using cli_test::springbok;
 
 std::string config(const std::string& name) {
   return (fs::path(SPRINGBOK_SOURCE_DIR) / "launch" / "configs" / name).string();

@@ -6,6 +6,7 @@
 
 #include "core/forces.hpp"
 #include "core/step.hpp"
+#include "tests/core/integrators.hpp"
 #include "tests/core/test_models.hpp"
 
 namespace springbok {
@@ -103,10 +104,7 @@ TEST_P(Anchored, NodeNeverMovesAndLockedAxisStays) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Anchored,
-                         ::testing::Values(Integrator::explicit_euler,
-                                           Integrator::symplectic_euler, Integrator::verlet,
-                                           Integrator::rk4),
-                         [](const auto& info) { return std::string(integrator_name(info.param)); });
+                         ::testing::ValuesIn(testing::kAllIntegrators), testing::integrator_case_name);
 
 }  // namespace
 }  // namespace springbok

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/step.hpp"
+#include "tests/core/integrators.hpp"
 #include "tests/core/test_models.hpp"
 
 namespace springbok {
@@ -69,7 +70,7 @@ TEST_P(Threads, ForcedParallelSmallModelMatchesSerial) {
 INSTANTIATE_TEST_SUITE_P(Integrators, Threads,
                          ::testing::Values(Integrator::symplectic_euler, Integrator::verlet,
                                            Integrator::rk4),
-                         [](const auto& info) { return std::string(integrator_name(info.param)); });
+                         testing::integrator_case_name);
 
 }  // namespace
 }  // namespace springbok

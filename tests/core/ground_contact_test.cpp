@@ -11,6 +11,7 @@
 
 #include "core/scene.hpp"
 #include "core/step.hpp"
+#include "tests/core/integrators.hpp"
 #include "tests/core/measured.hpp"
 #include "tests/core/test_models.hpp"
 
@@ -53,7 +54,7 @@ TEST_P(Settled, BottomNodesSinkByWeightOverFourGroundStiffnesses) {
 INSTANTIATE_TEST_SUITE_P(Integrators, Settled,
                          ::testing::Values(Integrator::symplectic_euler, Integrator::verlet,
                                            Integrator::rk4),
-                         [](const auto& info) { return std::string(integrator_name(info.param)); });
+                         testing::integrator_case_name);
 
 // Records the centre of mass's x at every frame.
 class ComTrack final : public FrameObserver {
@@ -160,7 +161,7 @@ TEST_P(SymmetricBreathing, JittersButDoesNotWalkOverTwentyBreaths) {
 INSTANTIATE_TEST_SUITE_P(Integrators, SymmetricBreathing,
                          ::testing::Values(Integrator::symplectic_euler, Integrator::verlet,
                                            Integrator::rk4),
-                         [](const auto& info) { return std::string(integrator_name(info.param)); });
+                         testing::integrator_case_name);
 
 TEST(Friction, AsymmetricBreathingCubeDoesMove) {
   // the same cube with phases that differ across it: the friction rule lets it

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/step.hpp"
+#include "tests/core/integrators.hpp"
 #include "tests/core/measured.hpp"
 #include "tests/core/test_models.hpp"
 
@@ -39,10 +40,7 @@ TEST_P(Momentum, ConservedInFreeFlight) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Momentum,
-                         ::testing::Values(Integrator::explicit_euler,
-                                           Integrator::symplectic_euler, Integrator::verlet,
-                                           Integrator::rk4),
-                         [](const auto& info) { return std::string(integrator_name(info.param)); });
+                         ::testing::ValuesIn(testing::kAllIntegrators), testing::integrator_case_name);
 
 }  // namespace
 }  // namespace springbok

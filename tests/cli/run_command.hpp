@@ -1,0 +1,46 @@
+// Runs the springbok binary under test as a user would, through the shell,
+// and captures what it printed and how it exited.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace cli_test {
+
+struct Outcome {
+  int exit_code = -1;   // -1 when the command could not start or did not exit normally
+  std::string out;      // stdout
+  std::string err;      // stderr
+};
+
+// `springbok ARGS`; ARGS goes through the shell as written. stderr goes to a
+// file of this process's own, so that test cases run in parallel keep theirs apart.
+inline Outcome springbok(const std::string& args) {
+  namespace fs = std::filesystem;
+  const fs::path err_file =
+      fs::temp_directory_path() / ("springbok_cli_stderr_" + std::to_string(getpid()) + ".txt");
+  const std::string command = std::string(SPRINGBOK_EXE) + " " + args + " 2>" + err_file.string();
+  Outcome o;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return o;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) o.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  {
+    std::ifstream err(err_file);
+    o.err.assign(std::istreambuf_iterator<char>(err), {});
+  }
+  fs::remove(err_file);
+  return o;
+}
+
+}  // namespace cli_test

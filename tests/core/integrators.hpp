@@ -1,0 +1,22 @@
+// Integrators as test parameters: what holds for every integrator is
+// instantiated over kAllIntegrators, each case named after its integrator.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/model_spec.hpp"
+#include "core/step.hpp"
+
+namespace springbok::testing {
+
+inline constexpr std::array<Integrator, 4> kAllIntegrators{
+    Integrator::explicit_euler, Integrator::symplectic_euler, Integrator::verlet, Integrator::rk4};
+
+inline std::string integrator_case_name(const ::testing::TestParamInfo<Integrator>& info) {
+  return std::string(integrator_name(info.param));
+}
+
+}  // namespace springbok::testing
