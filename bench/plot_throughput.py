@@ -25,7 +25,7 @@ from matplotlib.ticker import FuncFormatter  # noqa: E402
 REFERENCES = [  # (springs/s, label, colour, style)
     (600e6, "notes: GPU, 600 M/s", "tab:purple", (0, (6, 3))),
     (400e6, "CUDA library's claim, 400 M/s", "tab:brown", (0, (2, 2))),
-    (300e6, "target, 300 M/s per core", "0.45", (0, (1, 3))),
+    (300e6, "target: 300 M/s on 1 thread", "0.45", (0, (1, 3))),
     (1.5e6, "notes: C++, 1.5 M/s per core", "tab:red", (0, (6, 3))),
 ]
 
@@ -87,7 +87,7 @@ def main():
         ax.plot([b["springs"] for b in base], [b["naive"]["median"] for b in base], "D--",
                 color="tab:gray", lw=1.5, ms=6, label="naive object-oriented baseline, 1 thread")
         for b in base:
-            ax.annotate(f"{b['ratio']:.1f}x", (b["springs"], b["naive"]["median"]),
+            ax.annotate(f"springbok {b['ratio']:.1f}x", (b["springs"], b["naive"]["median"]),
                         textcoords="offset points", xytext=(6, -12), fontsize=8, color="0.3")
 
     for value, label, colour, style in REFERENCES:

@@ -12,8 +12,10 @@ using nlohmann::json;
 json measurement_json(const Measurement& m) {
   return {{"name", m.name},       {"springs", m.springs}, {"sim_seconds", m.sim_seconds},
           {"median", m.median},   {"min", m.min},         {"max", m.max},
-          {"rates", m.rates},     {"wall_s", m.wall_s},   {"ok", m.ok},
-          {"cause", m.cause}};
+          {"rates", m.rates},     {"wall_s", m.wall_s},   {"cpu_share", m.cpu_share},
+          {"cpu_share_median", m.cpu_share_median},       {"threads", m.threads},
+          {"resized", m.resized},
+          {"ok", m.ok},           {"cause", m.cause}};
 }
 
 json bytes_json(const Bytes& b) {
@@ -136,7 +138,7 @@ std::string to_text(const Report& r) {
 
   o << pad("scene", 36) << pad("springs", 10, true) << pad("1 thread", 12, true)
     << pad("2 threads", 12, true) << pad("speed-up", 10, true) << "  " << pad("target", 22)
-    << pad("spread", 8) << "\n";
+    << pad("spread", 9) << pad("cpu", 11) << "\n";
   for (const auto& row : r.rows) {
     const std::string springs = row.models > 1
                                     ? std::to_string(row.models) + " x " +
@@ -153,21 +155,26 @@ std::string to_text(const Report& r) {
     if (!row.one_thread.ok || (row.has_two_threads && !row.two_threads.ok)) mark += " DIVERGED";
     std::string sp = spread(row.one_thread);
     if (row.has_two_threads) sp += "/" + spread(row.two_threads);
+    std::string cpu = fmt("%.2f", row.one_thread.cpu_share_median);
+    if (row.has_two_threads) cpu += "/" + fmt("%.2f", row.two_threads.cpu_share_median);
     o << pad(row.scene, 36) << pad(springs, 10, true) << pad(rate(row.one_thread.median), 12, true)
       << pad(row.has_two_threads ? rate(row.two_threads.median) : "-", 12, true)
       << pad(row.has_two_threads ? fmt("%.2fx", row.speedup) : "-", 10, true) << "  "
-      << pad(target, 22) << pad(sp, 8) << mark << "\n";
+      << pad(target, 22) << pad(sp, 9) << pad(cpu, 11) << mark << "\n";
   }
-  o << "(spread: (max - min) / median of the trials, 1 thread/2 threads)\n\n";
+  o << "(1 thread/2 threads. spread: (max - min) / median of the trials. cpu: median of\n"
+       " process CPU time / (wall time x threads); well below 1 means other processes took\n"
+       " the cores during the trials and the figures understate this machine)\n\n";
 
   if (!r.features.empty()) {
     o << "feature costs: 10x10x10 lattice, 1 thread, relative to all on\n";
     o << pad("variant", 48) << pad("rate", 12, true) << pad("rate/all-on", 13, true)
-      << pad("time/all-on", 13, true) << "\n";
+      << pad("time/all-on", 13, true) << pad("cpu", 6, true) << "\n";
     for (const auto& f : r.features)
       o << pad(f.description, 48) << pad(rate(f.measurement.median), 12, true)
         << pad(fmt("%.2f", f.rate_vs_all_on), 13, true)
         << pad(fmt("%.2f", f.time_vs_all_on), 13, true)
+        << pad(fmt("%.2f", f.measurement.cpu_share_median), 6, true)
         << (f.measurement.ok ? "" : "  DIVERGED") << "\n";
     o << "\n";
   }
@@ -176,12 +183,17 @@ std::string to_text(const Report& r) {
     o << "naive object-oriented baseline (the course notes' design, std::sin per spring), 1 "
          "thread\n";
     o << pad("scene", 20) << pad("springs", 9, true) << pad("springbok", 12, true)
-      << pad("naive", 12, true) << pad("ratio", 9, true) << "  " << pad("target", 10) << "\n";
+      << pad("naive", 12, true) << pad("ratio", 9, true) << "  " << pad("target", 10)
+      << pad("cpu", 11) << "\n";
     for (const auto& b : r.baseline)
       o << pad(b.scene, 20) << pad(thousands(b.springs), 9, true)
         << pad(rate(b.springbok.median), 12, true) << pad(rate(b.naive.median), 12, true)
         << pad(fmt("%.1fx", b.ratio), 9, true) << "  "
-        << pad(">= " + fmt("%.1f", b.target_ratio) + "x", 10) << (b.pass ? "pass" : "FAIL")
+        << pad(">= " + fmt("%.1f", b.target_ratio) + "x", 10)
+        << pad(fmt("%.2f", b.springbok.cpu_share_median) + "/" +
+                   fmt("%.2f", b.naive.cpu_share_median),
+               11)
+        << (b.pass ? "pass" : "FAIL")
         << "\n";
     o << "\n";
   }

@@ -13,9 +13,13 @@
 //   naive/<scene>                the naive object-oriented baseline
 //   step/<scene>/threads:<n>     step() in a loop on one scratch: the kernel without run()'s
 //                                per-step divergence check and per-call set-up
+//   ceiling/...                  not springbok: the arithmetic one spring needs (a sqrt and a
+//                                divide in double precision), on contiguous arrays with no
+//                                index gathers, 1 thread: what this CPU can do at best
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -128,6 +132,42 @@ void register_naive(const std::string& name, const ModelSpec& spec) {
   })->UseRealTime()->Unit(benchmark::kMillisecond);
 }
 
+// The floating-point core of a spring evaluation on contiguous arrays (no gathers,
+// no mass pass): L = |d|, f = k (L - L0) / L, F = f d. An upper bound for the spring
+// pass on this CPU.
+void register_ceiling(const std::string& name, std::size_t n, bool with_force) {
+  benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+    std::vector<double> dx(n), dy(n), dz(n), k(n, 1e4), l0(n, 0.1), fx(n), fy(n), fz(n);
+    bench::SplitMix64 rng(7);
+    for (std::size_t i = 0; i < n; ++i) {
+      dx[i] = rng.uniform(0.05, 0.15);
+      dy[i] = rng.uniform(-0.1, 0.1);
+      dz[i] = rng.uniform(-0.1, 0.1);
+    }
+    for (auto _ : st) {
+      const double *__restrict px = dx.data(), *__restrict py = dy.data(), *__restrict pz = dz.data();
+      const double *__restrict pk = k.data(), *__restrict pl = l0.data();
+      double *__restrict ox = fx.data(), *__restrict oy = fy.data(), *__restrict oz = fz.data();
+      if (with_force) {
+        for (std::size_t i = 0; i < n; ++i) {
+          const double len = std::sqrt(px[i] * px[i] + py[i] * py[i] + pz[i] * pz[i]);
+          const double f = pk[i] * (len - pl[i]) / len;
+          ox[i] = f * px[i];
+          oy[i] = f * py[i];
+          oz[i] = f * pz[i];
+        }
+      } else {
+        for (std::size_t i = 0; i < n; ++i)
+          ox[i] = pk[i] / std::sqrt(px[i] * px[i] + py[i] * py[i] + pz[i] * pz[i]);
+      }
+      benchmark::DoNotOptimize(fx.data());
+      benchmark::ClobberMemory();
+    }
+    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(n));
+    st.counters["springs"] = static_cast<double>(n);
+  })->UseRealTime();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,6 +196,9 @@ int main(int argc, char** argv) {
   register_step("step/lattice_10/threads:2", l10, 2);
   register_step("step/lattice_20/threads:1", l20, 1);
   register_step("step/lattice_20/threads:2", l20, 2);
+
+  register_ceiling("ceiling/sqrt_div/14230", 14230, false);
+  register_ceiling("ceiling/spring_force/14230", 14230, true);
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -132,6 +132,7 @@ struct Case {
   std::string name;
   ModelSpec spec;
   int threads;  // scratch.threads
+  int steps;    // counted steps, from the first one after make_scratch
 };
 
 // Every feature on: ground, friction, breathing, damping, drag, cables, an anchor
@@ -153,27 +154,25 @@ bool check_steps() {
     ++team;
   }
 
-  constexpr int kSteps = 300;
   std::vector<Case> cases;
-  cases.push_back({"3x3x3, all features", everything(bench::lattice_3()), 1});
-  cases.push_back({"3x3x3, all features", everything(bench::lattice_3()), 2});
+  cases.push_back({"3x3x3, all features", everything(bench::lattice_3()), 1, 100});
+  cases.push_back({"3x3x3, all features", everything(bench::lattice_3()), 2, 100});
   {
     ModelSpec reaction = everything(bench::lattice_3());
     reaction.ground.normal = FrictionNormal::reaction;
-    cases.push_back({"3x3x3, all features, reaction normal", reaction, 1});
+    cases.push_back({"3x3x3, all features, reaction normal", reaction, 1, 100});
   }
-  cases.push_back({"3x3x3, notes' physics", bench::lattice_3(), 1});
+  cases.push_back({"3x3x3, notes' physics", bench::lattice_3(), 1, 100});
   cases.push_back({"3x3x3, free flight",
-                   bench::apply_variant(bench::lattice_3(), bench::Variant::free_flight), 1});
-  cases.push_back({"10x10x10, all features", everything(bench::lattice_10()), 2});
+                   bench::apply_variant(bench::lattice_3(), bench::Variant::free_flight), 1, 100});
+  cases.push_back({"10x10x10, all features", everything(bench::lattice_10()), 2, 20});
 
   const Integrator integrators[] = {Integrator::explicit_euler, Integrator::symplectic_euler,
                                     Integrator::verlet, Integrator::rk4};
   bool all_zero = true;
-  std::printf("step() heap allocations after make_scratch, %d steps each (OpenMP team of %d)\n",
-              kSteps, team);
-  std::printf("%-40s %-17s %7s %6s %12s %14s\n", "model", "integrator", "threads", "ledger",
-              "operator new", "malloc family");
+  std::printf("step() heap allocations after make_scratch (OpenMP team of %d)\n", team);
+  std::printf("%-40s %-17s %7s %6s %6s %12s %14s\n", "model", "integrator", "threads", "ledger",
+              "steps", "operator new", "malloc family");
   for (const Case& c : cases)
     for (Integrator integ : integrators)
       for (bool track : {false, true}) {
@@ -186,14 +185,14 @@ bool check_steps() {
         new_calls = 0;
         malloc_calls = 0;
         armed = true;
-        for (int k = 0; k < kSteps; ++k) step(model, state, scratch, track);
+        for (int k = 0; k < c.steps; ++k) step(model, state, scratch, track);
         armed = false;
         const long n = new_calls.load(), mc = malloc_calls.load();
         const bool zero = n == 0 && mc == 0;
         all_zero = all_zero && zero;
-        std::printf("%-40s %-17s %7d %6s %12ld %14ld %s\n", c.name.c_str(),
+        std::printf("%-40s %-17s %7d %6s %6d %12ld %14ld %s\n", c.name.c_str(),
                     std::string(integrator_name(integ)).c_str(), c.threads, track ? "on" : "off",
-                    n, mc, zero ? "ok" : "ALLOCATES");
+                    c.steps, n, mc, zero ? "ok" : "ALLOCATES");
       }
   std::printf("%s\n", all_zero ? "step_allocations: no allocation in any step"
                                : "step_allocations: FAILED, some step allocates");

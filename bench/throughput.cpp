@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -21,6 +22,13 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// CPU time of the whole process (every thread) [s].
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 // Whole steps: the trial duration is a multiple of dt (rounded down, at least 1).
@@ -57,15 +65,18 @@ Contender springbok_run(std::string name, const ModelSpec& spec, int threads) {
   }
   Contender c;
   c.name = std::move(name);
+  c.threads = std::max(1, threads);
   c.springs = d->model.n_springs;
   c.dt = d->model.sim.dt;
   c.trial = [d](double sim_seconds) {
     d->model.sim.duration = sim_seconds;
     State state = d->initial;  // copied outside the timed region
+    const double cpu0 = process_cpu_s();
     const auto start = Clock::now();
     const RunResult r = run(d->model, state, d->options);
     TrialOutcome out;
     out.wall_s = seconds_since(start);
+    out.cpu_s = process_cpu_s() - cpu0;
     out.spring_evals = static_cast<double>(r.steps) * static_cast<double>(d->model.n_springs);
     out.ok = r.status == RunStatus::ok;
     out.cause = r.cause;
@@ -89,14 +100,17 @@ Contender springbok_batch(std::string name, const std::vector<ModelSpec>& specs,
   }
   if (d->models.empty()) throw std::invalid_argument("springbok_batch: no models");
   d->options.threads = std::max(1, threads);
+  c.threads = d->options.threads;
   c.name = std::move(name);
   c.dt = d->models.front().sim.dt;
   c.trial = [d](double sim_seconds) {
     for (auto& m : d->models) m.sim.duration = sim_seconds;
+    const double cpu0 = process_cpu_s();
     const auto start = Clock::now();
     const std::vector<Evaluation> e = evaluate_batch(d->models, d->initial, d->options);
     TrialOutcome out;
     out.wall_s = seconds_since(start);
+    out.cpu_s = process_cpu_s() - cpu0;
     for (std::size_t i = 0; i < e.size(); ++i) {
       out.spring_evals +=
           static_cast<double>(e[i].steps) * static_cast<double>(d->models[i].n_springs);
@@ -120,10 +134,12 @@ Contender naive_run(std::string name, const ModelSpec& spec) {
   c.trial = [initial, dt](double sim_seconds) {
     naive::Simulator sim = *initial;  // copied outside the timed region
     const auto steps = static_cast<std::uint64_t>(std::llround(sim_seconds / dt));
+    const double cpu0 = process_cpu_s();
     const auto start = Clock::now();
     sim.run_steps(steps);
     TrialOutcome out;
     out.wall_s = seconds_since(start);
+    out.cpu_s = process_cpu_s() - cpu0;
     out.spring_evals = static_cast<double>(steps) * static_cast<double>(sim.n_springs());
     // the baseline has no divergence check of its own; a non-finite state is one
     for (const auto& m : sim.masses)
@@ -172,14 +188,31 @@ std::vector<Measurement> measure_interleaved(const std::vector<Contender>& conte
     if (o.progress) o.progress("calibrating " + contenders[i].name);
     out[i].name = contenders[i].name;
     out[i].springs = contenders[i].springs;
+    out[i].threads = contenders[i].threads;
     out[i].sim_seconds = calibrate(contenders[i], o.target_trial_s);
   }
   for (int round = 0; round < trials; ++round) {
     if (o.progress) o.progress("trial " + std::to_string(round + 1) + "/" + std::to_string(trials));
     for (std::size_t i = 0; i < contenders.size(); ++i) {
-      const TrialOutcome t = contenders[i].trial(out[i].sim_seconds);
+      // A trial far from the target length (the calibration ran while another
+      // process held a core, say) is re-sized; one shorter than a quarter of the
+      // target does not count, because a trial of a few steps times thread
+      // wake-ups rather than throughput. At most 3 re-runs, then it counts anyway.
+      TrialOutcome t = contenders[i].trial(out[i].sim_seconds);
+      for (int redo = 0; redo < 4; ++redo) {
+        const double wall = std::max(t.wall_s, 1e-6);
+        const bool off = wall < 0.5 * o.target_trial_s || wall > 2.0 * o.target_trial_s;
+        if (off)
+          out[i].sim_seconds =
+              whole_steps(out[i].sim_seconds * o.target_trial_s / wall, contenders[i].dt);
+        if (wall >= 0.25 * o.target_trial_s || redo == 3) break;
+        ++out[i].resized;
+        t = contenders[i].trial(out[i].sim_seconds);
+      }
       out[i].rates.push_back(t.wall_s > 0.0 ? t.spring_evals / t.wall_s : 0.0);
       out[i].wall_s.push_back(t.wall_s);
+      out[i].cpu_share.push_back(
+          t.wall_s > 0.0 ? t.cpu_s / (t.wall_s * contenders[i].threads) : 0.0);
       if (!t.ok && out[i].ok) {
         out[i].ok = false;
         out[i].cause = t.cause;
@@ -188,6 +221,7 @@ std::vector<Measurement> measure_interleaved(const std::vector<Contender>& conte
   }
   for (auto& m : out) {
     m.median = median(m.rates);
+    m.cpu_share_median = median(m.cpu_share);
     m.min = *std::min_element(m.rates.begin(), m.rates.end());
     m.max = *std::max_element(m.rates.begin(), m.rates.end());
   }

@@ -26,6 +26,7 @@ namespace springbok::bench {
 struct TrialOutcome {
   double spring_evals = 0.0;  // springs x steps actually simulated
   double wall_s = 0.0;        // timed around the whole call
+  double cpu_s = 0.0;         // process CPU time over the same call (all threads)
   bool ok = true;             // false: some model diverged (the trial counts what ran)
   std::string cause;
 };
@@ -33,6 +34,7 @@ struct TrialOutcome {
 struct Contender {
   std::string name;
   std::size_t springs = 0;  // springs per step (all models of a batch)
+  int threads = 1;          // threads it computes on (for the CPU share)
   double dt = 1e-4;         // time step, for rounding trial durations to whole steps
   std::function<TrialOutcome(double sim_seconds)> trial;
 };
@@ -62,7 +64,14 @@ struct Measurement {
   double sim_seconds = 0.0;         // simulated time per trial
   std::vector<double> rates;        // spring evaluations / s of each trial, in run order
   std::vector<double> wall_s;       // wall time of each trial
+  std::vector<double> cpu_share;    // cpu_s / (wall_s x threads) of each trial
   double median = 0.0, min = 0.0, max = 0.0;  // of rates [spring evaluations / s]
+  // median CPU share: about 1 when the contender had its cores to itself, lower
+  // when other processes took them (OpenMP threads spin while they wait, so
+  // waiting at a barrier still counts as CPU time; being preempted does not)
+  double cpu_share_median = 0.0;
+  int threads = 1;
+  int resized = 0;                  // trials re-run because they were under 1/4 of the target length
   bool ok = true;
   std::string cause;                // of the first trial that diverged
 };
