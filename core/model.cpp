@@ -90,7 +90,6 @@ Model build_model(const ModelSpec& spec) {
   m.free_x.resize(n);
   m.free_y.resize(n);
   m.free_z.resize(n);
-  bool constrained = false;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& ms = spec.masses[i];
     m.mass[i] = ms.mass;
@@ -98,8 +97,6 @@ Model build_model(const ModelSpec& spec) {
     m.free_x[i] = (ms.fixed || ms.locked_axes[0]) ? 0.0 : 1.0;
     m.free_y[i] = (ms.fixed || ms.locked_axes[1]) ? 0.0 : 1.0;
     m.free_z[i] = (ms.fixed || ms.locked_axes[2]) ? 0.0 : 1.0;
-    constrained = constrained || ms.fixed || ms.locked_axes[0] || ms.locked_axes[1] ||
-                  ms.locked_axes[2];
   }
 
   m.spring_a.resize(ns);
@@ -156,7 +153,6 @@ Model build_model(const ModelSpec& spec) {
   f.damping = spec.sim.damping != 1.0;
   f.breathing = breathing;
   f.cables = cables;
-  f.constraints = constrained;
   return m;
 }
 

@@ -19,7 +19,6 @@ struct Features {
   bool damping = false;     // velocity multiplier d != 1
   bool breathing = false;   // some spring has b != 0
   bool cables = false;      // some spring is tension-only
-  bool constraints = false; // some node is anchored or has a locked axis
 };
 
 struct Model {
