@@ -2,6 +2,8 @@
 //   /springs    (S, 2) int32  endpoint mass indices
 //   /masses     (N)           mass of each node [kg]
 //   /cable      (S) uint8     1 for tension-only springs
+//   /stiffness  (S)           k of every spring [N/m]
+//   /rest       (S)           L0_init of every spring [m]
 //   /time       (F)           [s]
 //   /positions  (F, N, 3)     [m]
 //   /velocities (F, N, 3)     [m/s]
@@ -456,6 +458,11 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
   write_dataset(root, "masses", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, model.mass.data(), "kg",
                 path);
   write_dataset(root, "cable", H5T_STD_U8LE, H5T_NATIVE_UINT8, {s}, model.spring_cable.data(), "1",
+                path);
+  // the viewer colours springs by material from these, without the scene text
+  write_dataset(root, "stiffness", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {s}, model.spring_k.data(),
+                "N/m", path);
+  write_dataset(root, "rest", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {s}, model.spring_rest.data(), "m",
                 path);
 
   // per-frame data; a run longer than expected only gets more chunks

@@ -252,6 +252,8 @@ TEST(TrajectoryWriter, DatasetShapesFollowTheRun) {
   }
   EXPECT_EQ(read_doubles(file.get(), "/masses"), r.model.mass);
   EXPECT_EQ(read_all<std::uint8_t>(file.get(), "/cable", H5T_NATIVE_UINT8), r.model.spring_cable);
+  EXPECT_EQ(read_doubles(file.get(), "/stiffness"), r.model.spring_k);
+  EXPECT_EQ(read_doubles(file.get(), "/rest"), r.model.spring_rest);
 }
 
 TEST(TrajectoryWriter, FirstFrameIsTheInitialStateExactly) {
