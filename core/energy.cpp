@@ -30,8 +30,9 @@ EnergyTerms energy_terms(const Model& m, const State& st) {
     if (m.features.ground && st.z[i] < 0.0)
       e.ground += 0.5 * m.ground.stiffness * st.z[i] * st.z[i];
   }
+  const Model::BreathingPhase phase = m.breathing_phase(st.t);
   for (std::size_t s = 0; s < m.n_springs; ++s) {
-    const double stretch = spring_length(m, st, s) - m.rest_length(s, st.t);
+    const double stretch = spring_length(m, st, s) - m.rest_length(s, phase);
     if (m.spring_cable[s] && stretch <= 0.0) continue;
     e.spring += 0.5 * m.spring_k[s] * stretch * stretch;
   }
@@ -45,12 +46,13 @@ double actuation_power(const Model& m, const State& st) {
   // L0 = rest + ramp(t) (rs sin wt + rc cos wt), so dL0/dt has the ramp's rate too
   const double ramp = m.breathing_scale(st.t);
   const double ramp_rate = st.t < m.sim.breathing_ramp ? 1.0 / m.sim.breathing_ramp : 0.0;
+  const Model::BreathingPhase phase = m.breathing_phase(st.t);
   double power = 0.0;
   for (std::size_t i = 0; i < m.n_springs; ++i) {
     const double rate = ramp * w * (m.rest_sin[i] * c - m.rest_cos[i] * s) +
                         ramp_rate * (m.rest_sin[i] * s + m.rest_cos[i] * c);  // dL0/dt
     if (rate == 0.0) continue;
-    const double stretch = spring_length(m, st, i) - m.rest_length(i, st.t);
+    const double stretch = spring_length(m, st, i) - m.rest_length(i, phase);
     if (m.spring_cable[i] && stretch <= 0.0) continue;
     power -= m.spring_k[i] * stretch * rate;
   }

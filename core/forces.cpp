@@ -50,9 +50,8 @@ void spring_pass(const Model& m, double t, const double* x, const double* y, con
   const std::size_t ns = m.n_springs;
   // one sin and one cos per step: L0(t) = rest + rs*sin(wt) + rc*cos(wt)
   // (times the ramp's scale, while breathing ramps in)
-  const double ramp = Breathing ? m.breathing_scale(t) : 0.0;
-  const double sin_wt = Breathing ? ramp * std::sin(m.sim.omega * t) : 0.0;
-  const double cos_wt = Breathing ? ramp * std::cos(m.sim.omega * t) : 0.0;
+  const Model::BreathingPhase phase = Breathing ? m.breathing_phase(t) : Model::BreathingPhase{};
+  const double sin_wt = phase.sin_wt, cos_wt = phase.cos_wt;
   const auto range = [&](std::size_t first, std::size_t last) {
     spring_range<Breathing, Cables>(first, last, m.spring_a.data(), m.spring_b.data(),
                                     m.spring_k.data(), m.spring_rest.data(), m.rest_sin.data(),
@@ -154,11 +153,12 @@ void evaluate_forces(const Model& m, double t, const PositionsVelocities& in, co
 
 void spring_tensions(const Model& m, double t, const double* x, const double* y, const double* z,
                      double* tension) {
+  const Model::BreathingPhase phase = m.breathing_phase(t);
   for (std::size_t i = 0; i < m.n_springs; ++i) {
     const auto a = m.spring_a[i], b = m.spring_b[i];
     const double dx = x[b] - x[a], dy = y[b] - y[a], dz = z[b] - z[a];
     const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double l0 = m.rest_length(i, t);
+    const double l0 = m.rest_length(i, phase);
     tension[i] = (m.spring_cable[i] && len <= l0) ? 0.0 : m.spring_k[i] * (len - l0);
   }
 }

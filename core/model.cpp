@@ -70,9 +70,9 @@ double Model::breathing_scale(double t) const {
   return t < sim.breathing_ramp ? t / sim.breathing_ramp : 1.0;
 }
 
-double Model::rest_length(std::size_t s, double t) const {
+Model::BreathingPhase Model::breathing_phase(double t) const {
   const double wt = sim.omega * t, ramp = breathing_scale(t);
-  return spring_rest[s] + ramp * (rest_sin[s] * std::sin(wt) + rest_cos[s] * std::cos(wt));
+  return {ramp * std::sin(wt), ramp * std::cos(wt)};
 }
 
 Model build_model(const ModelSpec& spec) {

@@ -54,8 +54,19 @@ struct Model {
   std::vector<std::int32_t> node_spring_split;  // (n_masses)
   std::vector<std::int32_t> node_spring;        // (2 n_springs)
 
-  // rest length of spring s at time t [m]
-  double rest_length(std::size_t s, double t) const;
+  // The breathing terms every spring shares at one time: ramp*sin(wt) and
+  // ramp*cos(wt). Computed once per step (or per energy evaluation), not per spring.
+  struct BreathingPhase {
+    double sin_wt = 0.0, cos_wt = 0.0;  // [-]
+  };
+  BreathingPhase breathing_phase(double t) const;
+
+  // rest length of spring s [m]: rest + rest_sin*sin_wt + rest_cos*cos_wt, the
+  // very expression the force kernel evaluates
+  double rest_length(std::size_t s, const BreathingPhase& phase) const {
+    return spring_rest[s] + rest_sin[s] * phase.sin_wt + rest_cos[s] * phase.cos_wt;
+  }
+  double rest_length(std::size_t s, double t) const { return rest_length(s, breathing_phase(t)); }
   // how much of the breathing amplitude acts at time t: t / ramp during the
   // ramp, then 1 [-]
   double breathing_scale(double t) const;
