@@ -91,6 +91,15 @@ nlohmann::json evolve_summary_json(const EvolutionConfig& c, const EvolutionResu
                              {"genome", genome_json(best.genome)}};
   if (!best.fitness.valid) champion["cause"] = best.fitness.cause;
 
+  // the final populations, member by member: what two runs must agree on
+  nlohmann::json populations = nlohmann::json::array();
+  for (const Island& island : r.islands) {
+    nlohmann::json members = nlohmann::json::array();
+    for (const Individual& m : island.population)
+      members.push_back({{"id", id_name(m.id)}, {"fitness", fitness_value(m.fitness)}, {"age", m.age}});
+    populations.push_back(members);
+  }
+
   return {{"format", "springbok evolve summary"},
           {"version", 1},
           {"run",
@@ -107,6 +116,7 @@ nlohmann::json evolve_summary_json(const EvolutionConfig& c, const EvolutionResu
           {"generations", generations},
           {"migrations", migrations},
           {"champion", champion},
+          {"final_populations", populations},
           {"evaluations", r.evaluations},
           {"invalid", r.invalid}};
 }

@@ -152,20 +152,55 @@ void Archipelago::finish(GenerationReport& report, const std::vector<std::vector
   report.champion = champion_;
 }
 
+ArchipelagoState Archipelago::state() const {
+  return {islands_, champion_, has_champion_, generation_, evaluations_, invalid_, migrations_};
+}
+
+void Archipelago::restore(ArchipelagoState state) {
+  if (state.islands.size() != static_cast<std::size_t>(config_.run.islands))
+    throw std::invalid_argument("the state has " + std::to_string(state.islands.size()) +
+                                " islands, the config " + std::to_string(config_.run.islands));
+  for (std::size_t i = 0; i < state.islands.size(); ++i) {
+    const Island& island = state.islands[i];
+    if (island.index != i || island.population.empty())
+      throw std::invalid_argument("island " + std::to_string(i) + " of the state is malformed");
+    for (const Individual& ind : island.population)
+      if (auto problem = space_.check(ind.genome); !problem.empty())
+        throw std::invalid_argument("individual " + id_name(ind.id) + " of the state: " + problem);
+  }
+  if (!state.has_champion || state.generation > kMaxGenerations)
+    throw std::invalid_argument("the state has no champion or a generation out of range");
+  islands_ = std::move(state.islands);
+  champion_ = std::move(state.champion);
+  has_champion_ = true;
+  generation_ = state.generation;
+  evaluations_ = state.evaluations;
+  invalid_ = state.invalid;
+  migrations_ = std::move(state.migrations);
+}
+
 EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
-                       GenerationObserver* observer, std::span<const Genome> seeds) {
+                       GenerationObserver* observer, std::span<const Genome> seeds, const Checkpoint* from) {
   Archipelago archipelago(config, space, evaluator);
   EvolutionResult result;
-  result.history.push_back(archipelago.initialize(seeds));
-  if (observer) observer->on_generation(result.history.back(), archipelago);
+  if (from) {
+    if (from->history.empty() || from->history.back().generation != from->archipelago.generation)
+      throw std::invalid_argument("the checkpoint's history does not end at its generation");
+    archipelago.restore(from->archipelago);
+    result.history = from->history;
+  } else {
+    result.history.push_back(archipelago.initialize(seeds));
+    if (observer) observer->on_generation(result.history.back(), archipelago);
+  }
   const std::uint64_t cap = config.run.max_evaluations;
-  for (int g = 0; g < config.run.generations; ++g) {
+  while (archipelago.generation() < static_cast<std::uint32_t>(config.run.generations)) {
     if (cap > 0 && archipelago.evaluations() + archipelago.evaluations_per_generation() > cap) break;
     result.history.push_back(archipelago.step());
     if (observer) observer->on_generation(result.history.back(), archipelago);
   }
   result.migrations = archipelago.migrations();
   result.champion = archipelago.champion();
+  result.islands = archipelago.islands();
   result.evaluations = archipelago.evaluations();
   result.invalid = result.history.back().invalid_total;
   return result;

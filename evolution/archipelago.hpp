@@ -45,6 +45,18 @@ struct GenerationReport {
   Individual champion;                        // best individual evaluated so far
 };
 
+// Everything an archipelago holds between generations: with the config, enough
+// to continue the run exactly as if it had not stopped (the random streams are
+// keyed by seed, island, generation and individual, so they hold no state).
+struct ArchipelagoState {
+  std::vector<Island> islands;
+  Individual champion;
+  bool has_champion = false;
+  std::uint32_t generation = 0;
+  std::uint64_t evaluations = 0, invalid = 0;
+  std::vector<MigrationRecord> migrations;
+};
+
 class Archipelago {
  public:
   // The config, space and evaluator must outlive the archipelago.
@@ -64,6 +76,11 @@ class Archipelago {
   const Individual& champion() const { return champion_; }
   const std::vector<MigrationRecord>& migrations() const { return migrations_; }
 
+  ArchipelagoState state() const;
+  // Continues from a state taken from an archipelago of the same config;
+  // throws std::invalid_argument when its islands do not fit the config.
+  void restore(ArchipelagoState state);
+
  private:
   // evaluates every island's offspring as one batch and stores each result by id
   void evaluate(std::vector<std::vector<Individual>>& offspring, GenerationReport& report);
@@ -80,10 +97,17 @@ class Archipelago {
   std::vector<MigrationRecord> migrations_;
 };
 
+// A run stopped after a generation: the archipelago and every report so far.
+struct Checkpoint {
+  ArchipelagoState archipelago;
+  std::vector<GenerationReport> history;   // generation 0 first
+};
+
 struct EvolutionResult {
   std::vector<GenerationReport> history;   // generation 0 first
   std::vector<MigrationRecord> migrations;
   Individual champion;
+  std::vector<Island> islands;             // the final populations
   std::uint64_t evaluations = 0, invalid = 0;
 };
 
@@ -93,10 +117,13 @@ class GenerationObserver {
   virtual void on_generation(const GenerationReport& report, const Archipelago& archipelago) = 0;
 };
 
-// The whole run: generation 0, then config.run.generations more, stopping
-// early before a generation that would take the evaluations past
-// config.run.max_evaluations.
+// The whole run: generation 0, then up to generation config.run.generations,
+// stopping early before a generation that would take the evaluations past
+// config.run.max_evaluations. From a checkpoint, the run goes on from the
+// checkpoint's generation (the observer sees only the new ones) and the
+// result's history starts with the checkpoint's.
 EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
-                       GenerationObserver* observer = nullptr, std::span<const Genome> seeds = {});
+                       GenerationObserver* observer = nullptr, std::span<const Genome> seeds = {},
+                       const Checkpoint* from = nullptr);
 
 }  // namespace springbok

@@ -13,9 +13,10 @@ LocalEvaluator::LocalEvaluator(const GenomeSpace& space, const FitnessConfig& fi
 std::vector<Result> LocalEvaluator::evaluate(std::span<const Candidate> batch) {
   std::vector<ModelSpec> specs(batch.size());
   for (std::size_t i = 0; i < batch.size(); ++i) specs[i] = space_.decode(batch[i].genome);
-  const std::vector<Fitness> fitness = measure_fitness(specs, fitness_, options_);
+  std::vector<EvaluationCost> costs;
+  const std::vector<Fitness> fitness = measure_fitness(specs, fitness_, options_, &costs);
   std::vector<Result> results(batch.size());
-  for (std::size_t i = 0; i < batch.size(); ++i) results[i] = {batch[i].id, fitness[i]};
+  for (std::size_t i = 0; i < batch.size(); ++i) results[i] = {batch[i].id, fitness[i], costs[i]};
   return results;
 }
 

@@ -24,6 +24,7 @@ struct Candidate {
 struct Result {
   IndividualId id = 0;
   Fitness fitness;
+  EvaluationCost cost;
 };
 
 class Evaluator {

@@ -45,8 +45,9 @@ std::vector<RunResult> settle(const std::vector<Model>& models, std::vector<Stat
 }  // namespace
 
 std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
-                                     const BatchOptions& options) {
+                                     const BatchOptions& options, std::vector<EvaluationCost>* costs) {
   std::vector<Fitness> out(specs.size());
+  std::vector<EvaluationCost> cost(specs.size());
 
   // 1. build every model for its settle phase; a spec that does not build is invalid
   std::vector<Model> models;
@@ -80,6 +81,7 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
   std::vector<std::size_t> measured_which;
   for (std::size_t j = 0; j < models.size(); ++j) {
     const std::size_t i = which[j];
+    cost[i] = {settled[j].steps, settled[j].wall_s};
     if (settled[j].status == RunStatus::diverged) {
       out[i] = Fitness::invalid("diverged while settling: " + settled[j].cause);
       continue;
@@ -95,6 +97,8 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
   for (std::size_t j = 0; j < evaluations.size(); ++j) {
     Fitness& f = out[measured_which[j]];
     const Evaluation& e = evaluations[j];
+    cost[measured_which[j]].steps += e.steps;
+    cost[measured_which[j]].wall_s += e.wall_s;
     if (e.status == RunStatus::diverged) {
       f = Fitness::invalid("diverged: " + e.cause);
       continue;
@@ -107,6 +111,7 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
     f.distance = e.displacement;
     f.value = config.per_body_length ? e.displacement / f.body_length : e.displacement;
   }
+  if (costs) *costs = std::move(cost);
   return out;
 }
 

@@ -32,6 +32,13 @@ struct Fitness {
   static Fitness invalid(std::string cause);
 };
 
+// What one evaluation cost: time steps over both phases and the wall time of
+// its runs (not part of the fitness: timings differ from run to run).
+struct EvaluationCost {
+  std::uint64_t steps = 0;
+  double wall_s = 0.0;
+};
+
 // The larger of the body's x and y extents, from its masses' initial positions [m].
 double body_length(const ModelSpec& spec);
 
@@ -39,8 +46,8 @@ double body_length(const ModelSpec& spec);
 // sim.breathing_ramp are replaced by the settle and measured phases'. Runs
 // the settle phase of every model, then the measured phase with
 // evaluate_batch from the settled states; bit-identical whatever
-// options.threads is.
+// options.threads is. `costs`, when given, receives one cost per spec.
 std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
-                                     const BatchOptions& options);
+                                     const BatchOptions& options, std::vector<EvaluationCost>* costs = nullptr);
 
 }  // namespace springbok

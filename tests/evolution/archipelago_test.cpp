@@ -89,8 +89,8 @@ class LossyEvaluator final : public Evaluator {
  public:
   std::vector<Result> evaluate(std::span<const Candidate> batch) override {
     std::vector<Result> out;
-    for (std::size_t i = 1; i < batch.size(); ++i) out.push_back({batch[i].id, {}});
-    out.push_back({batch[1].id, {}});
+    for (std::size_t i = 1; i < batch.size(); ++i) out.push_back({batch[i].id, {}, {}});
+    out.push_back({batch[1].id, {}, {}});
     return out;
   }
 };

@@ -162,7 +162,7 @@ class ToyEvaluator final : public Evaluator {
       Fitness f;
       f.valid = true;
       f.value = value(std::get<GaitGenome>(it->genome));
-      out.push_back({it->id, f});
+      out.push_back({it->id, f, {}});
     }
     calls += 1;
     return out;
