@@ -26,6 +26,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
 
 if(SPRINGBOK_BUILD_TESTS)
   enable_testing()  # before the folders: bench/ registers correctness checks too
@@ -33,6 +34,10 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(evolution)
+add_subdirectory(proto)
+add_subdirectory(mpi)
+add_subdirectory(master)
+add_subdirectory(worker)
 add_subdirectory(io)
 add_subdirectory(bench)
 add_subdirectory(cli)

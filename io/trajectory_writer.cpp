@@ -43,133 +43,19 @@
 #include "core/model.hpp"
 #include "core/state.hpp"
 #include "core/step.hpp"
+#include "io/hdf5_helpers.hpp"
 
 namespace springbok {
 
 namespace {
+
+using namespace h5;
 
 constexpr std::size_t kFlushFrames = 64;          // frames between flushes at most
 constexpr double kFlushSeconds = 1.0;             // wall time between flushes at most
 constexpr std::size_t kBatchBytes = 4u << 20;     // memory a batch may take
 constexpr hsize_t kMinChunkBytes = 64u << 10;
 constexpr hsize_t kMaxChunkBytes = 1u << 20;
-
-// Owns one HDF5 id and closes it with the matching H5?close.
-class Hid {
- public:
-  using Closer = herr_t (*)(hid_t);
-
-  Hid() = default;
-  Hid(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  Hid(Hid&& other) noexcept
-      : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
-  Hid& operator=(Hid&& other) noexcept {
-    if (this != &other) {
-      reset();
-      id_ = std::exchange(other.id_, H5I_INVALID_HID);
-      closer_ = other.closer_;
-    }
-    return *this;
-  }
-  Hid(const Hid&) = delete;
-  Hid& operator=(const Hid&) = delete;
-  ~Hid() { reset(); }
-
-  hid_t get() const { return id_; }
-
-  // Closes now; false when HDF5 reported a failure (for the file: its last writes).
-  bool reset() {
-    bool ok = true;
-    if (id_ >= 0) ok = closer_(id_) >= 0;
-    id_ = H5I_INVALID_HID;
-    return ok;
-  }
-
- private:
-  hid_t id_ = H5I_INVALID_HID;
-  Closer closer_ = nullptr;
-};
-
-herr_t keep_innermost(unsigned depth, const H5E_error2_t* error, void* out) {
-  if (depth == 0 && error->desc) *static_cast<std::string*>(out) = error->desc;
-  return 0;
-}
-
-// The most specific message on HDF5's error stack (it carries errno's text for
-// file errors), then clears the stack.
-std::string hdf5_reason() {
-  std::string reason;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost, &reason);
-  H5Eclear2(H5E_DEFAULT);
-  return reason;
-}
-
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  std::string message = "trajectory " + path + ": " + what;
-  if (const std::string reason = hdf5_reason(); !reason.empty()) message += " (" + reason + ")";
-  throw std::runtime_error(message);
-}
-
-Hid checked(hid_t id, Hid::Closer closer, const std::string& path, const std::string& what) {
-  if (id < 0) fail(path, what);
-  return Hid(id, closer);
-}
-
-void check(herr_t status, const std::string& path, const std::string& what) {
-  if (status < 0) fail(path, what);
-}
-
-// ---------------------------------------------------------------------------
-// attributes
-
-void write_attribute(hid_t owner, const char* name, hid_t file_type, hid_t memory_type,
-                     const std::vector<hsize_t>& dims, const void* value, const std::string& path) {
-  const std::string what = std::string("cannot write attribute ") + name;
-  Hid space = dims.empty()
-                  ? checked(H5Screate(H5S_SCALAR), H5Sclose, path, what)
-                  : checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
-                            H5Sclose, path, what);
-  Hid attribute = checked(H5Acreate2(owner, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                          H5Aclose, path, what);
-  check(H5Awrite(attribute.get(), memory_type, value), path, what);
-}
-
-// Variable-length UTF-8: no size limit (the text lives in the global heap, not in
-// the 64 KiB object header) and h5py reads it back as str.
-void write_string(hid_t owner, const char* name, const std::string& value,
-                  const std::string& path) {
-  Hid type = checked(H5Tcopy(H5T_C_S1), H5Tclose, path, "cannot make a string type");
-  check(H5Tset_size(type.get(), H5T_VARIABLE), path, "cannot make a string type");
-  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), path, "cannot make a string type");
-  const char* text = value.c_str();
-  write_attribute(owner, name, type.get(), type.get(), {}, &text, path);
-}
-
-void write_double(hid_t owner, const char* name, double value, const std::string& path) {
-  write_attribute(owner, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &value, path);
-}
-
-void write_int(hid_t owner, const char* name, std::int32_t value, const std::string& path) {
-  write_attribute(owner, name, H5T_STD_I32LE, H5T_NATIVE_INT32, {}, &value, path);
-}
-
-// ---------------------------------------------------------------------------
-// datasets
-
-// Writes a fixed-size dataset in one go.
-void write_dataset(hid_t owner, const char* name, hid_t file_type, hid_t memory_type,
-                   const std::vector<hsize_t>& dims, const void* data, const char* units,
-                   const std::string& path) {
-  const std::string what = std::string("cannot write dataset ") + name;
-  Hid space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
-                      H5Sclose, path, what);
-  Hid dataset = checked(H5Dcreate2(owner, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                                   H5P_DEFAULT),
-                        H5Dclose, path, what);
-  if (H5Sget_simple_extent_npoints(space.get()) > 0)
-    check(H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path, what);
-  write_string(dataset.get(), "units", units, path);
-}
 
 // Chunk of a per-frame dataset: whole frames, enough of them for at least 64 KiB
 // but no more than the run is expected to have (chunks are allocated whole); a

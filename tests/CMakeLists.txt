@@ -17,3 +17,5 @@ add_subdirectory(io)
 add_subdirectory(cli)
 add_subdirectory(viewer)
 add_subdirectory(evolution)
+add_subdirectory(proto)
+

@@ -1,0 +1,38 @@
+// The run file of `springbok evolve --out RUN.h5`: the run's history in plain
+// HDF5 tables (for h5py, pandas, plots) and a checkpoint from which
+// `springbok evolve --resume RUN.h5` continues exactly as if the run had not
+// stopped. Rewritten whole after every checkpointed generation, beside the
+// old one, then renamed over it: a crash leaves the previous checkpoint, never
+// half a file. Layout: the comment at the top of run_file.cpp.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "evolution/archipelago.hpp"
+#include "evolution/config.hpp"
+
+namespace springbok {
+
+struct RunRecord {
+  EvolutionConfig config;       // as run, command-line overrides applied
+  std::string config_source;    // the config file it came from
+  std::string config_text;      // that file's text
+  std::string champion_genome;  // the champion's genome as JSON, for readers
+  Checkpoint checkpoint;
+  bool complete = false;        // the run reached its last generation
+};
+
+// A file that is not a springbok run file, of another format version, or
+// whose checkpoint does not decode; the message names the file and the problem.
+class RunFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void write_run_file(const std::string& path, const RunRecord& record);
+
+// Throws RunFileError.
+RunRecord read_run_file(const std::string& path);
+
+}  // namespace springbok

@@ -1,0 +1,40 @@
+#include "master/dispatch_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+
+namespace springbok::master {
+
+double DispatchStats::utilisation() const {
+  const double capacity = workers * wall_s;
+  return capacity > 0 ? worker_busy_s / capacity : 0.0;
+}
+
+double DispatchStats::evaluation_quantile(double q) const {
+  if (evaluation_s.empty()) return 0.0;
+  std::vector<double> sorted = evaluation_s;
+  std::sort(sorted.begin(), sorted.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
+  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
+}
+
+void DispatchStats::add(const DispatchStats& o) {
+  evaluations += o.evaluations;
+  requests += o.requests;
+  messages += o.messages;
+  retries += o.retries;
+  errors += o.errors;
+  wall_s += o.wall_s;
+  worker_busy_s += o.worker_busy_s;
+  master_cpu_s += o.master_cpu_s;
+  workers = o.workers;
+}
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace springbok::master

@@ -1,0 +1,34 @@
+// What the master measures of the work it hands out, per generation and in
+// total: the evaluation times the workers report, how busy they were, and
+// the master's own CPU time per evaluation and per message.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace springbok::master {
+
+struct DispatchStats {
+  std::uint64_t evaluations = 0;
+  std::uint64_t requests = 0;        // messages with genomes sent
+  std::uint64_t messages = 0;        // all messages sent and received
+  std::uint64_t retries = 0;         // candidates sent again after an error result
+  std::uint64_t errors = 0;          // candidates that threw on every attempt
+  double wall_s = 0.0;               // from the first request out to the last result in
+  double worker_busy_s = 0.0;        // summed over workers: time spent evaluating
+  double master_cpu_s = 0.0;         // the master process's CPU time over the same span
+  int workers = 0;
+  std::vector<double> evaluation_s;  // each evaluation's wall time on its worker
+
+  // busy time over workers x wall time
+  double utilisation() const;
+  // the q-quantile (0..1) of evaluation_s, nearest rank; 0 when empty
+  double evaluation_quantile(double q) const;
+
+  void add(const DispatchStats& other);   // evaluation_s is not accumulated
+};
+
+// The CPU time this process has used so far [s].
+double process_cpu_seconds();
+
+}  // namespace springbok::master

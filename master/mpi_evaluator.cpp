@@ -1,0 +1,198 @@
+#include "master/mpi_evaluator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <optional>
+#include <unordered_map>
+
+#include <spdlog/spdlog.h>
+
+#include "proto/codec.hpp"
+
+namespace springbok::master {
+
+namespace {
+
+constexpr std::chrono::hours kPatience{24 * 365};     // evaluations have no time limit
+constexpr std::chrono::minutes kSetupPatience{10};    // building a genome space is quick
+
+struct InFlight {
+  std::size_t worker = 0;              // index into workers_
+  std::vector<std::size_t> items;      // candidate indices
+};
+
+std::string ranks_text(const std::vector<int>& ranks) {
+  std::string text;
+  for (const int r : ranks) text += (text.empty() ? "" : ", ") + std::to_string(r);
+  return text;
+}
+
+}  // namespace
+
+MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, const EvolutionConfig& config,
+                           const DispatchOptions& options)
+    : endpoint_(endpoint), config_(config), config_hash_(proto::config_hash(config)), options_(options) {
+  if (workers.empty()) throw std::invalid_argument("MpiEvaluator needs at least one worker");
+  const std::vector<char> setup = proto::encode(proto::Setup{config_hash_, config_});
+  for (const int rank : workers) {
+    endpoint_.send(rank, setup);
+    workers_.push_back({rank, 1, ""});
+  }
+  std::size_t ready = 0;
+  while (ready < workers_.size()) {
+    const std::optional<mpi::Frame> frame = endpoint_.wait(kSetupPatience);
+    if (!frame) throw RankFailure(0, "workers did not report ready within 10 minutes of the setup");
+    const proto::MessageKind kind = proto::peek_kind(frame->bytes, frame->peer);
+    if (kind == proto::MessageKind::failure)
+      throw RankFailure(frame->peer, proto::decode<proto::Failure>(frame->bytes, frame->peer).what);
+    const auto r = proto::decode<proto::Ready>(frame->bytes, frame->peer);
+    if (r.config_hash != config_hash_)
+      throw RankFailure(frame->peer, "rank " + std::to_string(frame->peer) + " set up another config");
+    for (WorkerInfo& w : workers_)
+      if (w.rank == frame->peer) w.threads = std::max(1, r.threads), w.host = r.host;
+    ++ready;
+  }
+  total_.workers = last_.workers = static_cast<int>(workers_.size());
+}
+
+std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker, std::size_t batch_size) const {
+  const auto threads = static_cast<std::size_t>(worker.threads);
+  // enough requests for every slot to be refilled about twice a batch, for balance
+  const std::size_t slots = workers_.size() * static_cast<std::size_t>(options_.in_flight);
+  const std::size_t balanced = std::max<std::size_t>(1, (batch_size + 2 * slots - 1) / (2 * slots));
+  std::size_t wanted = threads;   // one robot per thread until times are known
+  if (seconds_per_candidate_ > 0)
+    wanted = std::max(threads, static_cast<std::size_t>(std::lround(options_.target_request_s /
+                                                                    seconds_per_candidate_)));
+  return std::max<std::size_t>(1, std::min(wanted, balanced));
+}
+
+std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
+  const mpi::TrafficCounters traffic_start = endpoint_.traffic();
+  last_ = {};
+  last_.workers = static_cast<int>(workers_.size());
+
+  const std::size_t n = batch.size();
+  std::vector<std::optional<Result>> results(n);
+  std::vector<std::vector<int>> failed_on(n);        // ranks on which a candidate threw
+  std::unordered_map<IndividualId, std::size_t> index_of;
+  for (std::size_t i = 0; i < n; ++i) index_of.emplace(batch[i].id, i);
+  std::deque<std::size_t> pending;
+  for (std::size_t i = 0; i < n; ++i) pending.push_back(i);
+  std::unordered_map<std::uint64_t, InFlight> in_flight;
+  std::vector<int> outstanding(workers_.size(), 0);
+  const int attempts = std::min<int>(options_.max_attempts, static_cast<int>(workers_.size()));
+  std::size_t done = 0;
+
+  auto send_work = [&](std::size_t w) {
+    const WorkerInfo& worker = workers_[w];
+    const std::size_t size = pack_size(worker, n);
+    proto::EvaluationRequest request;
+    request.config_hash = config_hash_;
+    request.request_id = next_request_++;
+    request.kind = config_.genome.kind;
+    request.fitness = config_.fitness;
+    InFlight flight{w, {}};
+    // A retried candidate goes first, alone (a request that throws fails
+    // every candidate in it, and the others may be innocent), and never back
+    // to a worker it threw on.
+    for (auto it = pending.begin(); it != pending.end() && flight.items.size() < size;) {
+      const auto& tried = failed_on[*it];
+      const bool retry = !tried.empty();
+      if ((retry && !flight.items.empty()) || std::find(tried.begin(), tried.end(), worker.rank) != tried.end()) {
+        ++it;
+        continue;
+      }
+      request.candidates.push_back({batch[*it].id, batch[*it].genome});
+      flight.items.push_back(*it);
+      it = pending.erase(it);
+      if (retry) break;
+    }
+    if (flight.items.empty()) return false;
+    endpoint_.send(worker.rank, proto::encode(request));
+    ++last_.requests;
+    ++outstanding[w];
+    in_flight.emplace(request.request_id, std::move(flight));
+    return true;
+  };
+
+  while (done < n) {
+    for (std::size_t w = 0; w < workers_.size(); ++w)
+      while (outstanding[w] < options_.in_flight && !pending.empty() && send_work(w)) {
+      }
+    if (in_flight.empty())
+      throw std::logic_error("candidates are pending but no worker may take them");
+
+    const std::optional<mpi::Frame> frame = endpoint_.wait(kPatience);
+    if (!frame) continue;
+    const int rank = frame->peer;
+    const proto::MessageKind kind = proto::peek_kind(frame->bytes, rank);
+    if (kind == proto::MessageKind::failure)
+      throw RankFailure(rank, proto::decode<proto::Failure>(frame->bytes, rank).what);
+    const auto answer = proto::decode<proto::EvaluationResult>(frame->bytes, rank);
+    const auto flight = in_flight.find(answer.request_id);
+    if (flight == in_flight.end() || workers_[flight->second.worker].rank != rank ||
+        answer.results.size() != flight->second.items.size())
+      throw RankFailure(rank, "rank " + std::to_string(rank) + " answered request " +
+                                  std::to_string(answer.request_id) + ", which it was not sent");
+    --outstanding[flight->second.worker];
+    last_.worker_busy_s += answer.busy_s;
+    if (!answer.results.empty()) {
+      // a running mean, weighted to the recent: evaluation times drift as bodies evolve
+      const double per = answer.busy_s / static_cast<double>(answer.results.size());
+      seconds_per_candidate_ = seconds_per_candidate_ > 0 ? 0.8 * seconds_per_candidate_ + 0.2 * per : per;
+    }
+    for (const proto::CandidateResult& r : answer.results) {
+      const auto it = index_of.find(r.id);
+      if (it == index_of.end() || results[it->second] ||
+          std::find(flight->second.items.begin(), flight->second.items.end(), it->second) ==
+              flight->second.items.end())
+        throw RankFailure(rank, "rank " + std::to_string(rank) + " answered for individual " + id_name(r.id) +
+                                    ", which it was not sent");
+      const std::size_t i = it->second;
+      if (r.status == proto::EvaluationStatus::error) {
+        failed_on[i].push_back(rank);
+        if (static_cast<int>(failed_on[i].size()) < attempts) {
+          spdlog::warn("evaluating {} threw on rank {}: {}; retrying on another worker", id_name(r.id), rank,
+                       r.cause);
+          ++last_.retries;
+          pending.push_front(i);
+          continue;
+        }
+        spdlog::error("evaluating {} threw on ranks {}: {}; it counts as invalid", id_name(r.id),
+                      ranks_text(failed_on[i]), r.cause);
+        ++last_.errors;
+        results[i] = Result{r.id, Fitness::invalid("evaluation threw on rank " + std::to_string(rank) + ": " + r.cause),
+                            {}};
+      } else {
+        results[i] = Result{r.id, r.fitness, {r.steps, r.wall_s}};
+        last_.evaluation_s.push_back(r.wall_s);
+      }
+      ++done;
+    }
+    in_flight.erase(flight);
+  }
+
+  last_.evaluations = n;
+  last_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  last_.master_cpu_s = process_cpu_seconds() - cpu_start;
+  last_.messages = (endpoint_.traffic().sent - traffic_start.sent) +
+                   (endpoint_.traffic().received - traffic_start.received);
+  total_.add(last_);
+  std::vector<Result> out;
+  out.reserve(n);
+  for (auto& r : results) out.push_back(std::move(*r));
+  return out;
+}
+
+void MpiEvaluator::stop(const std::string& reason) {
+  const std::vector<char> message = proto::encode(proto::Stop{reason});
+  for (const WorkerInfo& w : workers_) endpoint_.send(w.rank, message);
+  endpoint_.flush();
+}
+
+}  // namespace springbok::master

@@ -1,0 +1,136 @@
+#include "mpi/endpoint.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace springbok::mpi {
+
+namespace {
+
+constexpr int kHeaderTag = 1;
+constexpr int kPayloadTag = 2;
+constexpr std::uint64_t kHeaderMagic = 0x53424f4b48445231ull;   // "SBOKHDR1"
+// a header announcing more than this is refused: a corrupt or foreign sender
+constexpr std::uint64_t kMaxMessageBytes = 1ull << 31;
+
+void check(int code, const char* what) {
+  if (code != MPI_SUCCESS) {
+    char text[MPI_MAX_ERROR_STRING];
+    int length = 0;
+    MPI_Error_string(code, text, &length);
+    throw std::runtime_error(std::string(what) + ": " + std::string(text, static_cast<std::size_t>(length)));
+  }
+}
+
+}  // namespace
+
+Endpoint::Endpoint(MPI_Comm comm, std::vector<int> peers) : comm_(comm) {
+  incoming_.resize(peers.size());
+  receives_.assign(peers.size(), MPI_REQUEST_NULL);
+  completed_.resize(peers.size());
+  for (std::size_t i = 0; i < peers.size(); ++i) {
+    incoming_[i].peer = peers[i];
+    post_header(i);
+  }
+}
+
+Endpoint::~Endpoint() {
+  // receives still posted at the end are cancelled so MPI_Finalize does not wait on them
+  for (MPI_Request& r : receives_)
+    if (r != MPI_REQUEST_NULL) {
+      MPI_Cancel(&r);
+      MPI_Request_free(&r);
+    }
+}
+
+void Endpoint::post_header(std::size_t slot) {
+  Incoming& in = incoming_[slot];
+  in.in_payload = false;
+  check(MPI_Irecv(&in.header, sizeof(Header), MPI_BYTE, in.peer, kHeaderTag, comm_, &receives_[slot]),
+        "posting a receive");
+}
+
+void Endpoint::send(int peer, std::vector<char> bytes) {
+  Outgoing& out = outgoing_.emplace_back();
+  out.header = {bytes.size(), kHeaderMagic};
+  out.bytes = std::move(bytes);
+  check(MPI_Isend(&out.header, sizeof(Header), MPI_BYTE, peer, kHeaderTag, comm_, &out.requests[0]), "sending");
+  if (!out.bytes.empty())
+    check(MPI_Isend(out.bytes.data(), static_cast<int>(out.bytes.size()), MPI_BYTE, peer, kPayloadTag, comm_,
+                    &out.requests[1]),
+          "sending");
+  ++traffic_.sent;
+  traffic_.bytes_sent += out.bytes.size();
+}
+
+void Endpoint::progress_sends() {
+  // sends complete in order per peer but not across peers: test them all
+  for (auto it = outgoing_.begin(); it != outgoing_.end();) {
+    int done = 0;
+    check(MPI_Testall(2, it->requests, &done, MPI_STATUSES_IGNORE), "completing a send");
+    it = done ? outgoing_.erase(it) : std::next(it);
+  }
+}
+
+std::optional<Frame> Endpoint::poll() {
+  progress_sends();
+  // two rounds: a header may complete, then at once the payload it announces
+  for (int round = 0; round < 2 && arrived_.empty() && !receives_.empty(); ++round) {
+    int count = 0;
+    check(MPI_Testsome(static_cast<int>(receives_.size()), receives_.data(), &count, completed_.data(),
+                       MPI_STATUSES_IGNORE),
+          "receiving");
+    for (int c = 0; c < count && count != MPI_UNDEFINED; ++c) {
+      const auto slot = static_cast<std::size_t>(completed_[c]);
+      Incoming& in = incoming_[slot];
+      if (!in.in_payload) {
+        if (in.header.magic != kHeaderMagic || in.header.bytes > kMaxMessageBytes)
+          throw std::runtime_error("rank " + std::to_string(in.peer) +
+                                   " sent a message header that is not springbok's");
+        if (in.header.bytes == 0) {
+          arrived_.push_back({in.peer, {}});
+          post_header(slot);
+          continue;
+        }
+        in.payload.assign(in.header.bytes, 0);
+        in.in_payload = true;
+        check(MPI_Irecv(in.payload.data(), static_cast<int>(in.payload.size()), MPI_BYTE, in.peer, kPayloadTag,
+                        comm_, &receives_[slot]),
+              "posting a receive");
+      } else {
+        ++traffic_.received;
+        traffic_.bytes_received += in.payload.size();
+        arrived_.push_back({in.peer, std::move(in.payload)});
+        in.payload = {};
+        post_header(slot);
+      }
+    }
+  }
+  if (arrived_.empty()) return std::nullopt;
+  Frame f = std::move(arrived_.front());
+  arrived_.pop_front();
+  return f;
+}
+
+std::optional<Frame> Endpoint::wait(std::chrono::duration<double> timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  auto pause = std::chrono::microseconds(5);
+  for (;;) {
+    if (auto f = poll()) return f;
+    if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(1000));
+  }
+}
+
+void Endpoint::flush() {
+  auto pause = std::chrono::microseconds(5);
+  for (progress_sends(); !outgoing_.empty(); progress_sends()) {
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(1000));
+  }
+}
+
+}  // namespace springbok::mpi

@@ -1,0 +1,77 @@
+// Messages as bytes: an 8-byte envelope (magic, protocol version, kind) and
+// the message in cereal's portable binary archive (fixed widths, one byte
+// order), so ranks on different machines read each other. decode() refuses a
+// foreign, truncated, over-long or other-version message with a ProtocolError
+// that names the sending rank and the message kind.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <cereal/archives/portable_binary.hpp>
+
+#include "proto/messages.hpp"
+#include "proto/version_error.hpp"
+
+namespace springbok::proto {
+
+template <class T>
+constexpr MessageKind kind_of();
+template <> constexpr MessageKind kind_of<Setup>() { return MessageKind::setup; }
+template <> constexpr MessageKind kind_of<Ready>() { return MessageKind::ready; }
+template <> constexpr MessageKind kind_of<EvaluationRequest>() { return MessageKind::request; }
+template <> constexpr MessageKind kind_of<EvaluationResult>() { return MessageKind::result; }
+template <> constexpr MessageKind kind_of<Migrants>() { return MessageKind::migrants; }
+template <> constexpr MessageKind kind_of<Stop>() { return MessageKind::stop; }
+template <> constexpr MessageKind kind_of<Failure>() { return MessageKind::failure; }
+
+constexpr std::size_t kEnvelopeBytes = 8;
+
+std::vector<char> envelope(MessageKind kind);
+
+// The kind a message says it is; throws ProtocolError (naming `from_rank`)
+// when the envelope is not springbok's or of another protocol version.
+MessageKind peek_kind(std::span<const char> bytes, int from_rank);
+
+template <class T>
+std::vector<char> encode(const T& message) {
+  std::ostringstream out(std::ios::binary);
+  {
+    cereal::PortableBinaryOutputArchive archive(out);
+    archive(message);
+  }
+  std::vector<char> bytes = envelope(kind_of<T>());
+  const std::string body = std::move(out).str();
+  bytes.insert(bytes.end(), body.begin(), body.end());
+  return bytes;
+}
+
+[[noreturn]] void throw_undecodable(MessageKind kind, int from_rank, const std::string& what);
+
+template <class T>
+T decode(std::span<const char> bytes, int from_rank) {
+  const MessageKind kind = peek_kind(bytes, from_rank);
+  if (kind != kind_of<T>())
+    throw_undecodable(kind_of<T>(), from_rank, std::string("it is a ") + kind_name(kind) + " message");
+  std::istringstream in(std::string(bytes.begin() + kEnvelopeBytes, bytes.end()), std::ios::binary);
+  T message;
+  try {
+    cereal::PortableBinaryInputArchive archive(in);
+    archive(message);
+  } catch (const std::exception& e) {
+    // cereal reports a short message as "Failed to read N bytes from input stream"
+    throw_undecodable(kind, from_rank, e.what());
+  }
+  if (in.peek() != std::char_traits<char>::eof())
+    throw_undecodable(kind, from_rank, "bytes left over after the message: not what this build writes");
+  return message;
+}
+
+// FNV-1a of the config's encoding: the same config gives the same hash on
+// every rank and machine.
+std::uint64_t config_hash(const EvolutionConfig& config);
+
+}  // namespace springbok::proto

@@ -1,0 +1,140 @@
+// The messages between the master (rank 0) and the workers: what is asked,
+// what comes back, and the control traffic around it. Wire types only: each
+// has one cereal serialize with a class version, written with the portable
+// binary archive by codec.hpp. A worker knows the run from the Setup message
+// and then receives only genomes and their ids.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <cereal/cereal.hpp>
+
+#include "evolution/config.hpp"
+#include "evolution/individual.hpp"
+#include "proto/serialize_types.hpp"
+
+namespace springbok::proto {
+
+// Bumped whenever a message or a type inside one changes shape.
+constexpr std::uint16_t kProtocolVersion = 1;
+
+enum class MessageKind : std::uint8_t {
+  setup = 1,     // master -> worker: the run's config
+  ready = 2,     // worker -> master: set up, with its thread count
+  request = 3,   // master -> worker: genomes to evaluate
+  result = 4,    // worker -> master: their fitness
+  migrants = 5,  // between islands' masters: individuals moving
+  stop = 6,      // master -> worker: finish
+  failure = 7,   // either way: a rank cannot go on, and why
+};
+
+const char* kind_name(MessageKind kind);
+
+// The simulation settings every evaluation of the run uses, and the config
+// they come from; its hash identifies the run in every request.
+struct Setup {
+  std::uint64_t config_hash = 0;
+  EvolutionConfig config;
+
+  template <class Archive>
+  void serialize(Archive& ar, std::uint32_t version);
+};
+
+struct Ready {
+  std::uint64_t config_hash = 0;   // of the Setup it answers
+  std::int32_t threads = 1;        // OpenMP threads the worker evaluates with
+  std::string host;
+
+  template <class Archive>
+  void serialize(Archive& ar, std::uint32_t version);
+};
+
+struct Candidate {
+  IndividualId id = 0;
+  Genome genome;
+
+  template <class Archive>
+  void serialize(Archive& ar, std::uint32_t version);
+};
+
+// Several genomes in one message when evaluations are short.
+struct EvaluationRequest {
+  std::uint64_t config_hash = 0;   // must match the worker's Setup
+  std::uint64_t request_id = 0;    // answered by the result with the same id
+  GenomeKind kind = GenomeKind::gait;
+  FitnessConfig fitness;           // settle and measured times of this evaluation
+  std::vector<Candidate> candidates;
+
+  template <class Archive>
+  void serialize(Archive& ar, std::uint32_t version);
+};
+
+enum class EvaluationStatus : std::uint8_t {
+  ok = 0,         // a valid fitness
+  invalid = 1,    // the robot diverged or cannot be built: an invalid individual
+  error = 2,      // evaluating it threw on the worker; the master may retry elsewhere
+};
+
+struct CandidateResult {
+  IndividualId id = 0;
+  EvaluationStatus status = EvaluationStatus::ok;
+  Fitness fitness;                 // valid only with status ok
+  std::string cause;               // why invalid, or what threw
+  std::uint64_t steps = 0;
+  double wall_s = 0.0;
+
+  template <class Archive>
+  void serialize(Archive& ar, std::uint32_t version);
+};
+
+struct EvaluationResult {
+  std::uint64_t request_id = 0;
+  std::int32_t worker_rank = 0;
+  double busy_s = 0.0;             // wall time the worker spent on the request
+  std::vector<CandidateResult> results;
+
+  template <class Archive>
+  void serialize(Archive& ar, std::uint32_t version);
+};
+
+// Individuals moving from one island to another: what island masters on
+// different ranks would exchange, and the unit the run file keeps populations in.
+struct Migrants {
+  std::uint32_t generation = 0;
+  std::uint32_t from = 0, to = 0;
+  std::vector<Individual> individuals;
+
+  template <class Archive>
+  void serialize(Archive& ar, std::uint32_t version);
+};
+
+struct Stop {
+  std::string reason;
+
+  template <class Archive>
+  void serialize(Archive& ar, std::uint32_t version);
+};
+
+struct Failure {
+  std::int32_t rank = 0;
+  std::string what;
+
+  template <class Archive>
+  void serialize(Archive& ar, std::uint32_t version);
+};
+
+}  // namespace springbok::proto
+
+CEREAL_CLASS_VERSION(springbok::proto::Setup, 1);
+CEREAL_CLASS_VERSION(springbok::proto::Ready, 1);
+CEREAL_CLASS_VERSION(springbok::proto::Candidate, 1);
+CEREAL_CLASS_VERSION(springbok::proto::EvaluationRequest, 1);
+CEREAL_CLASS_VERSION(springbok::proto::CandidateResult, 1);
+CEREAL_CLASS_VERSION(springbok::proto::EvaluationResult, 1);
+CEREAL_CLASS_VERSION(springbok::proto::Migrants, 1);
+CEREAL_CLASS_VERSION(springbok::proto::Stop, 1);
+CEREAL_CLASS_VERSION(springbok::proto::Failure, 1);
+
+#include "proto/messages_serialize.hpp"

@@ -1,0 +1,66 @@
+// The messages' serialize bodies (included by messages.hpp). Each checks its
+// class version: a message from a different protocol is refused by name, not
+// misread.
+#pragma once
+
+#include <string>
+
+#include "proto/version_error.hpp"
+
+namespace springbok::proto {
+
+template <class Archive>
+void Setup::serialize(Archive& ar, std::uint32_t version) {
+  require_version("Setup", version, 1);
+  ar(config_hash, config);
+}
+
+template <class Archive>
+void Ready::serialize(Archive& ar, std::uint32_t version) {
+  require_version("Ready", version, 1);
+  ar(config_hash, threads, host);
+}
+
+template <class Archive>
+void Candidate::serialize(Archive& ar, std::uint32_t version) {
+  require_version("Candidate", version, 1);
+  ar(id, genome);
+}
+
+template <class Archive>
+void EvaluationRequest::serialize(Archive& ar, std::uint32_t version) {
+  require_version("EvaluationRequest", version, 1);
+  ar(config_hash, request_id, kind, fitness, candidates);
+}
+
+template <class Archive>
+void CandidateResult::serialize(Archive& ar, std::uint32_t version) {
+  require_version("CandidateResult", version, 1);
+  ar(id, status, fitness, cause, steps, wall_s);
+}
+
+template <class Archive>
+void EvaluationResult::serialize(Archive& ar, std::uint32_t version) {
+  require_version("EvaluationResult", version, 1);
+  ar(request_id, worker_rank, busy_s, results);
+}
+
+template <class Archive>
+void Migrants::serialize(Archive& ar, std::uint32_t version) {
+  require_version("Migrants", version, 1);
+  ar(generation, from, to, individuals);
+}
+
+template <class Archive>
+void Stop::serialize(Archive& ar, std::uint32_t version) {
+  require_version("Stop", version, 1);
+  ar(reason);
+}
+
+template <class Archive>
+void Failure::serialize(Archive& ar, std::uint32_t version) {
+  require_version("Failure", version, 1);
+  ar(rank, what);
+}
+
+}  // namespace springbok::proto

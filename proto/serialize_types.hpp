@@ -1,0 +1,168 @@
+// How the evolution and simulation types are written to a cereal archive: one
+// function per type, every field, in declaration order. The messages
+// (messages.hpp) and the run file's checkpoint are made of these. A field
+// added to one of these structs must be added here, or it silently keeps its
+// default on the other side; the round-trip tests in tests/proto compare
+// every field.
+#pragma once
+
+#include <cereal/cereal.hpp>
+#include <cereal/types/array.hpp>
+#include <cereal/types/optional.hpp>
+#include <cereal/types/string.hpp>
+#include <cereal/types/variant.hpp>
+#include <cereal/types/vector.hpp>
+
+#include "core/model_spec.hpp"
+#include "evolution/archipelago.hpp"
+#include "evolution/config.hpp"
+#include "evolution/genome.hpp"
+#include "evolution/individual.hpp"
+
+namespace springbok {
+
+// --- simulation ---
+
+template <class Archive>
+void serialize(Archive& ar, SimulationParams& p) {
+  ar(p.dt, p.duration, p.integrator, p.gravity, p.damping, p.drag, p.omega, p.breathing_ramp);
+}
+
+template <class Archive>
+void serialize(Archive& ar, GroundParams& g) {
+  ar(g.enabled, g.stiffness, g.mu_s, g.mu_k, g.normal);
+}
+
+template <class Archive>
+void serialize(Archive& ar, MassSpec& m) {
+  ar(m.mass, m.position, m.velocity, m.fixed, m.locked_axes);
+}
+
+template <class Archive>
+void serialize(Archive& ar, SpringSpec& s) {
+  ar(s.a, s.b, s.k, s.rest, s.amplitude, s.phase, s.cable);
+}
+
+template <class Archive>
+void serialize(Archive& ar, ModelSpec& m) {
+  ar(m.sim, m.ground, m.masses, m.springs);
+}
+
+// --- genomes and individuals ---
+
+template <class Archive>
+void serialize(Archive& ar, MaterialTable& t) {
+  ar(t.k, t.b, t.c);
+}
+
+template <class Archive>
+void serialize(Archive& ar, GaitGenome& g) {
+  ar(g.k, g.b, g.c, g.omega);
+}
+
+template <class Archive>
+void serialize(Archive& ar, MaterialGenome& g) {
+  ar(g.table, g.cell_material, g.omega);
+}
+
+template <class Archive>
+void serialize(Archive& ar, VoxelGenome& g) {
+  ar(g.table, g.cells, g.omega);
+}
+
+template <class Archive>
+void serialize(Archive& ar, SphereGenome& g) {
+  ar(g.table, g.x, g.y, g.z, g.radius, g.material, g.omega);
+}
+
+template <class Archive>
+void serialize(Archive& ar, Fitness& f) {
+  ar(f.valid, f.value, f.distance, f.body_length, f.cause);
+}
+
+template <class Archive>
+void serialize(Archive& ar, Individual& i) {
+  ar(i.id, i.parents, i.genome, i.fitness, i.age);
+}
+
+template <class Archive>
+void serialize(Archive& ar, Island& i) {
+  ar(i.index, i.population);
+}
+
+// --- the run config ---
+
+template <class Archive>
+void serialize(Archive& ar, Range& r) {
+  ar(r.lo, r.hi);
+}
+
+template <class Archive>
+void serialize(Archive& ar, RunConfig& r) {
+  ar(r.seed, r.generations, r.max_evaluations, r.islands, r.population, r.threads);
+}
+
+template <class Archive>
+void serialize(Archive& ar, AlgorithmConfig& a) {
+  ar(a.name, a.tournament, a.elitism, a.crossover_rate, a.mutation_rate, a.survival);
+}
+
+template <class Archive>
+void serialize(Archive& ar, MigrationConfig& m) {
+  ar(m.every, m.migrants, m.topology, m.emigrants, m.replace);
+}
+
+template <class Archive>
+void serialize(Archive& ar, FitnessConfig& f) {
+  ar(f.settle, f.duration, f.per_body_length);
+}
+
+template <class Archive>
+void serialize(Archive& ar, PhysicsConfig& p) {
+  ar(p.sim, p.ground);
+}
+
+template <class Archive>
+void serialize(Archive& ar, GenomeConfig& g) {
+  ar(g.kind, g.k, g.b, g.c, g.omega, g.sigma, g.materials, g.evolve_table, g.encoding, g.grid, g.fill,
+     g.min_spheres, g.max_spheres, g.radius);
+}
+
+template <class Archive>
+void serialize(Archive& ar, BodyConfig& b) {
+  ar(b.scene, b.scene_body, b.cells, b.cell_size, b.mass_per_node);
+}
+
+template <class Archive>
+void serialize(Archive& ar, EvolutionConfig& c) {
+  ar(c.run, c.algorithm, c.migration, c.fitness, c.physics, c.genome, c.body);
+}
+
+// --- what the run file keeps of a run ---
+
+template <class Archive>
+void serialize(Archive& ar, MigrationRecord& m) {
+  ar(m.generation, m.from, m.to, m.id, m.fitness, m.replaced);
+}
+
+template <class Archive>
+void serialize(Archive& ar, IslandStats& s) {
+  ar(s.island, s.best_id, s.best, s.mean, s.diversity, s.evaluations, s.invalid);
+}
+
+template <class Archive>
+void serialize(Archive& ar, InvalidIndividual& i) {
+  ar(i.id, i.cause);
+}
+
+template <class Archive>
+void serialize(Archive& ar, GenerationReport& r) {
+  ar(r.generation, r.islands, r.invalid, r.migrations, r.evaluations_total, r.invalid_total, r.champion);
+}
+
+template <class Archive>
+void serialize(Archive& ar, ArchipelagoState& s) {
+  ar(s.islands, s.champion, s.has_champion, s.generation, s.evaluations, s.invalid, s.migrations);
+}
+
+}  // namespace springbok

@@ -1,0 +1,138 @@
+// The run file: a checkpoint read back continues the run exactly; a file that
+// is not HDF5, not springbok's, of another format version or with a damaged
+// checkpoint is refused with a message naming the file and the problem.
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "../evolution/fixtures.hpp"
+#include "evolution/genome_space.hpp"
+#include "io/run_file.hpp"
+
+namespace springbok {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("springbok_run_file_" + name); }
+
+struct Recorder final : GenerationObserver {
+  RunRecord record;
+  std::uint32_t stop_after = 0;
+  void on_generation(const GenerationReport& r, const Archipelago& a) override {
+    if (r.generation > stop_after) return;
+    record.checkpoint.history.push_back(r);
+    record.checkpoint.archipelago = a.state();
+  }
+};
+
+// a toy run stopped after generation 2, its record, and the same run to the end
+struct Runs {
+  EvolutionConfig config = test::small_gait_config();
+  RunRecord record;
+  std::string straight;
+};
+
+Runs make_runs() {
+  Runs runs;
+  runs.config.run.generations = 5;
+  auto space = make_genome_space(runs.config.genome, runs.config.body, runs.config.physics);
+  test::ToyEvaluator evaluator(runs.config.genome);
+  runs.straight = test::fingerprint(evolve(runs.config, *space, evaluator));
+  Recorder recorder;
+  recorder.stop_after = 2;
+  recorder.record.config = runs.config;
+  recorder.record.config_source = "toy.toml";
+  recorder.record.config_text = "# toy\n";
+  evolve(runs.config, *space, evaluator, &recorder);
+  runs.record = recorder.record;
+  return runs;
+}
+
+std::string error_reading(const fs::path& path) {
+  try {
+    read_run_file(path.string());
+  } catch (const RunFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunFile, ACheckpointReadBackContinuesTheRunExactly) {
+  const Runs runs = make_runs();
+  const fs::path path = temp("resume.h5");
+  write_run_file(path.string(), runs.record);
+  EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+  const RunRecord back = read_run_file(path.string());
+  EXPECT_EQ(back.config_source, "toy.toml");
+  EXPECT_EQ(back.config_text, "# toy\n");
+  EXPECT_EQ(back.checkpoint.archipelago.generation, 2u);
+  EXPECT_EQ(back.checkpoint.history.size(), 3u);
+
+  auto space = make_genome_space(back.config.genome, back.config.body, back.config.physics);
+  test::ToyEvaluator evaluator(back.config.genome);
+  const EvolutionResult resumed = evolve(back.config, *space, evaluator, nullptr, {}, &back.checkpoint);
+  EXPECT_EQ(test::fingerprint(resumed), runs.straight);
+}
+
+TEST(RunFile, ForeignOrDamagedFilesAreRefusedByName) {
+  const Runs runs = make_runs();
+
+  const fs::path text = temp("text.h5");
+  std::ofstream(text) << "not hdf5 at all";
+  EXPECT_NE(error_reading(text).find("run file " + text.string() + ": is not an HDF5 file"), std::string::npos);
+  EXPECT_NE(error_reading(temp("absent.h5")).find("no such file"), std::string::npos);
+
+  const fs::path foreign = temp("foreign.h5");
+  H5Fclose(H5Fcreate(foreign.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  EXPECT_NE(error_reading(foreign).find("is not a springbok run file (no 'format' attribute)"), std::string::npos);
+
+  // damage one byte in the middle of the checkpoint
+  const fs::path damaged = temp("damaged.h5");
+  write_run_file(damaged.string(), runs.record);
+  {
+    const hid_t file = H5Fopen(damaged.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t dataset = H5Dopen2(file, "checkpoint/state", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(dataset);
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(dataset, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+    bytes[bytes.size() / 2] ^= 0x40;
+    H5Dwrite(dataset, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+    H5Sclose(space);
+    H5Dclose(dataset);
+    H5Fclose(file);
+  }
+  EXPECT_NE(error_reading(damaged).find("the checkpoint is damaged"), std::string::npos) << error_reading(damaged);
+
+  // another format version
+  const fs::path newer = temp("newer.h5");
+  write_run_file(newer.string(), runs.record);
+  {
+    const hid_t file = H5Fopen(newer.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t attribute = H5Aopen(file, "format_version", H5P_DEFAULT);
+    const std::int32_t version = 99;
+    H5Awrite(attribute, H5T_NATIVE_INT32, &version);
+    H5Aclose(attribute);
+    H5Fclose(file);
+  }
+  EXPECT_NE(error_reading(newer).find("run-file format version 99"), std::string::npos);
+}
+
+TEST(RunFile, AFailedWriteLeavesTheLastCheckpointInPlace) {
+  const Runs runs = make_runs();
+  const fs::path dir = temp("dir");
+  fs::create_directories(dir);
+  const fs::path path = dir / "run.h5";
+  write_run_file(path.string(), runs.record);
+  // the temporary's name taken by a directory: the next write fails
+  fs::create_directories(path.string() + ".tmp");
+  EXPECT_THROW(write_run_file(path.string(), runs.record), std::runtime_error);
+  EXPECT_EQ(read_run_file(path.string()).checkpoint.archipelago.generation, 2u);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace springbok

@@ -1,0 +1,280 @@
+// The wire types: every message survives encode/decode with every field
+// intact, bit for bit; and a message that is truncated, foreign, of another
+// protocol or class version, or of an unexpected kind is refused with a
+// ProtocolError naming the sending rank and the message kind, never a crash.
+#include <bit>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "../evolution/fixtures.hpp"
+#include "proto/codec.hpp"
+
+namespace springbok::proto {
+namespace {
+
+using test::genome_bits;
+using test::spec_bits;
+
+Fitness some_fitness() {
+  Fitness f;
+  f.valid = true;
+  f.value = 0.1 + 0.2;   // not a short decimal: bits must survive
+  f.distance = 1.0 / 3.0;
+  f.body_length = 0.1;
+  f.cause = "none";
+  return f;
+}
+
+std::vector<Genome> one_genome_of_each_kind() {
+  GaitGenome gait{{1000.5, 2000.25}, {0.1, 0.2}, {3.0, 6.2}, 7.5};
+  MaterialTable table{{1e3, 2e4}, {0.0, 0.25}, {0.0, 3.14159}};
+  MaterialGenome materials{table, {0, 1, 1}, 6.1};
+  VoxelGenome voxels{table, {0, 1, 2, 0, 0, 1, 2, 2}, 6.2};
+  SphereGenome spheres{table, {0.5, 1.5}, {1.0, 2.0}, {0.25, 0.75}, {1.1, 2.2}, {1, 0}, 6.3};
+  return {gait, materials, voxels, spheres};
+}
+
+// every field set away from its default
+EvolutionConfig unusual_config() {
+  EvolutionConfig c;
+  c.run = {7, 11, 1234, 3, 9, 2};
+  c.algorithm = {Algorithm::hill_climber, 4, 2, 0.3, 0.07, Survival::afpo};
+  c.migration = {3, 2, Topology::random, EmigrantPolicy::random, ReplacementPolicy::if_better};
+  c.fitness = {0.7, 2.5, true};
+  c.physics.sim.dt = 2e-4;
+  c.physics.sim.duration = 9.0;
+  c.physics.sim.integrator = Integrator::verlet;
+  c.physics.sim.gravity = {0.1, 0.2, -9.7};
+  c.physics.sim.damping = 0.998;
+  c.physics.sim.drag = 0.01;
+  c.physics.sim.omega = 5.0;
+  c.physics.sim.breathing_ramp = 0.3;
+  c.physics.ground = {true, 5e4, 0.9, 0.7, FrictionNormal::reaction};
+  c.genome.kind = GenomeKind::materials;
+  c.genome.k = {500.0, 9000.0};
+  c.genome.b = {0.01, 0.2};
+  c.genome.c = {0.5, 6.0};
+  c.genome.omega = {3.0, 9.0};
+  c.genome.sigma = 0.2;
+  c.genome.materials = 5;
+  c.genome.evolve_table = false;
+  c.genome.encoding = MorphologyEncoding::spheres;
+  c.genome.grid = {3, 4, 5};
+  c.genome.fill = 0.4;
+  c.genome.min_spheres = 2;
+  c.genome.max_spheres = 6;
+  c.genome.radius = {0.8, 2.0};
+  c.body.scene = "body.toml";
+  c.body.scene_body = test::cube_body();
+  c.body.scene_body.masses[3].fixed = true;
+  c.body.scene_body.masses[2].locked_axes = {true, false, true};
+  c.body.scene_body.springs[5].cable = true;
+  c.body.scene_body.masses[1].velocity = {0.5, -0.25, 1.0};
+  c.body.cells = {2, 3, 1};
+  c.body.cell_size = 0.05;
+  c.body.mass_per_node = 0.2;
+  return c;
+}
+
+void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
+  EXPECT_EQ(a.run.seed, b.run.seed);
+  EXPECT_EQ(a.run.generations, b.run.generations);
+  EXPECT_EQ(a.run.max_evaluations, b.run.max_evaluations);
+  EXPECT_EQ(a.run.islands, b.run.islands);
+  EXPECT_EQ(a.run.population, b.run.population);
+  EXPECT_EQ(a.run.threads, b.run.threads);
+  EXPECT_EQ(a.algorithm.name, b.algorithm.name);
+  EXPECT_EQ(a.algorithm.tournament, b.algorithm.tournament);
+  EXPECT_EQ(a.algorithm.elitism, b.algorithm.elitism);
+  EXPECT_EQ(a.algorithm.crossover_rate, b.algorithm.crossover_rate);
+  EXPECT_EQ(a.algorithm.mutation_rate, b.algorithm.mutation_rate);
+  EXPECT_EQ(a.algorithm.survival, b.algorithm.survival);
+  EXPECT_EQ(a.migration.every, b.migration.every);
+  EXPECT_EQ(a.migration.migrants, b.migration.migrants);
+  EXPECT_EQ(a.migration.topology, b.migration.topology);
+  EXPECT_EQ(a.migration.emigrants, b.migration.emigrants);
+  EXPECT_EQ(a.migration.replace, b.migration.replace);
+  EXPECT_EQ(a.fitness.settle, b.fitness.settle);
+  EXPECT_EQ(a.fitness.duration, b.fitness.duration);
+  EXPECT_EQ(a.fitness.per_body_length, b.fitness.per_body_length);
+  ModelSpec sa, sb;   // the physics, compared through a spec's bits
+  sa.sim = a.physics.sim, sa.ground = a.physics.ground;
+  sb.sim = b.physics.sim, sb.ground = b.physics.ground;
+  EXPECT_EQ(spec_bits(sa), spec_bits(sb));
+  EXPECT_EQ(a.physics.sim.duration, b.physics.sim.duration);
+  EXPECT_EQ(a.physics.sim.breathing_ramp, b.physics.sim.breathing_ramp);
+  EXPECT_EQ(a.physics.ground.normal, b.physics.ground.normal);
+  EXPECT_EQ(a.genome.kind, b.genome.kind);
+  EXPECT_EQ(a.genome.k.lo, b.genome.k.lo);
+  EXPECT_EQ(a.genome.k.hi, b.genome.k.hi);
+  EXPECT_EQ(a.genome.b.hi, b.genome.b.hi);
+  EXPECT_EQ(a.genome.c.lo, b.genome.c.lo);
+  EXPECT_EQ(a.genome.omega.hi, b.genome.omega.hi);
+  EXPECT_EQ(a.genome.sigma, b.genome.sigma);
+  EXPECT_EQ(a.genome.materials, b.genome.materials);
+  EXPECT_EQ(a.genome.evolve_table, b.genome.evolve_table);
+  EXPECT_EQ(a.genome.encoding, b.genome.encoding);
+  EXPECT_EQ(a.genome.grid, b.genome.grid);
+  EXPECT_EQ(a.genome.fill, b.genome.fill);
+  EXPECT_EQ(a.genome.min_spheres, b.genome.min_spheres);
+  EXPECT_EQ(a.genome.max_spheres, b.genome.max_spheres);
+  EXPECT_EQ(a.genome.radius.lo, b.genome.radius.lo);
+  EXPECT_EQ(a.body.scene, b.body.scene);
+  EXPECT_EQ(spec_bits(a.body.scene_body), spec_bits(b.body.scene_body));
+  ASSERT_EQ(a.body.scene_body.masses.size(), b.body.scene_body.masses.size());
+  for (std::size_t i = 0; i < a.body.scene_body.masses.size(); ++i) {
+    EXPECT_EQ(a.body.scene_body.masses[i].fixed, b.body.scene_body.masses[i].fixed);
+    EXPECT_EQ(a.body.scene_body.masses[i].locked_axes, b.body.scene_body.masses[i].locked_axes);
+    EXPECT_EQ(a.body.scene_body.masses[i].velocity, b.body.scene_body.masses[i].velocity);
+  }
+  for (std::size_t i = 0; i < a.body.scene_body.springs.size(); ++i)
+    EXPECT_EQ(a.body.scene_body.springs[i].cable, b.body.scene_body.springs[i].cable);
+  EXPECT_EQ(a.body.cells, b.body.cells);
+  EXPECT_EQ(a.body.cell_size, b.body.cell_size);
+  EXPECT_EQ(a.body.mass_per_node, b.body.mass_per_node);
+}
+
+TEST(Messages, SetupKeepsEveryConfigField) {
+  const EvolutionConfig config = unusual_config();
+  const proto::Setup back = decode<proto::Setup>(encode(proto::Setup{config_hash(config), config}), 0);
+  EXPECT_EQ(back.config_hash, config_hash(config));
+  expect_same(config, back.config);
+  EXPECT_EQ(config_hash(back.config), config_hash(config));
+  EXPECT_NE(config_hash(config), config_hash(EvolutionConfig{}));
+}
+
+TEST(Messages, RequestKeepsEveryGenomeBitForBit) {
+  EvaluationRequest request{0xfeedu, 42, GenomeKind::morphology, {0.25, 1.5, true}, {}};
+  const auto genomes = one_genome_of_each_kind();
+  for (std::size_t i = 0; i < genomes.size(); ++i) request.candidates.push_back({make_id(1, 2, i), genomes[i]});
+  const auto back = decode<EvaluationRequest>(encode(request), 0);
+  EXPECT_EQ(back.config_hash, request.config_hash);
+  EXPECT_EQ(back.request_id, 42u);
+  EXPECT_EQ(back.kind, GenomeKind::morphology);
+  EXPECT_EQ(back.fitness.settle, 0.25);
+  EXPECT_EQ(back.fitness.duration, 1.5);
+  EXPECT_TRUE(back.fitness.per_body_length);
+  ASSERT_EQ(back.candidates.size(), genomes.size());
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    EXPECT_EQ(back.candidates[i].id, make_id(1, 2, i));
+    EXPECT_EQ(genome_bits(back.candidates[i].genome), genome_bits(genomes[i])) << i;
+  }
+}
+
+TEST(Messages, ResultKeepsStatusCauseAndCosts) {
+  EvaluationResult result{9, 3, 0.125, {}};
+  result.results.push_back({make_id(0, 1, 2), EvaluationStatus::ok, some_fitness(), "", 35000, 0.0123});
+  result.results.push_back({make_id(0, 1, 3), EvaluationStatus::invalid, Fitness::invalid("diverged: at t = 1"),
+                            "diverged: at t = 1", 120, 0.001});
+  result.results.push_back({make_id(0, 1, 4), EvaluationStatus::error, Fitness::invalid("bad_alloc"), "bad_alloc", 0, 0.0});
+  const auto back = decode<EvaluationResult>(encode(result), 3);
+  EXPECT_EQ(back.request_id, 9u);
+  EXPECT_EQ(back.worker_rank, 3);
+  EXPECT_EQ(back.busy_s, 0.125);
+  ASSERT_EQ(back.results.size(), 3u);
+  EXPECT_EQ(back.results[0].status, EvaluationStatus::ok);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(back.results[0].fitness.value),
+            std::bit_cast<std::uint64_t>(some_fitness().value));
+  EXPECT_EQ(back.results[0].fitness.distance, 1.0 / 3.0);
+  EXPECT_EQ(back.results[0].fitness.body_length, 0.1);
+  EXPECT_EQ(back.results[0].steps, 35000u);
+  EXPECT_EQ(back.results[0].wall_s, 0.0123);
+  EXPECT_EQ(back.results[1].status, EvaluationStatus::invalid);
+  EXPECT_FALSE(back.results[1].fitness.valid);
+  EXPECT_EQ(back.results[1].fitness.value, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(back.results[1].cause, "diverged: at t = 1");
+  EXPECT_EQ(back.results[2].status, EvaluationStatus::error);
+  EXPECT_EQ(back.results[2].cause, "bad_alloc");
+}
+
+TEST(Messages, MigrantsAndControlMessagesRoundTrip) {
+  Migrants m{5, 1, 2, {}};
+  const auto genomes = one_genome_of_each_kind();
+  m.individuals.push_back({make_id(1, 4, 7), {make_id(1, 3, 0), make_id(0, 3, 2)}, genomes[3], some_fitness(), 6});
+  const auto back = decode<Migrants>(encode(m), 1);
+  EXPECT_EQ(back.generation, 5u);
+  EXPECT_EQ(back.from, 1u);
+  EXPECT_EQ(back.to, 2u);
+  ASSERT_EQ(back.individuals.size(), 1u);
+  EXPECT_EQ(back.individuals[0].id, make_id(1, 4, 7));
+  EXPECT_EQ(back.individuals[0].parents, m.individuals[0].parents);
+  EXPECT_EQ(genome_bits(back.individuals[0].genome), genome_bits(genomes[3]));
+  EXPECT_EQ(back.individuals[0].age, 6u);
+
+  EXPECT_EQ(decode<Ready>(encode(Ready{77, 4, "node-12"}), 2).host, "node-12");
+  EXPECT_EQ(decode<Ready>(encode(Ready{77, 4, "node-12"}), 2).threads, 4);
+  EXPECT_EQ(decode<Stop>(encode(Stop{"done"}), 0).reason, "done");
+  const Failure f = decode<Failure>(encode(Failure{3, "cannot build the body"}), 3);
+  EXPECT_EQ(f.rank, 3);
+  EXPECT_EQ(f.what, "cannot build the body");
+}
+
+std::string error_of(const std::vector<char>& bytes, int rank) {
+  try {
+    decode<EvaluationResult>(bytes, rank);
+  } catch (const ProtocolError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+EvaluationResult sample_result() {
+  EvaluationResult result{9, 3, 0.5, {}};
+  for (int i = 0; i < 4; ++i)
+    result.results.push_back({make_id(0, 1, i), EvaluationStatus::ok, some_fitness(), "cause", 10, 0.1});
+  return result;
+}
+
+TEST(Messages, TruncatedAtAnyLengthIsAClearErrorNotACrash) {
+  const std::vector<char> bytes = encode(sample_result());
+  for (std::size_t n = 0; n < bytes.size(); ++n) {
+    const std::string e = error_of({bytes.begin(), bytes.begin() + n}, 5);
+    ASSERT_FALSE(e.empty()) << "a message cut to " << n << " of " << bytes.size() << " bytes was accepted";
+    EXPECT_NE(e.find("rank 5"), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of({bytes.begin(), bytes.begin() + 20}, 5).find("evaluation result message from rank 5"),
+            std::string::npos);
+}
+
+TEST(Messages, ForeignOtherVersionOrOtherKindIsRefusedByName) {
+  std::vector<char> bytes = encode(sample_result());
+
+  std::vector<char> foreign = bytes;
+  foreign[0] = 'X';
+  EXPECT_NE(error_of(foreign, 2).find("does not start with springbok's magic"), std::string::npos);
+
+  std::vector<char> newer = bytes;
+  newer[4] = static_cast<char>(kProtocolVersion + 1);
+  const std::string version = error_of(newer, 2);
+  EXPECT_NE(version.find("protocol version " + std::to_string(kProtocolVersion + 1)), std::string::npos) << version;
+  EXPECT_NE(version.find("evaluation result message from rank 2"), std::string::npos) << version;
+
+  std::vector<char> unknown = bytes;
+  unknown[6] = 99;
+  EXPECT_NE(error_of(unknown, 2).find("unknown kind 99"), std::string::npos);
+
+  const std::string kind = error_of(encode(Stop{"x"}), 4);
+  EXPECT_NE(kind.find("it is a stop message"), std::string::npos) << kind;
+
+  std::vector<char> longer = bytes;
+  longer.push_back(0);
+  EXPECT_NE(error_of(longer, 2).find("bytes left over"), std::string::npos);
+}
+
+TEST(Messages, AnotherClassVersionIsRefusedByName) {
+  // the portable archive starts with a byte for its byte order, then cereal
+  // writes a class's version before its first instance: the EvaluationResult's
+  // is the 4 bytes after that (little-endian)
+  std::vector<char> bytes = encode(sample_result());
+  const char version[4] = {2, 0, 0, 0};
+  std::memcpy(bytes.data() + kEnvelopeBytes + 1, version, 4);
+  const std::string e = error_of(bytes, 1);
+  EXPECT_NE(e.find("EvaluationResult is of class version 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("rank 1"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace springbok::proto

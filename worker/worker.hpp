@@ -1,0 +1,39 @@
+// A worker rank: waits for the master's Setup, builds the run's genome space,
+// then evaluates requests as they come (the next one is already queued while
+// the current one runs) and answers each with its results, until told to stop.
+// An evaluation that throws is answered as an error result for its
+// candidates and the worker keeps serving; a message it cannot read, or a
+// setup it cannot build, is reported to the master as a Failure.
+#pragma once
+
+#include <mpi.h>
+
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "evolution/config.hpp"
+#include "evolution/evaluator.hpp"
+
+namespace springbok::worker {
+
+// Evaluates a batch of candidates, one result each; may throw.
+using BatchFunction = std::function<std::vector<Result>(std::span<const Candidate>)>;
+
+// Makes a worker's batch function from the run's config. The default decodes
+// each genome and simulates the batch with OpenMP (LocalEvaluator).
+using BatchFunctionFactory = std::function<BatchFunction(const EvolutionConfig& config, int rank)>;
+
+BatchFunctionFactory simulate_batches();
+
+struct Options {
+  BatchFunctionFactory make_batch_function = simulate_batches();
+  int threads = 0;   // OpenMP threads for the simulations; 0: run.threads, else OpenMP's default
+};
+
+// Serves the master (rank 0 of comm) until it sends Stop. Returns 0 after a
+// clean stop, 1 after reporting a Failure (the master then ends the job).
+int serve(MPI_Comm comm, int rank, const std::string& host, const Options& options);
+
+}  // namespace springbok::worker
