@@ -12,12 +12,15 @@ add_library(springbok_cli STATIC
   bench_command.cpp
   tool_commands.cpp
   evolve_command.cpp
+  evolve_progress.cpp
   evolve_summary.cpp
+  run_recorder.cpp
+  console_log.cpp
 )
 target_include_directories(springbok_cli PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench springbok_evolution CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench springbok_evolution
+  springbok_master springbok_worker CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # view / render / plot run the scripts in viewer/ of this source tree
 set_source_files_properties(tool_commands.cpp PROPERTIES

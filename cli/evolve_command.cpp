@@ -5,18 +5,28 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <iostream>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
+#include "cli/console_log.hpp"
+#include "cli/evolve_progress.hpp"
 #include "cli/evolve_summary.hpp"
+#include "cli/run_recorder.hpp"
 #include "core/scene_writer.hpp"
 #include "evolution/archipelago.hpp"
 #include "evolution/config_file.hpp"
-#include "evolution/evaluator.hpp"
 #include "evolution/genome_space.hpp"
+#include "io/run_file.hpp"
+#include "master/in_process_evaluator.hpp"
+#include "master/mpi_evaluator.hpp"
+#include "mpi/endpoint.hpp"
+#include "mpi/session.hpp"
+#include "proto/codec.hpp"
+#include "worker/worker.hpp"
 
 namespace springbok {
 
@@ -27,7 +37,14 @@ class BadInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void apply_overrides(const EvolveOptions& o, EvolutionConfig& c) {
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void apply_overrides(const EvolveOptions& o, EvolutionConfig& c, bool resuming) {
+  if (resuming && (o.seed || !o.algorithm.empty()))
+    throw BadInput("--seed and --algorithm cannot change a run being resumed");
   if (o.seed) c.run.seed = *o.seed;
   if (o.generations) c.run.generations = *o.generations;
   if (o.max_evaluations) c.run.max_evaluations = *o.max_evaluations;
@@ -43,7 +60,41 @@ void apply_overrides(const EvolveOptions& o, EvolutionConfig& c) {
       throw BadInput("--algorithm: unknown algorithm '" + o.algorithm + "' (ga, hill_climber, random_search)");
   }
   if (const auto problem = validate(c))
-    throw BadInput(o.config + " with the command-line overrides: " + problem->field + ": " + problem->problem);
+    throw BadInput((resuming ? o.resume : o.config) + " with the command-line overrides: " + problem->field + ": " +
+                   problem->problem);
+}
+
+// What the run starts from: a config file, or a run file to continue.
+struct Prepared {
+  RunRecord record;                    // config, its source and text; the checkpoint when resuming
+  bool resuming = false;
+  std::unique_ptr<GenomeSpace> space;
+};
+
+Prepared prepare(const EvolveOptions& o) {
+  Prepared p;
+  if (!o.resume.empty()) {
+    if (!o.config.empty()) throw BadInput("give --config or --resume, not both: a run resumes with its own config");
+    try {
+      p.record = read_run_file(o.resume);
+    } catch (const RunFileError& e) {
+      throw BadInput(e.what());
+    }
+    p.resuming = true;
+    apply_overrides(o, p.record.config, true);
+    const std::uint32_t done = p.record.checkpoint.archipelago.generation;
+    if (done >= static_cast<std::uint32_t>(p.record.config.run.generations))
+      throw BadInput(o.resume + ": the run has done its " + std::to_string(done) +
+                     " generations; pass --generations N with N > " + std::to_string(done) + " to go on");
+  } else {
+    if (o.config.empty()) throw BadInput("--config or --resume is required");
+    p.record.config = load_config(o.config);
+    p.record.config_source = o.config;
+    p.record.config_text = read_text(o.config);
+    apply_overrides(o, p.record.config, false);
+  }
+  p.space = make_genome_space(p.record.config.genome, p.record.config.body, p.record.config.physics);
+  return p;
 }
 
 std::string format(const char* pattern, double v) {
@@ -52,63 +103,10 @@ std::string format(const char* pattern, double v) {
   return buffer;
 }
 
-std::string fitness_text(const Fitness& f, const char* unit) {
-  return f.valid ? format("%.4f", f.value) + " " + unit : std::string("invalid");
-}
-
-std::string duration_text(double seconds) {
-  const long s = std::lround(seconds);
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  return buffer;
-}
-
-// One line per island per generation, and the invalid individuals (a few).
-class ProgressLog final : public GenerationObserver {
- public:
-  ProgressLog(const EvolutionConfig& c) : config_(c), unit_(c.fitness.per_body_length ? "BL" : "m") {}
-
-  void on_generation(const GenerationReport& report, const Archipelago&) override {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    if (report.generation > 0) stepping_ += seconds;
-    const int total = config_.run.generations;
-    const double per_generation = report.generation > 0 ? stepping_ / report.generation : seconds;
-    const double eta = per_generation * (total - static_cast<int>(report.generation));
-    // the islands are evaluated as one batch: the rate is the batch's
-    std::uint64_t evaluations = 0;
-    for (const auto& s : report.islands) evaluations += s.evaluations;
-    const double rate = seconds > 0 ? evaluations / seconds : 0.0;
-    for (const auto& s : report.islands) {
-      std::cout << "gen " << report.generation << "/" << total << "  island " << s.island << "  best "
-                << fitness_text(s.best, unit_) << " (" << id_name(s.best_id) << ")  mean "
-                << (s.mean ? format("%.4f", *s.mean) + " " + unit_ : std::string("-")) << "  diversity "
-                << format("%.3f", s.diversity) << "  invalid " << s.invalid << "/" << s.evaluations << "  "
-                << format("%.1f", rate) << " eval/s  ETA "
-                << duration_text(eta) << "\n";
-    }
-    constexpr std::size_t kShown = 3;
-    for (std::size_t i = 0; i < report.invalid.size() && i < kShown; ++i)
-      std::cout << "  invalid " << id_name(report.invalid[i].id) << ": " << report.invalid[i].cause << "\n";
-    if (report.invalid.size() > kShown) std::cout << "  ... and " << report.invalid.size() - kShown << " more invalid\n";
-    for (const auto& m : report.migrations)
-      std::cout << "  migrant " << id_name(m.id) << " (" << fitness_text(m.fitness, unit_) << ") island " << m.from
-                << " -> " << m.to << ", replacing " << id_name(m.replaced) << "\n";
-    std::cout.flush();
-  }
-
- private:
-  const EvolutionConfig& config_;
-  const char* unit_;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-  double stepping_ = 0.0;
-};
-
 // The champion's robot as a scene: its settle and measured phases in one run,
 // with breathing ramping in over the settle time as during evaluation.
-void write_champion_scene(const std::string& path, const EvolutionConfig& config,
-                          const GenomeSpace& space, const Individual& champion) {
+void write_champion_scene(const std::string& path, const EvolutionConfig& config, const GenomeSpace& space,
+                          const Individual& champion) {
   ModelSpec spec = space.decode(champion.genome);
   spec.sim.duration = config.fitness.settle + config.fitness.duration;
   spec.sim.breathing_ramp = config.fitness.settle;
@@ -121,60 +119,144 @@ void write_champion_scene(const std::string& path, const EvolutionConfig& config
   if (!out) throw std::runtime_error("cannot write the champion scene " + path);
 }
 
-}  // namespace
+// Rank 0's part, whatever evaluates: the GA, the log, the run file, the outputs.
+int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
+          std::function<const master::DispatchStats&()> dispatch, const std::string& where) {
+  const EvolutionConfig& config = p.record.config;
+  const int threads = config.run.threads > 0 ? config.run.threads : omp_get_max_threads();
+  spdlog::info("springbok evolve: {}, {}, {} islands x {}, {} generations, seed {}, {}{}", kind_name(config.genome),
+               algorithm_name(config.algorithm), config.run.islands, config.run.population, config.run.generations,
+               config.run.seed, where, p.resuming ? fmt::format(", resuming {} after generation {}", o.resume,
+                                                                p.record.checkpoint.archipelago.generation)
+                                                  : std::string());
+  (void)threads;
+  ProgressLog log(config, std::move(dispatch));
+  std::unique_ptr<RunRecorder> recorder;
+  const std::string out = !o.out.empty() ? o.out : o.resume;   // a resumed run goes on writing its file
+  if (!out.empty()) recorder = std::make_unique<RunRecorder>(out, p.record, o.checkpoint_every);
 
-int run_evolve(const EvolveOptions& o) {
-  EvolutionConfig config;
-  std::unique_ptr<GenomeSpace> space;
-  try {
-    config = load_config(o.config);
-    apply_overrides(o, config);
-    space = make_genome_space(config.genome, config.body, config.physics);
-  } catch (const std::exception& e) {
-    std::cerr << "springbok evolve: " << e.what() << "\n";
-    return 2;
+  // both observers see every generation: the log first, then the file
+  struct Both final : GenerationObserver {
+    GenerationObserver* a;
+    GenerationObserver* b;
+    void on_generation(const GenerationReport& r, const Archipelago& x) override {
+      a->on_generation(r, x);
+      if (b) b->on_generation(r, x);
+    }
+  } observers;
+  observers.a = &log;
+  observers.b = recorder.get();
+
+  const auto start = std::chrono::steady_clock::now();
+  const EvolutionResult result = evolve(config, *p.space, evaluator, &observers, {},
+                                        p.resuming ? &p.record.checkpoint : nullptr);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (recorder) {
+    recorder->finish();
+    spdlog::info("run file {}", out);
   }
 
+  const char* unit = config.fitness.per_body_length ? "body lengths" : "m";
+  std::string line = "champion " + id_name(result.champion.id) + ": " + fitness_text(result.champion.fitness, unit);
+  if (config.fitness.per_body_length && result.champion.fitness.valid)
+    line += " (" + format("%.4f", result.champion.fitness.distance) + " m)";
+  spdlog::info("{} after {} evaluations ({} invalid) in {:.1f} s", line, result.evaluations, result.invalid, wall);
+
+  if (!o.champion_scene.empty()) {
+    write_champion_scene(o.champion_scene, config, *p.space, result.champion);
+    spdlog::info("champion scene {}", o.champion_scene);
+  }
+  if (!o.summary.empty()) {
+    std::ofstream summary(o.summary, std::ios::binary);
+    summary << evolve_summary_json(config, result).dump(2) << "\n";
+    if (!summary) throw std::runtime_error("cannot write the summary " + o.summary);
+    spdlog::info("summary {}", o.summary);
+  }
+  return 0;
+}
+
+int run_alone(const EvolveOptions& o) {
+  Prepared p;
   try {
-    const int threads = config.run.threads > 0 ? config.run.threads : omp_get_max_threads();
-    std::cout << "springbok evolve: " << kind_name(config.genome) << ", " << algorithm_name(config.algorithm) << ", "
-              << config.run.islands << " islands x " << config.run.population << ", " << config.run.generations
-              << " generations, seed " << config.run.seed << ", " << threads << " thread" << (threads == 1 ? "" : "s")
-              << "\n";
-    LocalEvaluator evaluator(*space, config.fitness, {config.run.threads, 10000});
-    ProgressLog log(config);
-    const auto start = std::chrono::steady_clock::now();
-    const EvolutionResult result = evolve(config, *space, evaluator, &log);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-    const char* unit = config.fitness.per_body_length ? "body lengths" : "m";
-    std::cout << "champion " << id_name(result.champion.id) << ": " << fitness_text(result.champion.fitness, unit);
-    if (config.fitness.per_body_length && result.champion.fitness.valid)
-      std::cout << " (" << format("%.4f", result.champion.fitness.distance) << " m)";
-    std::cout << " after " << result.evaluations << " evaluations (" << result.invalid << " invalid) in "
-              << format("%.1f", wall) << " s\n";
-
-    if (!o.champion_scene.empty()) {
-      write_champion_scene(o.champion_scene, config, *space, result.champion);
-      std::cout << "champion scene " << o.champion_scene << "\n";
-    }
-    if (!o.summary.empty()) {
-      std::ofstream out(o.summary, std::ios::binary);
-      out << evolve_summary_json(config, result).dump(2) << "\n";
-      if (!out) throw std::runtime_error("cannot write the summary " + o.summary);
-      std::cout << "summary " << o.summary << "\n";
-    }
-    return 0;
+    p = prepare(o);
   } catch (const std::exception& e) {
-    std::cerr << "springbok evolve: " << e.what() << "\n";
+    spdlog::error("springbok evolve: {}", e.what());
+    return 2;
+  }
+  try {
+    const EvolutionConfig& c = p.record.config;
+    const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
+    master::InProcessEvaluator evaluator(*p.space, c.fitness, {c.run.threads, 10000});
+    return drive(o, p, evaluator, [&]() -> const master::DispatchStats& { return evaluator.last(); },
+                 fmt::format("in-process, {} thread{}", threads, threads == 1 ? "" : "s"));
+  } catch (const std::exception& e) {
+    spdlog::error("springbok evolve: {}", e.what());
     return 1;
   }
 }
 
-void add_evolve_command(CLI::App& app, int& exit_code) {
+int run_master(const EvolveOptions& o, const mpi::Session& session) {
+  std::vector<int> workers;
+  for (int r = 1; r < session.size(); ++r) workers.push_back(r);
+  mpi::Endpoint endpoint(MPI_COMM_WORLD, workers);
+  Prepared p;
+  try {
+    p = prepare(o);
+  } catch (const std::exception& e) {
+    spdlog::error("springbok evolve: {}", e.what());
+    // the workers wait for a setup: tell them instead that there is no run
+    const std::vector<char> stop = proto::encode(proto::Stop{"bad input on rank 0"});
+    for (const int w : workers) endpoint.send(w, stop);
+    endpoint.flush();
+    return 2;
+  }
+  try {
+    master::MpiEvaluator evaluator(endpoint, workers, p.record.config);
+    int threads = 0;
+    for (const auto& w : evaluator.workers()) threads += w.threads;
+    const int code = drive(o, p, evaluator, [&]() -> const master::DispatchStats& { return evaluator.last(); },
+                           fmt::format("{} workers, {} threads", workers.size(), threads));
+    const master::DispatchStats& t = evaluator.total();
+    spdlog::info("master: {:.1f} us CPU per evaluation, {:.1f} us per message ({} messages, {} requests); "
+                 "workers {:.1f}% busy over the evaluations",
+                 t.evaluations ? 1e6 * t.master_cpu_s / t.evaluations : 0.0,
+                 t.messages ? 1e6 * t.master_cpu_s / t.messages : 0.0, t.messages, t.requests, 100 * t.utilisation());
+    evaluator.stop("done");
+    return code;
+  } catch (const master::RankFailure& e) {
+    spdlog::error("springbok evolve: rank {} failed: {}", e.rank(), e.what());
+  } catch (const std::exception& e) {
+    spdlog::error("springbok evolve: rank 0: {}", e.what());
+  }
+  // Ranks may be mid-evaluation or stuck; waiting for them could hang. The run
+  // file holds the last checkpoint, written before this generation began.
+  spdlog::default_logger()->flush();
+  session.abort(1);
+}
+
+}  // namespace
+
+int run_evolve(const EvolveOptions& o, const worker::BatchFunctionFactory& evaluate) {
+  use_console_log();
+  if (!mpi::launched_by_mpi()) return run_alone(o);
+  mpi::Session session;
+  if (session.size() == 1) return run_alone(o);
+  if (session.rank() == 0) return run_master(o, session);
+  // workers log only what goes wrong, to stderr, naming their rank
+  use_console_log("rank " + std::to_string(session.rank()) + ": ");
+  spdlog::set_level(spdlog::level::warn);
+  worker::Options options;
+  options.make_batch_function = evaluate;
+  if (o.threads) options.threads = *o.threads;
+  return worker::serve(MPI_COMM_WORLD, session.rank(), session.host(), options);
+}
+
+void add_evolve_command(CLI::App& app, int& exit_code, worker::BatchFunctionFactory evaluate) {
   auto options = std::make_shared<EvolveOptions>();
   CLI::App* cmd = app.add_subcommand("evolve", "Evolve robots as a run config says (see docs/EVOLUTION.md)");
-  cmd->add_option("--config", options->config, "Run config TOML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--config", options->config, "Run config TOML file")->check(CLI::ExistingFile);
+  cmd->add_option("--resume", options->resume, "Continue the run of this run file (written by --out)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--seed", options->seed, "Override run.seed");
   cmd->add_option("--generations", options->generations, "Override run.generations")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-evaluations", options->max_evaluations,
@@ -185,7 +267,11 @@ void add_evolve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--summary", options->summary, "Write a JSON summary of the run (no timings)");
   cmd->add_option("--champion-scene", options->champion_scene,
                   "Write the champion as a scene file, to simulate, view or render");
-  cmd->callback([options, &exit_code] { exit_code = run_evolve(*options); });
+  cmd->add_option("--out", options->out, "Write the run file (history and checkpoint, HDF5)");
+  cmd->add_option("--checkpoint-every", options->checkpoint_every,
+                  "Generations between checkpoints in the run file (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([options, &exit_code, evaluate] { exit_code = run_evolve(*options, evaluate); });
 }
 
 }  // namespace springbok

@@ -1,11 +1,15 @@
 // `springbok evolve --config CONFIG.toml [--seed S] [--generations G]
 //  [--summary FILE.json] [--champion-scene FILE.toml] [--algorithm A]
-//  [--max-evaluations N] [--threads N]`
+//  [--max-evaluations N] [--threads N] [--out RUN.h5 [--checkpoint-every N]]`
+// and `springbok evolve --resume RUN.h5 [--generations G] ...`. Under mpirun
+// with several ranks, rank 0 runs the GA and the others evaluate.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
+
+#include "worker/worker.hpp"
 
 namespace CLI {
 class App;
@@ -15,6 +19,9 @@ namespace springbok {
 
 struct EvolveOptions {
   std::string config;                    // run config (see docs/EVOLUTION.md)
+  std::string resume;                    // a run file to continue, instead of a config
+  std::string out;                       // the run file to write, empty for none
+  int checkpoint_every = 1;              // generations between checkpoints in the run file
   std::optional<std::uint64_t> seed;     // overrides run.seed
   std::optional<int> generations;        // overrides run.generations
   std::optional<std::uint64_t> max_evaluations;   // overrides run.max_evaluations
@@ -25,10 +32,13 @@ struct EvolveOptions {
 };
 
 // Exit codes: 0 done, 1 an error while running (e.g. the summary cannot be
-// written), 2 bad input (the config, an override).
-int run_evolve(const EvolveOptions& options);
+// written, a rank failed), 2 bad input (the config, an override, the run file).
+// Worker ranks evaluate with `evaluate` (the simulator; tests inject faults).
+int run_evolve(const EvolveOptions& options,
+               const worker::BatchFunctionFactory& evaluate = worker::simulate_batches());
 
 // Registers the subcommand; `exit_code` receives run_evolve's result.
-void add_evolve_command(CLI::App& app, int& exit_code);
+void add_evolve_command(CLI::App& app, int& exit_code,
+                        worker::BatchFunctionFactory evaluate = worker::simulate_batches());
 
 }  // namespace springbok

@@ -18,4 +18,5 @@ add_subdirectory(cli)
 add_subdirectory(viewer)
 add_subdirectory(evolution)
 add_subdirectory(proto)
+add_subdirectory(mpi)
 

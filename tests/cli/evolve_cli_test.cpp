@@ -69,7 +69,8 @@ TEST(EvolveCli, SummaryHasTheDocumentedFields) {
   EXPECT_EQ(j.dump().find("wall"), std::string::npos);   // no timings
   // the log: a line per generation per island
   EXPECT_NE(o.out.find("gen 2/2  island 1  best"), std::string::npos) << o.out;
-  EXPECT_NE(o.out.find("eval/s  ETA"), std::string::npos);
+  EXPECT_NE(o.out.find("eval/s  eval p50"), std::string::npos);
+  EXPECT_NE(o.out.find("ETA"), std::string::npos);
 }
 
 TEST(EvolveCli, EveryExampleConfigStarts) {

@@ -1,0 +1,14 @@
+# Distributed runs under mpirun, started with launch/local.sh as a user would.
+add_executable(mpi_fault_runner fault_runner.cpp)
+target_link_libraries(mpi_fault_runner PRIVATE springbok_cli)
+
+foreach(case determinism_gait determinism_morphology two_ranks three_ranks_resume kill_and_resume
+             worker_throws genome_throws worker_setup_fails worker_dies bad_input_ends_every_rank)
+  add_test(NAME mpi_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${case})
+  set_tests_properties(mpi_${case} PROPERTIES
+    LABELS mpi
+    TIMEOUT 600
+    # two cores: distributed cases run one at a time, not beside each other
+    RESOURCE_LOCK mpi
+    ENVIRONMENT "SPRINGBOK_EXE=$<TARGET_FILE:springbok>;FAULT_RUNNER=$<TARGET_FILE:mpi_fault_runner>;SOURCE_DIR=${PROJECT_SOURCE_DIR};WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cases")
+endforeach()

@@ -1,0 +1,139 @@
+#!/usr/bin/env bash
+# The distributed runs, as a user starts them (launch/local.sh), one case per
+# ctest entry: bash run_case.sh CASE. Needs SPRINGBOK_EXE, FAULT_RUNNER,
+# SOURCE_DIR and WORK_DIR in the environment.
+set -euo pipefail
+case_name=$1
+src=$SOURCE_DIR
+work=$WORK_DIR/$case_name
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+local_sh=$src/launch/local.sh
+gait=$src/tests/mpi/tiny_gait.toml
+morphology=$src/tests/mpi/tiny_morphology.toml
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+same() { cmp -s "$1" "$2" || { diff <(head -c 3000 "$1") <(head -c 3000 "$2") >&2 || true; fail "$1 and $2 differ"; }; }
+# a job must end by itself: a hang is a failure, not a wait
+ranks() { local n=$1; shift; timeout 120 "$local_sh" "$n" "$@"; }
+expect_in() { grep -q -- "$1" "$2" || { cat "$2" >&2; fail "'$1' not in $2"; }; }
+
+# the in-process run every distributed one must equal
+reference() { "$SPRINGBOK_EXE" evolve --config "$1" --threads 1 --summary reference.json >reference.log; }
+
+case $case_name in
+  determinism_gait | determinism_morphology)
+    config=$gait
+    [ "$case_name" = determinism_morphology ] && config=$morphology
+    reference "$config"
+    for n in 1 2 3 4; do
+      for threads in 1 2; do
+        OMP_NUM_THREADS=$threads ranks "$n" evolve --config "$config" --summary "s$n.$threads.json" >"log$n.$threads"
+        same reference.json "s$n.$threads.json"
+      done
+    done
+    echo "identical summaries, populations included, at 1-4 ranks x 1-2 threads"
+    ;;
+
+  two_ranks)
+    ranks 2 evolve --config "$gait" --out run.h5 --summary s.json --champion-scene champion.toml >log
+    expect_in "1 workers" log
+    expect_in "% busy" log
+    expect_in "master: .* us CPU per evaluation" log
+    [ -s run.h5 ] || fail "no run file"
+    "$SPRINGBOK_EXE" simulate champion.toml --json >champion.json || fail "the champion scene does not simulate"
+    ;;
+
+  three_ranks_resume)
+    reference "$gait"
+    ranks 3 evolve --config "$gait" --generations 2 --out run.h5 >first.log
+    ranks 3 evolve --resume run.h5 --generations 4 --summary resumed.json >second.log
+    expect_in "resuming run.h5 after generation 2" second.log
+    same reference.json resumed.json
+    # resumed in-process from a file the distributed run wrote: the same again
+    ranks 3 evolve --config "$gait" --generations 2 --out run2.h5 >third.log
+    "$SPRINGBOK_EXE" evolve --resume run2.h5 --generations 4 --summary resumed2.json >fourth.log
+    same reference.json resumed2.json
+    ;;
+
+  kill_and_resume)
+    # killed at whatever point, the run resumes from its last checkpoint to the same end
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 12 --threads 1 --summary reference.json >reference.log
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 12 --threads 1 --out run.h5 >killed.log &
+    pid=$!
+    for _ in $(seq 1 600); do
+      grep -q "^gen 4/12" killed.log 2>/dev/null && break
+      sleep 0.05
+    done
+    kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed"
+    wait "$pid" 2>/dev/null || true
+    [ -s run.h5 ] || fail "no run file after the kill"
+    [ ! -e run.h5.tmp ] || echo "(a half-written run.h5.tmp was left beside it, as expected of a kill mid-write)"
+    "$SPRINGBOK_EXE" evolve --resume run.h5 --summary resumed.json >resumed.log
+    expect_in "resuming run.h5 after generation" resumed.log
+    same reference.json resumed.json
+    ;;
+
+  worker_throws)
+    reference "$gait"
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=throw-on-rank:2 \
+      ranks 3 evolve --config "$gait" --summary s.json >log 2>err
+    expect_in "threw on rank 2: planted fault; retrying on another worker" err
+    same reference.json s.json
+    ;;
+
+  genome_throws)
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=throw-on-individual:3 \
+      ranks 3 evolve --config "$gait" --summary s.json >log 2>err
+    expect_in "evaluating i0.g1.n3 threw on ranks" err
+    expect_in "it counts as invalid" err
+    expect_in "invalid i0.g1.n3: evaluation threw on rank .: planted fault for one individual" log
+    grep -q '"invalid": 1' s.json || fail "the summary does not count the invalid individual"
+    ;;
+
+  worker_setup_fails)
+    set +e
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=setup-fails-on-rank:2 \
+      ranks 3 evolve --config "$gait" >log 2>err
+    code=$?
+    set -e
+    [ "$code" -ne 0 ] && [ "$code" -ne 124 ] || fail "exit code $code (124: it hung)"
+    expect_in "rank 2 failed: rank 2 (.*): planted setup failure" err
+    ;;
+
+  worker_dies)
+    reference "$gait"
+    set +e
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=exit-on-rank:2:12 \
+      ranks 3 evolve --config "$gait" --out run.h5 >log 2>err
+    code=$?
+    set -e
+    [ "$code" -ne 0 ] && [ "$code" -ne 124 ] || fail "exit code $code (124: it hung)"
+    expect_in "rank 2: planted exit" err
+    [ -s run.h5 ] || fail "the run file written before the failure is gone"
+    # nothing written before the failure is lost: the run goes on from its checkpoint
+    ranks 2 evolve --resume run.h5 --summary resumed.json >resumed.log
+    same reference.json resumed.json
+    ;;
+
+  bad_input_ends_every_rank)
+    printf '[genome]\nkind = "gait"\n[run]\npopulaton = 4\n' >bad.toml
+    set +e
+    ranks 3 evolve --config bad.toml >log 2>err
+    code=$?
+    set -e
+    [ "$code" -eq 2 ] || fail "exit code $code, not 2"
+    expect_in "bad.toml:4:1: run.populaton: unknown key" err
+    echo "not hdf5" >not.h5
+    set +e
+    ranks 2 evolve --resume not.h5 >log2 2>err2
+    code=$?
+    set -e
+    [ "$code" -eq 2 ] || fail "exit code $code, not 2"
+    expect_in "run file not.h5: is not an HDF5 file" err2
+    ;;
+
+  *)
+    fail "unknown case $case_name"
+    ;;
+esac
+echo "PASS $case_name"
