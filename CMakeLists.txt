@@ -23,6 +23,7 @@ endif()
 
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)

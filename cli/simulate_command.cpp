@@ -42,7 +42,7 @@ void apply_overrides(const SimulateOptions& o, ModelSpec& spec) {
     auto integrator = integrator_from_name(o.integrator);
     if (!integrator)
       throw SceneError("--integrator: unknown integrator '" + o.integrator +
-                       "' (explicit_euler, symplectic_euler, verlet, rk4)");
+                       "' (explicit_euler, symplectic_euler, verlet, rk4, implicit_euler)");
     spec.sim.integrator = *integrator;
   }
 }
@@ -103,7 +103,8 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o, int& exit_code) {
   cmd->add_option("--dt", o.dt, "Override simulation.dt [s]");
   cmd->add_option("--duration", o.duration, "Override simulation.duration [s]");
   cmd->add_option("--integrator", o.integrator,
-                  "Override simulation.integrator (explicit_euler, symplectic_euler, verlet, rk4)");
+                  "Override simulation.integrator (explicit_euler, symplectic_euler, verlet, rk4, "
+                  "implicit_euler)");
   cmd->callback([&] { exit_code = run_simulate(o); });
 }
 

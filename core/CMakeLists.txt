@@ -6,6 +6,8 @@ add_library(springbok_core
   forces.cpp
   impulses.cpp
   step.cpp
+  stiffness.cpp
+  implicit_euler.cpp
   symplectic_kernel.cpp
   energy.cpp
   simulation.cpp
@@ -15,5 +17,6 @@ add_library(springbok_core
   scene_writer.cpp
 )
 target_include_directories(springbok_core PUBLIC ${PROJECT_SOURCE_DIR})
-# PUBLIC: strict_toml.hpp, which evolution/ reads its configs with, speaks toml++ types
-target_link_libraries(springbok_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)
+# PUBLIC: strict_toml.hpp, which evolution/ reads its configs with, speaks toml++ types,
+# and stiffness.hpp Eigen's sparse matrices
+target_link_libraries(springbok_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus Eigen3::Eigen)

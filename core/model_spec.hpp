@@ -12,7 +12,7 @@ namespace springbok {
 
 using Vec3 = std::array<double, 3>;
 
-enum class Integrator { explicit_euler, symplectic_euler, verlet, rk4 };
+enum class Integrator { explicit_euler, symplectic_euler, verlet, rk4, implicit_euler };
 
 // Which force presses a node into the ground for Coulomb friction.
 //  applied:  the downward component of the node's forces other than the ground's

@@ -93,7 +93,8 @@ SimulationParams read_simulation(const Errors& err, const toml::table& root) {
                             {{"explicit_euler", Integrator::explicit_euler},
                              {"symplectic_euler", Integrator::symplectic_euler},
                              {"verlet", Integrator::verlet},
-                             {"rk4", Integrator::rk4}});
+                             {"rk4", Integrator::rk4},
+                             {"implicit_euler", Integrator::implicit_euler}});
   sim.gravity = t.vec3("gravity", sim.gravity);
   sim.damping = bounded_number(t, "damping", sim.damping, Bound::fraction);
   sim.drag = bounded_number(t, "drag", sim.drag, Bound::non_negative);

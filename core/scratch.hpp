@@ -2,11 +2,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace springbok {
 
 struct Model;
+struct ImplicitEulerWorkspace;
 
 struct StepScratch {
   // per spring: force on endpoint a (endpoint b gets the opposite) [N] (n_springs)
@@ -35,6 +37,9 @@ struct StepScratch {
   // them afterwards (no impulse, no velocity-dependent force).
   bool forces_valid = false;
   double forces_time = 0.0;
+
+  // implicit Euler's matrices and factorisation; null for the other integrators
+  std::shared_ptr<ImplicitEulerWorkspace> implicit;
 
   // divergence bounds (set by the run) and the verdict of a step that checked
   // them itself: a step that leaves `checked` false is checked by the run

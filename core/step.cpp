@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/forces.hpp"
+#include "core/implicit_euler.hpp"
 #include "core/impulses.hpp"
 #include "core/model.hpp"
 #include "core/parallel_for.hpp"
@@ -21,6 +22,7 @@ StepScratch make_scratch(const Model& m) {
                   &s.qz, &s.gx, &s.gy, &s.gz, &s.sx, &s.sy, &s.sz, &s.svx, &s.svy, &s.svz})
     v->assign(n, 0.0);
   s.at_rest.assign(n, 0);
+  if (m.sim.integrator == Integrator::implicit_euler) s.implicit = make_implicit_euler_workspace(m);
   return s;
 }
 
@@ -200,6 +202,7 @@ int step(const Model& m, State& st, StepScratch& s, bool track_energy) {
     case Integrator::symplectic_euler: evaluations = symplectic_euler(m, st, s, track_energy); break;
     case Integrator::verlet: evaluations = verlet(m, st, s, track_energy); break;
     case Integrator::rk4: evaluations = rk4(m, st, s, track_energy); break;
+    case Integrator::implicit_euler: evaluations = implicit_euler_step(m, st, s, track_energy); break;
   }
   st.t += m.sim.dt;
   return evaluations;
@@ -211,13 +214,14 @@ std::string_view integrator_name(Integrator integrator) {
     case Integrator::symplectic_euler: return "symplectic_euler";
     case Integrator::verlet: return "verlet";
     case Integrator::rk4: return "rk4";
+    case Integrator::implicit_euler: return "implicit_euler";
   }
   return "unknown";
 }
 
 std::optional<Integrator> integrator_from_name(std::string_view name) {
   for (auto i : {Integrator::explicit_euler, Integrator::symplectic_euler, Integrator::verlet,
-                 Integrator::rk4})
+                 Integrator::rk4, Integrator::implicit_euler})
     if (integrator_name(i) == name) return i;
   return std::nullopt;
 }

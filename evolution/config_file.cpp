@@ -103,7 +103,8 @@ void read_physics(const Errors& err, const toml::table& root, PhysicsConfig& p) 
                               {{"explicit_euler", Integrator::explicit_euler},
                                {"symplectic_euler", Integrator::symplectic_euler},
                                {"verlet", Integrator::verlet},
-                               {"rk4", Integrator::rk4}});
+                               {"rk4", Integrator::rk4},
+                               {"implicit_euler", Integrator::implicit_euler}});
   p.sim.gravity = s.vec3("gravity", p.sim.gravity);
   p.sim.damping = s.number("damping", p.sim.damping);
   p.sim.drag = s.number("drag", p.sim.drag);

@@ -39,7 +39,7 @@ TEST_P(Diverges, NotAtAStableStep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Diverges,
-                         ::testing::ValuesIn(testing::kAllIntegrators), testing::integrator_case_name);
+                         ::testing::ValuesIn(testing::kConditionallyStable), testing::integrator_case_name);
 
 }  // namespace
 }  // namespace springbok

@@ -12,7 +12,12 @@
 
 namespace springbok::testing {
 
-inline constexpr std::array<Integrator, 4> kAllIntegrators{
+inline constexpr std::array<Integrator, 5> kAllIntegrators{
+    Integrator::explicit_euler, Integrator::symplectic_euler, Integrator::verlet, Integrator::rk4,
+    Integrator::implicit_euler};
+
+// The integrators with a finite stability limit: they blow up when dt is too large.
+inline constexpr std::array<Integrator, 4> kConditionallyStable{
     Integrator::explicit_euler, Integrator::symplectic_euler, Integrator::verlet, Integrator::rk4};
 
 inline std::string integrator_case_name(const ::testing::TestParamInfo<Integrator>& info) {

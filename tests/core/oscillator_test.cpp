@@ -95,7 +95,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(OrderCase{Integrator::explicit_euler, 2e-5, 1.0},
                       OrderCase{Integrator::symplectic_euler, 2e-4, 1.0},
                       OrderCase{Integrator::verlet, 1e-3, 2.0},
-                      OrderCase{Integrator::rk4, 2e-3, 4.0}),
+                      OrderCase{Integrator::rk4, 2e-3, 4.0},
+                      OrderCase{Integrator::implicit_euler, 2e-5, 1.0}),
     [](const auto& info) { return std::string(integrator_name(info.param.integrator)); });
 
 }  // namespace
