@@ -8,6 +8,7 @@ add_library(springbok_core
   step.cpp
   stiffness.cpp
   implicit_euler.cpp
+  stability.cpp
   symplectic_kernel.cpp
   energy.cpp
   simulation.cpp

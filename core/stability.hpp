@@ -1,0 +1,39 @@
+// How large a time step the integrators tolerate: the highest natural frequency
+// omega_max of the linearised model, and each integrator's limit dt < c / omega_max.
+#pragma once
+
+#include "core/model_spec.hpp"
+#include "core/stiffness.hpp"
+
+namespace springbok {
+
+struct Model;
+struct State;
+
+// Largest sqrt of an eigenvalue of M^-1 K [rad/s], K the stiffness at the state
+// (springs at L0(state.t), slack cables excluded, compressed springs' negative
+// transverse stiffness clamped at 0 as in core/stiffness.hpp, the ground's K_G on
+// z for the nodes `contact` names; by default those at or below the plane).
+// Anchored nodes and locked axes are removed. Models up to kDenseDofs dofs take
+// every eigenvalue of M^-1/2 K M^-1/2 (Eigen's dense SelfAdjointEigenSolver);
+// larger ones the largest Ritz value of kLanczosSteps steps of Lanczos with full
+// reorthogonalisation on the sparse matrix, which approaches omega_max from below.
+enum class EigenMethod { automatic, dense, lanczos };
+double max_natural_frequency(const Model& model, const State& state,
+                             ContactStiffness contact = ContactStiffness::in_contact,
+                             EigenMethod method = EigenMethod::automatic);
+
+inline constexpr int kDenseDofs = 1500;
+inline constexpr int kLanczosSteps = 120;
+
+// The largest stable dt for a linear oscillation at omega [s]:
+//   symplectic Euler, Verlet   2 / omega
+//   RK4                        2.785 / omega: the real-axis limit of its stability
+//                              region; on the imaginary axis (undamped springs) it
+//                              reaches 2 sqrt 2 / omega = 2.828 / omega, so this is
+//                              slightly conservative
+//   explicit Euler             0: without damping it grows energy at every dt
+//   implicit Euler             +infinity: stable at every dt
+double stability_limit(Integrator integrator, double omega_max);
+
+}  // namespace springbok
