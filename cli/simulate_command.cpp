@@ -29,14 +29,23 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
+// the time step is resolved after the overrides: --dt and --integrator change the check
 Scene load_scene(const SimulateOptions& o) {
+  const SceneOptions deferred{.resolve_time_step = false};
   if (o.scene_path.empty())
-    return parse_scene(builtin::walking_cube_text, builtin::walking_cube_source);
-  return parse_scene(read_file(o.scene_path), o.scene_path);
+    return parse_scene(builtin::walking_cube_text, builtin::walking_cube_source, deferred);
+  return parse_scene(read_file(o.scene_path), o.scene_path, deferred);
 }
 
-void apply_overrides(const SimulateOptions& o, ModelSpec& spec) {
-  if (o.dt) spec.sim.dt = *o.dt;
+void apply_overrides(const SimulateOptions& o, Scene& scene) {
+  ModelSpec& spec = scene.spec;
+  if (o.dt) {
+    if (!(*o.dt > 0.0)) throw SceneError("--dt: must be > 0");
+    spec.sim.dt = *o.dt;
+    scene.time_step.automatic = false;
+    scene.time_step.dt_origin = "--dt";
+  }
+  if (o.allow_unstable_dt) scene.time_step.allow_unstable = true;
   if (o.duration) spec.sim.duration = *o.duration;
   if (!o.integrator.empty()) {
     auto integrator = integrator_from_name(o.integrator);
@@ -54,7 +63,9 @@ int run_simulate(const SimulateOptions& o) {
   Model model;
   try {
     scene = load_scene(o);
-    apply_overrides(o, scene.spec);
+    apply_overrides(o, scene);
+    resolve_time_step(scene);
+    for (const std::string& warning : scene.warnings) std::cerr << "springbok simulate: warning: " << warning << "\n";
     model = build_model(scene.spec);
   } catch (const std::exception& e) {
     std::cerr << "springbok simulate: " << e.what() << "\n";
@@ -105,6 +116,8 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o, int& exit_code) {
   cmd->add_option("--integrator", o.integrator,
                   "Override simulation.integrator (explicit_euler, symplectic_euler, verlet, rk4, "
                   "implicit_euler)");
+  cmd->add_flag("--allow-unstable-dt", o.allow_unstable_dt,
+                "Run a dt above the integrator's stability limit (simulation.allow_unstable_dt)");
   cmd->callback([&] { exit_code = run_simulate(o); });
 }
 

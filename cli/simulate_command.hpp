@@ -18,6 +18,7 @@ struct SimulateOptions {
   bool json = false;
   std::optional<double> dt, duration;   // override the scene's values
   std::string integrator;               // override the scene's integrator
+  bool allow_unstable_dt = false;       // run a dt above the integrator's stability limit
 };
 
 // Exit codes: 0 ok, 1 an error while running (e.g. the trajectory cannot be

@@ -15,6 +15,7 @@ add_library(springbok_core
   batch.cpp
   strict_toml.cpp
   scene.cpp
+  scene_time_step.cpp
   scene_writer.cpp
 )
 target_include_directories(springbok_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -80,14 +80,35 @@ void check_top_level(const Errors& err, const toml::table& root) {
 
 // ---------------------------------------------------------------- simulation, ground, meta
 
-SimulationParams read_simulation(const Errors& err, const toml::table& root) {
+// a placeholder dt until resolve_time_step picks one for dt = "auto"
+constexpr double kPlaceholderDt = 1e-4;
+
+double read_dt(const TableReader& t, TimeStepRule& rule) {
+  const toml::node& n = t.required("dt");
+  if (const auto* text = n.as_string()) {
+    if (text->get() != "auto")
+      t.fail("dt", "expected a number [s] or \"auto\", got the string \"" + text->get() + "\"");
+    rule.automatic = true;
+    return kPlaceholderDt;
+  }
+  return required_number(t, "dt", Bound::positive);
+}
+
+SimulationParams read_simulation(const Errors& err, const toml::table& root, TimeStepRule& rule) {
   const TableReader t = top_level_table(
       err, root, "simulation",
-      {"dt", "duration", "integrator", "gravity", "damping", "drag", "omega", "breathing_ramp"});
+      {"dt", "dt_fraction", "allow_unstable_dt", "duration", "integrator", "gravity", "damping",
+       "damping_per_second", "drag", "omega", "breathing_ramp"});
   if (!t.present())
     err.fail(kStartOfFile, "simulation", "missing required table [simulation] (it needs dt and duration)");
   SimulationParams sim;
-  sim.dt = required_number(t, "dt", Bound::positive);
+  sim.dt = read_dt(t, rule);
+  const Position dt_at = t.position_of(t.required("dt"));
+  rule.dt_origin = err.source() + ":" + std::to_string(dt_at.line) + ":" + std::to_string(dt_at.column) +
+                   ": " + t.path_of("dt");
+  if (t.has("dt_fraction") && !rule.automatic) t.fail("dt_fraction", "only applies with dt = \"auto\"");
+  rule.fraction = bounded_number(t, "dt_fraction", rule.fraction, Bound::fraction);
+  rule.allow_unstable = t.boolean("allow_unstable_dt", rule.allow_unstable);
   sim.duration = required_number(t, "duration", Bound::non_negative);
   sim.integrator = t.choice("integrator", sim.integrator, "integrator",
                             {{"explicit_euler", Integrator::explicit_euler},
@@ -96,7 +117,12 @@ SimulationParams read_simulation(const Errors& err, const toml::table& root) {
                              {"rk4", Integrator::rk4},
                              {"implicit_euler", Integrator::implicit_euler}});
   sim.gravity = t.vec3("gravity", sim.gravity);
+  if (t.has("damping") && t.has("damping_per_second"))
+    t.fail("damping_per_second",
+           "give either damping (a factor per step) or damping_per_second (a factor per second), not both");
   sim.damping = bounded_number(t, "damping", sim.damping, Bound::fraction);
+  if (t.has("damping_per_second"))
+    rule.damping_per_second = bounded_number(t, "damping_per_second", 1.0, Bound::fraction);
   sim.drag = bounded_number(t, "drag", sim.drag, Bound::non_negative);
   sim.omega = t.number("omega", sim.omega);
   sim.breathing_ramp = bounded_number(t, "breathing_ramp", sim.breathing_ramp, Bound::non_negative);
@@ -347,7 +373,7 @@ void read_springs(const Errors& err, const toml::table& root, std::size_t total,
 
 }  // namespace
 
-Scene parse_scene(std::string_view text, std::string_view source) {
+Scene parse_scene(std::string_view text, std::string_view source, const SceneOptions& options) {
   const ErrorsAs<SceneError> err(source);
   const toml::table root = parse_toml(err, text, source);
   check_top_level(err, root);
@@ -356,7 +382,7 @@ Scene parse_scene(std::string_view text, std::string_view source) {
   scene.source = std::string(source);
   scene.text = std::string(text);
   ModelSpec& spec = scene.spec;
-  spec.sim = read_simulation(err, root);
+  spec.sim = read_simulation(err, root, scene.time_step);
   spec.ground = read_ground(err, root);
   check_meta(err, root);
 
@@ -369,6 +395,7 @@ Scene parse_scene(std::string_view text, std::string_view source) {
 
   // last guard: anything the checks above missed still must not reach the model
   if (auto problem = validate(spec); !problem.empty()) throw SceneError(err.source() + ": " + problem);
+  if (options.resolve_time_step) resolve_time_step(scene);
   return scene;
 }
 

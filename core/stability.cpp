@@ -63,7 +63,10 @@ double largest_lanczos(const Eigen::SparseMatrix<double>& lower, const FreeDofs&
     return scale.cwiseProduct(k * scale.cwiseProduct(u));
   };
 
-  const int steps = static_cast<int>(std::min<Eigen::Index>(kLanczosSteps, static_cast<Eigen::Index>(f.index.size())));
+  // the basis holds n x steps doubles: at most about 256 MB, so very large models take fewer steps
+  const Eigen::Index affordable = std::max<Eigen::Index>(20, Eigen::Index{32} * 1024 * 1024 / std::max<Eigen::Index>(n, 1));
+  const int steps = static_cast<int>(
+      std::min({Eigen::Index{kLanczosSteps}, affordable, static_cast<Eigen::Index>(f.index.size())}));
   Eigen::MatrixXd basis(n, steps);
   std::vector<double> alpha, beta;
   // a fixed pseudo-random start, so the estimate is reproducible

@@ -11,13 +11,15 @@ struct Model;
 struct State;
 
 // Largest sqrt of an eigenvalue of M^-1 K [rad/s], K the stiffness at the state
-// (springs at L0(state.t), slack cables excluded, compressed springs' negative
+// (springs at L0(state.t), slack cables excluded unless contact is all_nodes,
+// compressed springs' negative
 // transverse stiffness clamped at 0 as in core/stiffness.hpp, the ground's K_G on
 // z for the nodes `contact` names; by default those at or below the plane).
 // Anchored nodes and locked axes are removed. Models up to kDenseDofs dofs take
 // every eigenvalue of M^-1/2 K M^-1/2 (Eigen's dense SelfAdjointEigenSolver);
 // larger ones the largest Ritz value of kLanczosSteps steps of Lanczos with full
-// reorthogonalisation on the sparse matrix, which approaches omega_max from below.
+// reorthogonalisation on the sparse matrix, which approaches omega_max from below
+// (fewer steps, down to 20, above some 280,000 dofs, to bound the basis at 256 MB).
 enum class EigenMethod { automatic, dense, lanczos };
 double max_natural_frequency(const Model& model, const State& state,
                              ContactStiffness contact = ContactStiffness::in_contact,

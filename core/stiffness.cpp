@@ -58,7 +58,8 @@ void assemble_stiffness(const Model& m, double t, const double* x, const double*
     const double d[3] = {x[b] - x[a], y[b] - y[a], z[b] - z[a]};
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const double l0 = m.rest_length(s, phase);
-    if (m.spring_cable[s] && len <= l0) continue;  // a slack cable exerts no force
+    // a slack cable exerts no force (but may pull later: all_nodes counts it)
+    if (m.spring_cable[s] && len <= l0 && contact != ContactStiffness::all_nodes) continue;
     const double n[3] = {d[0] / len, d[1] / len, d[2] / len};
     // dF_a/dx_b = k [(1 - L0/L)(I - n n^T) + n n^T]. The transverse factor
     // 1 - L0/L is negative for a compressed spring (it buckles), which would

@@ -18,7 +18,9 @@ struct Model;
 enum class ContactStiffness {
   below_ground,  // z < 0: exactly where the penalty force acts (the force's Jacobian)
   in_contact,    // z <= 0: a node resting on the plane counts as touching it
-  all_nodes,     // every node: contact that may start later (a conservative bound)
+  // every node, and every cable counted taut even while slack: contact and
+  // tension that may start later (a conservative bound for a stability limit)
+  all_nodes,
 };
 
 struct StiffnessMatrix {
@@ -35,7 +37,7 @@ struct StiffnessMatrix {
 StiffnessMatrix make_stiffness_matrix(const Model& model);
 
 // Fills k.lower with K at positions (x, y, z) and time t (breathing rest lengths
-// L0(t), slack cables excluded). Rows and columns of anchored nodes and locked
+// L0(t), slack cables excluded except under ContactStiffness::all_nodes). Rows and columns of anchored nodes and locked
 // axes are left zero: those dofs never move.
 void assemble_stiffness(const Model& model, double t, const double* x, const double* y, const double* z,
                         ContactStiffness contact, StiffnessMatrix& k);

@@ -66,12 +66,31 @@ TEST(SimulateCli, BuiltinDefaultIsTheWalkingCubeAndItWalks) {
 }
 
 TEST(SimulateCli, DivergedRunExitsNonZeroAndSaysSo) {
-  const Outcome o = springbok("simulate --json --dt 0.02 " + scene("bouncing_cube.toml"));
+  // 0.02 s is ten times the stability limit: refused unless allowed, then it diverges
+  const Outcome o = springbok("simulate --json --dt 0.02 --allow-unstable-dt " + scene("bouncing_cube.toml"));
   EXPECT_EQ(o.exit_code, 3);
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j["status"], "diverged");
   EXPECT_FALSE(j["cause"].get<std::string>().empty());
   EXPECT_NE(o.err.find("diverged"), std::string::npos);
+}
+
+TEST(SimulateCli, DtAboveTheStabilityLimitIsRefused) {
+  const Outcome o = springbok("simulate --json --dt 0.02 " + scene("bouncing_cube.toml"));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("--dt: dt = 0.02 s is above the stability limit"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("omega_max = "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("--allow-unstable-dt"), std::string::npos) << o.err;
+  EXPECT_TRUE(o.out.empty());
+}
+
+TEST(SimulateCli, ImplicitEulerRunsAtTenTimesTheLimit) {
+  const Outcome o =
+      springbok("simulate --json --dt 0.02 --integrator implicit_euler " + scene("bouncing_cube.toml"));
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["integrator"], "implicit_euler");
 }
 
 TEST(SimulateCli, BadSceneExitsTwoNamingKeyAndLine) {

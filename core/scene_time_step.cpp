@@ -1,0 +1,69 @@
+// resolve_time_step (declared in core/scene.hpp): dt = "auto", the stability
+// check of an explicit dt, and damping per second.
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "core/damping.hpp"
+#include "core/model.hpp"
+#include "core/scene.hpp"
+#include "core/stability.hpp"
+#include "core/state.hpp"
+#include "core/step.hpp"
+
+namespace springbok {
+
+namespace {
+
+std::string seconds(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+void resolve_time_step(Scene& scene) {
+  ModelSpec& spec = scene.spec;
+  TimeStepRule& rule = scene.time_step;
+  const Integrator integrator = spec.sim.integrator;
+  const std::string name(integrator_name(integrator));
+
+  // K_G on every node and every cable taut: a node in the air at t = 0 may land
+  // later, a slack cable may pull
+  const Model model = build_model(spec);
+  const double omega = max_natural_frequency(model, initial_state(spec), ContactStiffness::all_nodes);
+  scene.omega_max = omega;
+  scene.stability_limit = stability_limit(integrator, omega);
+  const std::string omega_text = "omega_max = " + seconds(omega) + " rad/s at the initial state, with the ground's "
+                                 "stiffness on every node and every cable taut";
+
+  if (rule.automatic) {
+    if (integrator == Integrator::explicit_euler)
+      throw SceneError(rule.dt_origin + ": dt = \"auto\" needs a stability limit, and explicit_euler has none "
+                       "(without damping it gains energy at every dt); give dt as a number or choose another "
+                       "integrator");
+    const double limit = integrator == Integrator::implicit_euler
+                             ? stability_limit(Integrator::symplectic_euler, omega)
+                             : scene.stability_limit;
+    if (!(limit > 0.0) || !std::isfinite(limit))
+      throw SceneError(rule.dt_origin + ": dt = \"auto\" needs a finite stability limit, and this model has "
+                       "none (" + omega_text + "); give dt as a number");
+    spec.sim.dt = rule.fraction * limit;
+  } else if (integrator == Integrator::explicit_euler) {
+    scene.warnings.push_back(rule.dt_origin + ": dt = " + seconds(spec.sim.dt) +
+                             " s is not checked: explicit_euler gains energy at every dt without damping (the "
+                             "symplectic schemes' limit here is " +
+                             seconds(stability_limit(Integrator::symplectic_euler, omega)) + " s, " + omega_text +
+                             ")");
+  } else if (spec.sim.dt > scene.stability_limit && !rule.allow_unstable) {
+    throw SceneError(rule.dt_origin + ": dt = " + seconds(spec.sim.dt) + " s is above the stability limit " +
+                     seconds(scene.stability_limit) + " s of " + name + " (" + omega_text +
+                     "); use a smaller dt or dt = \"auto\", or set simulation.allow_unstable_dt = true "
+                     "(springbok simulate --allow-unstable-dt) to run it anyway");
+  }
+
+  if (rule.damping_per_second) spec.sim.damping = damping_per_step(*rule.damping_per_second, spec.sim.dt);
+}
+
+}  // namespace springbok
