@@ -45,3 +45,8 @@ set_tests_properties(step_allocations memory_field_list PROPERTIES LABELS bench 
 
 add_executable(naive_check naive_check.cpp)
 target_link_libraries(naive_check PRIVATE springbok_bench)
+
+# the master's dispatch cost with synthetic evaluations, under mpirun (docs/SCALING.md)
+add_executable(springbok_dispatch_bench dispatch_bench.cpp)
+target_link_libraries(springbok_dispatch_bench PRIVATE springbok_master springbok_worker CLI11::CLI11
+  nlohmann_json::nlohmann_json)

@@ -123,13 +123,11 @@ void write_champion_scene(const std::string& path, const EvolutionConfig& config
 int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
           std::function<const master::DispatchStats&()> dispatch, const std::string& where) {
   const EvolutionConfig& config = p.record.config;
-  const int threads = config.run.threads > 0 ? config.run.threads : omp_get_max_threads();
   spdlog::info("springbok evolve: {}, {}, {} islands x {}, {} generations, seed {}, {}{}", kind_name(config.genome),
                algorithm_name(config.algorithm), config.run.islands, config.run.population, config.run.generations,
                config.run.seed, where, p.resuming ? fmt::format(", resuming {} after generation {}", o.resume,
                                                                 p.record.checkpoint.archipelago.generation)
                                                   : std::string());
-  (void)threads;
   ProgressLog log(config, std::move(dispatch));
   std::unique_ptr<RunRecorder> recorder;
   const std::string out = !o.out.empty() ? o.out : o.resume;   // a resumed run goes on writing its file
@@ -215,7 +213,8 @@ int run_master(const EvolveOptions& o, const mpi::Session& session) {
     int threads = 0;
     for (const auto& w : evaluator.workers()) threads += w.threads;
     const int code = drive(o, p, evaluator, [&]() -> const master::DispatchStats& { return evaluator.last(); },
-                           fmt::format("{} workers, {} threads", workers.size(), threads));
+                           fmt::format("{} worker{}, {} threads", workers.size(), workers.size() == 1 ? "" : "s",
+                                       threads));
     const master::DispatchStats& t = evaluator.total();
     spdlog::info("master: {:.1f} us CPU per evaluation, {:.1f} us per message ({} messages, {} requests); "
                  "workers {:.1f}% busy over the evaluations",

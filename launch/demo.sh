@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
 # The main job on its built-in default: install what is missing, build, and
-# simulate the walking cube. Arguments go to `springbok simulate`.
+# evolve the default task (launch/configs/default.toml, morphology and
+# control) on two MPI ranks of this machine, rank 0 the GA and rank 1 the
+# simulations. Writes run.h5 (history and checkpoint; resume with
+# `launch/local.sh 2 evolve --resume run.h5 --generations N`) and champion.toml
+# (the best robot, to simulate, view or render) in the current folder. Extra
+# arguments go to `springbok evolve`, e.g. --generations 5 or --seed 2.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/launch/install-deps.sh"
 "$root/launch/build.sh"
-exec "$root/build/springbok" simulate "$@"
+exec "$root/launch/local.sh" 2 evolve --config "$root/launch/configs/default.toml" \
+  --out run.h5 --champion-scene champion.toml "$@"

@@ -36,7 +36,7 @@ case $case_name in
 
   two_ranks)
     ranks 2 evolve --config "$gait" --out run.h5 --summary s.json --champion-scene champion.toml >log
-    expect_in "1 workers" log
+    expect_in "1 worker, 2 threads" log
     expect_in "% busy" log
     expect_in "master: .* us CPU per evaluation" log
     [ -s run.h5 ] || fail "no run file"
