@@ -24,6 +24,7 @@ void DispatchStats::add(const DispatchStats& o) {
   requests += o.requests;
   messages += o.messages;
   retries += o.retries;
+  copies += o.copies;
   errors += o.errors;
   wall_s += o.wall_s;
   worker_busy_s += o.worker_busy_s;

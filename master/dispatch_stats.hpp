@@ -13,6 +13,7 @@ struct DispatchStats {
   std::uint64_t requests = 0;        // messages with genomes sent
   std::uint64_t messages = 0;        // all messages sent and received
   std::uint64_t retries = 0;         // candidates sent again after an error result
+  std::uint64_t copies = 0;          // requests copied to an idle worker at the end of a batch
   std::uint64_t errors = 0;          // candidates that threw on every attempt
   double wall_s = 0.0;               // from the first request out to the last result in
   double worker_busy_s = 0.0;        // summed over workers: time spent evaluating

@@ -21,6 +21,7 @@ constexpr std::chrono::minutes kSetupPatience{10};    // building a genome space
 struct InFlight {
   std::size_t worker = 0;              // index into workers_
   std::vector<std::size_t> items;      // candidate indices
+  bool copied = false;                 // a copy went to an idle worker (or this is one)
 };
 
 std::string ranks_text(const std::vector<int>& ranks) {
@@ -85,6 +86,8 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
   for (std::size_t i = 0; i < n; ++i) pending.push_back(i);
   std::unordered_map<std::uint64_t, InFlight> in_flight;
   std::vector<int> outstanding(workers_.size(), 0);
+  for (const auto& [id, w] : late_) ++outstanding[w];
+  std::vector<int> copies(n, 0);                     // requests in flight holding a candidate
   const int attempts = std::min<int>(options_.max_attempts, static_cast<int>(workers_.size()));
   std::size_t done = 0;
 
@@ -116,7 +119,42 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
     endpoint_.send(worker.rank, proto::encode(request));
     ++last_.requests;
     ++outstanding[w];
+    for (const std::size_t i : flight.items) ++copies[i];
     in_flight.emplace(request.request_id, std::move(flight));
+    return true;
+  };
+
+  // At the end of a batch, an idle worker takes a copy of the oldest request
+  // another worker still holds: whichever answers first counts (evaluations
+  // are deterministic, so both answers are the same), and a slow worker does
+  // not hold up the generation.
+  auto copy_work = [&](std::size_t w) {
+    const WorkerInfo& worker = workers_[w];
+    std::uint64_t oldest = 0;
+    for (const auto& [id, flight] : in_flight)
+      if (!flight.copied && flight.worker != w && (oldest == 0 || id < oldest)) oldest = id;
+    if (oldest == 0) return false;
+    InFlight& original = in_flight.at(oldest);
+    original.copied = true;
+    proto::EvaluationRequest request;
+    request.config_hash = config_hash_;
+    request.request_id = next_request_++;
+    request.kind = config_.genome.kind;
+    request.fitness = config_.fitness;
+    InFlight copy{w, {}, true};
+    for (const std::size_t i : original.items) {
+      const auto& tried = failed_on[i];
+      if (results[i] || std::find(tried.begin(), tried.end(), worker.rank) != tried.end()) continue;
+      request.candidates.push_back({batch[i].id, batch[i].genome});
+      copy.items.push_back(i);
+    }
+    if (copy.items.empty()) return true;   // nothing left to copy from it; look at the next
+    endpoint_.send(worker.rank, proto::encode(request));
+    ++last_.requests;
+    ++last_.copies;
+    ++outstanding[w];
+    for (const std::size_t i : copy.items) ++copies[i];
+    in_flight.emplace(request.request_id, std::move(copy));
     return true;
   };
 
@@ -124,6 +162,10 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
     for (std::size_t w = 0; w < workers_.size(); ++w)
       while (outstanding[w] < options_.in_flight && !pending.empty() && send_work(w)) {
       }
+    if (pending.empty())
+      for (std::size_t w = 0; w < workers_.size(); ++w)
+        while (outstanding[w] == 0 && copy_work(w)) {
+        }
     if (in_flight.empty())
       throw std::logic_error("candidates are pending but no worker may take them");
 
@@ -134,6 +176,11 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
     if (kind == proto::MessageKind::failure)
       throw RankFailure(rank, proto::decode<proto::Failure>(frame->bytes, rank).what);
     const auto answer = proto::decode<proto::EvaluationResult>(frame->bytes, rank);
+    if (const auto late = late_.find(answer.request_id); late != late_.end()) {
+      --outstanding[late->second];
+      take_late_answer(answer.request_id, rank, answer.busy_s);
+      continue;
+    }
     const auto flight = in_flight.find(answer.request_id);
     if (flight == in_flight.end() || workers_[flight->second.worker].rank != rank ||
         answer.results.size() != flight->second.items.size())
@@ -148,14 +195,16 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
     }
     for (const proto::CandidateResult& r : answer.results) {
       const auto it = index_of.find(r.id);
-      if (it == index_of.end() || results[it->second] ||
-          std::find(flight->second.items.begin(), flight->second.items.end(), it->second) ==
-              flight->second.items.end())
+      if (it == index_of.end() || std::find(flight->second.items.begin(), flight->second.items.end(),
+                                            it->second) == flight->second.items.end())
         throw RankFailure(rank, "rank " + std::to_string(rank) + " answered for individual " + id_name(r.id) +
                                     ", which it was not sent");
       const std::size_t i = it->second;
+      --copies[i];
+      if (results[i]) continue;   // the other copy answered first
       if (r.status == proto::EvaluationStatus::error) {
         failed_on[i].push_back(rank);
+        if (copies[i] > 0) continue;   // a copy is still out: its answer decides
         if (static_cast<int>(failed_on[i].size()) < attempts) {
           spdlog::warn("evaluating {} threw on rank {}: {}; retrying on another worker", id_name(r.id), rank,
                        r.cause);
@@ -177,6 +226,10 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
     in_flight.erase(flight);
   }
 
+  // what is still out was copied and answered by another worker: its answer
+  // comes later and is dropped then
+  for (const auto& [id, flight] : in_flight) late_.emplace(id, flight.worker);
+
   last_.evaluations = n;
   last_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   last_.master_cpu_s = process_cpu_seconds() - cpu_start;
@@ -189,7 +242,29 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
   return out;
 }
 
+bool MpiEvaluator::take_late_answer(std::uint64_t request_id, int rank, double busy_s) {
+  const auto late = late_.find(request_id);
+  if (late == late_.end()) return false;
+  if (workers_[late->second].rank != rank)
+    throw RankFailure(rank, "rank " + std::to_string(rank) + " answered request " + std::to_string(request_id) +
+                                ", which it was not sent");
+  late_.erase(late);
+  last_.worker_busy_s += busy_s;
+  return true;
+}
+
 void MpiEvaluator::stop(const std::string& reason) {
+  // drain: every worker answers what it holds before it is told to stop
+  while (!late_.empty()) {
+    const std::optional<mpi::Frame> frame = endpoint_.wait(kPatience);
+    if (!frame) continue;
+    if (proto::peek_kind(frame->bytes, frame->peer) == proto::MessageKind::failure)
+      throw RankFailure(frame->peer, proto::decode<proto::Failure>(frame->bytes, frame->peer).what);
+    const auto answer = proto::decode<proto::EvaluationResult>(frame->bytes, frame->peer);
+    if (!take_late_answer(answer.request_id, frame->peer, answer.busy_s))
+      throw RankFailure(frame->peer, "rank " + std::to_string(frame->peer) + " answered request " +
+                                         std::to_string(answer.request_id) + ", which it was not sent");
+  }
   const std::vector<char> message = proto::encode(proto::Stop{reason});
   for (const WorkerInfo& w : workers_) endpoint_.send(w.rank, message);
   endpoint_.flush();

@@ -13,6 +13,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "evolution/config.hpp"
@@ -62,6 +63,9 @@ class MpiEvaluator final : public Evaluator {
 
  private:
   std::size_t pack_size(const WorkerInfo& worker, std::size_t batch_size) const;
+  // takes an answer to a request of an earlier batch (a copy that lost the
+  // race); false when `request_id` is not one
+  bool take_late_answer(std::uint64_t request_id, int rank, double busy_s);
 
   mpi::Endpoint& endpoint_;
   std::vector<WorkerInfo> workers_;
@@ -70,6 +74,9 @@ class MpiEvaluator final : public Evaluator {
   DispatchOptions options_;
   std::uint64_t next_request_ = 1;
   double seconds_per_candidate_ = 0.0;   // running estimate from the workers' busy times
+  // requests still out when their batch was done (copies that lost the race,
+  // or the originals they beat): request id -> worker index
+  std::unordered_map<std::uint64_t, std::size_t> late_;
   DispatchStats last_, total_;
 };
 

@@ -6,10 +6,12 @@
 //                          index N of generation 1 on island 0
 //   setup-fails-on-rank:R  rank R cannot set up
 //   exit-on-rank:R:K       rank R dies (exit code 3) on its K-th request
+//   slow-on-rank:R:MS      rank R takes MS milliseconds longer over every request
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -37,6 +39,11 @@ BatchFunctionFactory faulty(const std::string& fault) {
         for (const auto& c : batch)
           if (c.id == springbok::make_id(0, 1, static_cast<std::uint32_t>(std::stoi(args))))
             throw std::runtime_error("planted fault for one individual");
+      if (kind == "slow-on-rank") {
+        const auto second = args.find(':');
+        if (rank == std::stoi(args.substr(0, second)))
+          std::this_thread::sleep_for(std::chrono::milliseconds(std::stoi(args.substr(second + 1))));
+      }
       if (kind == "exit-on-rank") {
         const auto second = args.find(':');
         if (rank == std::stoi(args.substr(0, second)) && *requests == std::stoi(args.substr(second + 1))) {

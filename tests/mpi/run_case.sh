@@ -81,6 +81,16 @@ case $case_name in
     same reference.json s.json
     ;;
 
+  slow_worker)
+    # rank 2 takes 300 ms longer over each request: idle workers take copies of
+    # what it holds at the end of a generation, and the result is the same
+    reference "$gait"
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=slow-on-rank:2:300 \
+      ranks 3 evolve --config "$gait" --summary s.json >log 2>err
+    same reference.json s.json
+    grep -Eq "requests, [1-9][0-9]* copied to idle workers" log || { cat log >&2; fail "no request was copied"; }
+    ;;
+
   genome_throws)
     SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=throw-on-individual:3 \
       ranks 3 evolve --config "$gait" --summary s.json >log 2>err
@@ -101,10 +111,11 @@ case $case_name in
     ;;
 
   worker_dies)
-    reference "$gait"
+    # long enough that mpirun ends the job before the run's end
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json >reference.log
     set +e
-    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=exit-on-rank:2:12 \
-      ranks 3 evolve --config "$gait" --out run.h5 >log 2>err
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=exit-on-rank:2:3 \
+      ranks 3 evolve --config "$gait" --generations 60 --out run.h5 >log 2>err
     code=$?
     set -e
     [ "$code" -ne 0 ] && [ "$code" -ne 124 ] || fail "exit code $code (124: it hung)"
@@ -112,6 +123,7 @@ case $case_name in
     [ -s run.h5 ] || fail "the run file written before the failure is gone"
     # nothing written before the failure is lost: the run goes on from its checkpoint
     ranks 2 evolve --resume run.h5 --summary resumed.json >resumed.log
+    expect_in "resuming run.h5 after generation" resumed.log
     same reference.json resumed.json
     ;;
 
