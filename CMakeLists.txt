@@ -35,6 +35,7 @@ add_subdirectory(core)
 add_subdirectory(evolution)
 add_subdirectory(io)
 add_subdirectory(bench)
+add_subdirectory(study)
 add_subdirectory(cli)
 
 if(SPRINGBOK_BUILD_TESTS)

@@ -13,14 +13,16 @@ add_library(springbok_cli STATIC
   tool_commands.cpp
   evolve_command.cpp
   evolve_summary.cpp
+  study_command.cpp
+  audit_command.cpp
 )
 target_include_directories(springbok_cli PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench springbok_evolution CLI11::CLI11
+target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench springbok_evolution springbok_study CLI11::CLI11
   nlohmann_json::nlohmann_json)
 
-# view / render / plot run the scripts in viewer/ of this source tree
-set_source_files_properties(tool_commands.cpp PROPERTIES
+# view / render / plot run the scripts in viewer/, study its plot script in study/, of this source tree
+set_source_files_properties(tool_commands.cpp study_command.cpp PROPERTIES
   COMPILE_DEFINITIONS "SPRINGBOK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(springbok main.cpp)

@@ -1,9 +1,11 @@
 // springbok: evolve soft robots made of masses and springs.
 #include <CLI/CLI.hpp>
 
+#include "cli/audit_command.hpp"
 #include "cli/bench_command.hpp"
 #include "cli/evolve_command.hpp"
 #include "cli/simulate_command.hpp"
+#include "cli/study_command.hpp"
 #include "cli/tool_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +17,8 @@ int main(int argc, char** argv) {
   springbok::add_bench_command(app, exit_code);
   springbok::add_tool_commands(app, exit_code);
   springbok::add_evolve_command(app, exit_code);
+  springbok::add_study_command(app, exit_code);
+  springbok::add_audit_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

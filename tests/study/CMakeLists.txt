@@ -1,0 +1,1 @@
+springbok_add_test(statistics_test SOURCES statistics_test.cpp LIBS springbok_study)
