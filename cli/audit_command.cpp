@@ -24,6 +24,12 @@ struct AuditOptions {
   std::string csv;
 };
 
+std::string seconds(double x) {
+  std::ostringstream out;
+  out << x << " s";
+  return out.str();
+}
+
 int run_audit_command(const AuditOptions& o) {
   ModelSpec robot;
   study::AuditConfig config = o.config;
@@ -38,8 +44,8 @@ int run_audit_command(const AuditOptions& o) {
     config.settle = o.settle ? *o.settle : robot.sim.breathing_ramp;
     config.duration = robot.sim.duration - config.settle;
     if (!(config.duration > 0.0))
-      throw SceneError(o.scene + ": simulation.duration must be longer than the settle time (" +
-                       std::to_string(config.settle) + " s)");
+      throw SceneError(o.scene + ": simulation.duration (" + seconds(robot.sim.duration) +
+                       ") must be longer than the settle time (" + seconds(config.settle) + ")");
   } catch (const std::exception& e) {
     std::cerr << "springbok audit: " << e.what() << "\n";
     return 2;

@@ -14,7 +14,8 @@ ModelSpec at_time_step(const ModelSpec& spec, double dt) {
 }
 
 std::vector<Integrator> study_integrators() {
-  return {Integrator::explicit_euler, Integrator::symplectic_euler, Integrator::verlet, Integrator::rk4};
+  return {Integrator::explicit_euler, Integrator::symplectic_euler, Integrator::verlet, Integrator::rk4,
+          Integrator::implicit_euler};
 }
 
 }  // namespace springbok::study
