@@ -1,7 +1,13 @@
 #include "study/study_plan.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+#include "core/stability.hpp"
+#include "core/state.hpp"
 #include "study/time_step.hpp"
 
 namespace springbok::study {
@@ -14,6 +20,29 @@ std::vector<double> halvings(double dt_max, int count) {
   std::vector<double> dts;
   for (int i = 0; i < count; ++i) dts.push_back(dt_max / std::pow(2.0, i));
   return dts;
+}
+
+// The largest omega_max along the scene's own run (its dt and integrator),
+// sampled every millisecond: contact adds K_G only while nodes touch the
+// ground, so the initial state of a dropped body does not see it.
+class OmegaWatch final : public FrameObserver {
+ public:
+  void on_frame(const Model& model, const State& state, const LedgerSample&) override {
+    largest = std::max(largest, max_natural_frequency(model, state));
+  }
+  double largest = 0.0;
+};
+
+double omega_along_run(const StudyScene& scene) {
+  const Model model = build_model(scene.spec);
+  State state = initial_state(scene.spec);
+  OmegaWatch watch;
+  RunOptions options;
+  options.track_energy = false;
+  options.observer = &watch;
+  options.frame_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1e-3 / scene.spec.sim.dt)));
+  run(model, state, options);
+  return watch.largest;
 }
 
 }  // namespace
@@ -67,12 +96,22 @@ FitnessConfig quick_fitness() {
 
 std::vector<StabilityEntry> run_stability(const StudyPlan& plan) {
   std::vector<StabilityEntry> out;
-  for (const StudyScene& scene : plan.stability_scenes)
+  for (const StudyScene& scene : plan.stability_scenes) {
+    const Model model = build_model(scene.spec);
+    const double omega_start = max_natural_frequency(model, initial_state(scene.spec));
+    const double omega_run = scene.spec.ground.enabled ? omega_along_run(scene) : 0.0;
     for (Integrator method : plan.stability_methods) {
       StabilityEntry e;
       e.row = largest_stable_dt(scene, method, plan.stability);
+      e.omega_max = omega_start;
+      e.theory = stability_limit(method, omega_start);
+      if (omega_run > omega_start) {
+        e.omega_contact = omega_run;
+        e.theory_contact = stability_limit(method, omega_run);
+      }
       out.push_back(e);
     }
+  }
   return out;
 }
 

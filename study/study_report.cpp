@@ -127,6 +127,8 @@ void print_stability(const std::vector<StabilityEntry>& rows, std::ostream& out)
     }
     if (e.omega_contact > 0.0)
       out << "   in contact " << fmt("%.4g", e.theory_contact) << " s (omega " << fmt("%.4g", e.omega_contact) << ")";
+    if (e.omega_contact > 0.0 && e.theory_contact > 0.0 && std::isfinite(e.theory_contact) && e.row.measured > 0.0)
+      out << " ratio " << fmt("%.3f", e.row.measured / e.theory_contact);
     out << "\n";
   }
 }

@@ -17,7 +17,7 @@ namespace springbok::study {
 struct StabilityEntry {
   StabilityRow row;
   double omega_max = 0.0;        // at the scene's initial state [rad/s]
-  double omega_contact = 0.0;    // with the nodes in contact as in a resting state; 0: no contact [rad/s]
+  double omega_contact = 0.0;    // largest along the scene's own run, contact included; 0: never above omega_max [rad/s]
   double theory = 0.0;           // stability_limit(method, omega_max) [s]
   double theory_contact = 0.0;   // stability_limit(method, omega_contact) [s]
 };

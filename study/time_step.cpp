@@ -3,12 +3,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/damping.hpp"
+
 namespace springbok::study {
 
 ModelSpec at_time_step(const ModelSpec& spec, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("time step must be positive and finite");
   ModelSpec out = spec;
-  out.sim.damping = std::pow(spec.sim.damping, dt / spec.sim.dt);
+  out.sim.damping = damping_for_dt(spec.sim.damping, spec.sim.dt, dt);
   out.sim.dt = dt;
   return out;
 }
