@@ -6,24 +6,11 @@
 #include <stdexcept>
 
 #include "core/step.hpp"
-#include "evolution/distributions.hpp"
 #include "evolution/fitness.hpp"
-#include "evolution/random.hpp"
 #include "study/statistics.hpp"
 #include "study/time_step.hpp"
 
 namespace springbok::study {
-
-ModelSpec with_spring_noise(const ModelSpec& spec, double noise, std::uint64_t seed, std::uint32_t draw) {
-  ModelSpec out = spec;
-  Rng rng({seed, 0, 0, draw, Stream::mutation});
-  for (SpringSpec& s : out.springs) {
-    s.k *= 1.0 + noise * normal(rng);
-    s.amplitude *= 1.0 + noise * normal(rng);
-    s.phase *= 1.0 + noise * normal(rng);
-  }
-  return out;
-}
 
 namespace {
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/model_spec.hpp"
+#include "study/spring_noise.hpp"
 
 namespace springbok::study {
 
@@ -47,9 +48,5 @@ struct AuditReport {
 
 // The scene's spec is the robot and its physics (dt, integrator, damping, ground).
 AuditReport run_audit(const ModelSpec& robot, const AuditConfig& config);
-
-// The same spec with every spring's k, b and c multiplied by (1 + noise z),
-// z standard normal from the project's RNG, draw `draw` of seed `seed`.
-ModelSpec with_spring_noise(const ModelSpec& spec, double noise, std::uint64_t seed, std::uint32_t draw);
 
 }  // namespace springbok::study

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "evolution/random.hpp"
+#include "study/spring_noise.hpp"
 #include "study/statistics.hpp"
 #include "study/time_step.hpp"
 
@@ -18,6 +19,34 @@ struct Measured {
   int invalid = 0;
   double wall_s = 0.0;
 };
+
+FidelityRow compare(const Measured& m, const Measured& ref, double dt) {
+  FidelityRow row;
+  row.dt = dt;
+  row.spearman = spearman(m.value, ref.value);
+  std::vector<double> rel;
+  for (std::size_t g = 0; g < m.value.size(); ++g)
+    if (std::isfinite(m.value[g]) && std::isfinite(ref.value[g]) && ref.value[g] != 0.0)
+      rel.push_back(std::abs(m.value[g] - ref.value[g]) / std::abs(ref.value[g]));
+  row.median_rel_error = rel.empty() ? std::numeric_limits<double>::infinity() : median(rel);
+  row.invalid = m.invalid;
+  row.wall_s = m.wall_s;
+  return row;
+}
+
+// The largest dt of the rows that, with every smaller one, passes `within`; null: none.
+template <class Within>
+const FidelityRow* largest_within(const std::vector<FidelityRow>& rows, Within within) {
+  std::vector<const FidelityRow*> order;
+  for (const FidelityRow& r : rows) order.push_back(&r);
+  std::sort(order.begin(), order.end(), [](const FidelityRow* a, const FidelityRow* b) { return a->dt < b->dt; });
+  const FidelityRow* chosen = nullptr;
+  for (const FidelityRow* r : order) {
+    if (!within(*r)) break;
+    chosen = r;
+  }
+  return chosen;
+}
 
 Measured measure(const std::vector<ModelSpec>& gaits, double dt, const FidelityConfig& config, int repeats) {
   std::vector<ModelSpec> specs;
@@ -63,41 +92,43 @@ FidelityResult run_fitness_fidelity(const GenomeSpace& space, const FidelityConf
   out.reference_wall_s = ref.wall_s;
   out.reference_invalid = ref.invalid;
 
-  // 3. the sweep
+  // 3. the chaos floor: the reference again, perturbed far below any physical meaning
+  for (int d = 0; d < config.floor_draws; ++d) {
+    std::vector<ModelSpec> perturbed;
+    for (const ModelSpec& g : gaits)
+      perturbed.push_back(with_spring_noise(g, config.floor_noise, config.seed, static_cast<std::uint32_t>(d)));
+    out.floor.push_back(compare(measure(perturbed, config.reference_dt, config, 1), ref, config.reference_dt));
+    out.floor_spearman = std::min(out.floor_spearman, out.floor.back().spearman);
+    out.floor_median_error = std::max(out.floor_median_error, out.floor.back().median_rel_error);
+  }
+
+  // 4. the sweep
   for (double dt : config.dts) {
     const Measured m = measure(gaits, dt, config, config.repeats);
-    FidelityRow row;
-    row.dt = dt;
-    row.spearman = spearman(m.value, ref.value);
-    std::vector<double> rel;
-    for (std::size_t g = 0; g < gaits.size(); ++g)
-      if (std::isfinite(m.value[g]) && std::isfinite(ref.value[g]) && ref.value[g] != 0.0)
-        rel.push_back(std::abs(m.value[g] - ref.value[g]) / std::abs(ref.value[g]));
-    row.median_rel_error = rel.empty() ? std::numeric_limits<double>::infinity() : median(rel);
-    row.invalid = m.invalid;
-    row.wall_s = m.wall_s;
+    FidelityRow row = compare(m, ref, dt);
     row.within = row.spearman >= config.min_correlation && row.median_rel_error <= config.max_median_error;
     out.rows.push_back(row);
     out.fitness.push_back(m.value);
   }
 
-  // 4. the default: walk up from the finest dt while the bounds hold
-  std::vector<std::size_t> order(out.rows.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return out.rows[a].dt < out.rows[b].dt; });
-  const FidelityRow* chosen = nullptr;
-  for (std::size_t i : order) {
-    if (!out.rows[i].within) break;
-    chosen = &out.rows[i];
-  }
+  // 5. the defaults: walk up from the finest dt while the bounds hold
   const FidelityRow* baseline = nullptr;
   for (const FidelityRow& r : out.rows)
     if (std::abs(r.dt - config.baseline_dt) <= 1e-12 * config.baseline_dt) baseline = &r;
-  if (chosen) {
-    out.chosen_dt = chosen->dt;
-    out.speedup_steps = chosen->dt / config.baseline_dt;
-    if (baseline && chosen->wall_s > 0.0) out.speedup_wall = baseline->wall_s / chosen->wall_s;
-  }
+  auto speedups = [&](const FidelityRow* chosen, double& dt, double& wall, double& steps) {
+    if (!chosen) return;
+    dt = chosen->dt;
+    steps = chosen->dt / config.baseline_dt;
+    if (baseline && chosen->wall_s > 0.0) wall = baseline->wall_s / chosen->wall_s;
+  };
+  speedups(largest_within(out.rows, [](const FidelityRow& r) { return r.within; }), out.chosen_dt, out.speedup_wall,
+           out.speedup_steps);
+  if (config.floor_draws > 0)
+    speedups(largest_within(out.rows,
+                            [&](const FidelityRow& r) {
+                              return r.spearman >= out.floor_spearman && r.median_rel_error <= out.floor_median_error;
+                            }),
+             out.floor_dt, out.floor_speedup_wall, out.floor_speedup_steps);
   return out;
 }
 

@@ -57,7 +57,8 @@ def work_precision(d):
         row[0].set_xlabel("dt [s]")
         row[1].set_xlabel("force evaluations")
         row[2].set_xlabel("wall time [s] (median of repeats)")
-        measure = "COM horizontal displacement error [m]" if scene == "walking_cube" else "max position error [m]"
+        measure = ("COM horizontal displacement error [m]" if scene.startswith("walking")
+                   else "max position error [m]")
         row[0].set_ylabel(f"{scene}\n{measure}")
         for ax in row:
             ax.grid(True, which="both", alpha=0.3)
@@ -103,16 +104,22 @@ def stability(d):
 def fidelity(d):
     table = rows(os.path.join(d, "fidelity.csv"))
     gaits = rows(os.path.join(d, "fidelity_gaits.csv"))
-    sweep = [r for r in table if r["within"] != "reference"]
+    sweep = [r for r in table if r["within"] in ("yes", "no")]
+    floor = [r for r in table if r["within"] == "floor"]
     dt = [number(r["dt"]) for r in sweep]
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(16, 4.5), dpi=DPI)
     a.semilogx(dt, [number(r["spearman"]) for r in sweep], "o-", color="#1f77b4")
     a.axhline(0.99, color="#999999", linestyle="--", label="0.99")
+    for i, r in enumerate(floor):
+        a.axhline(number(r["spearman"]), color="#2ca02c", linestyle=":", label="chaos floor" if i == 0 else None)
     a.set_xlabel("dt [s]")
     a.set_ylabel("Spearman rank correlation vs reference")
     a.legend(frameon=False)
     b.loglog(dt, [max(number(r["median_rel_error"]), 1e-12) for r in sweep], "o-", color="#d62728")
     b.axhline(0.01, color="#999999", linestyle="--", label="1%")
+    for i, r in enumerate(floor):
+        b.axhline(number(r["median_rel_error"]), color="#2ca02c", linestyle=":",
+                  label="chaos floor (1e-12 spring noise)" if i == 0 else None)
     b.set_xlabel("dt [s]")
     b.set_ylabel("median relative fitness error")
     b.legend(frameon=False)

@@ -49,8 +49,11 @@ double omega_along_run(const StudyScene& scene) {
 
 StudyPlan full_plan(const ModelSpec& walker) {
   StudyPlan p;
-  // durations are whole multiples of the sample interval 3.2 ms
-  p.work_scenes = {two_masses_scene(0.96), dropped_cube_scene(0.64), walking_scene(walker, 2.0)};
+  // durations are whole multiples of the sample interval 3.2 ms; the walker
+  // twice: over 0.32 s, before stick-slip has amplified rounding differences
+  // into millimetres, and over 1.92 s, after
+  p.work_scenes = {two_masses_scene(0.96), dropped_cube_scene(0.32), walking_scene(walker, 0.32, "walking_cube"),
+                   walking_scene(walker, 1.92, "walking_cube_2s")};
   p.work.dts = halvings(3.2e-3, 9);          // 3.2 ms .. 12.5 us
   p.work.sample_dt = 3.2e-3;
   p.work.reference_dt = 3.2e-3 / 2048.0;     // 1.5625 us, 8x below the finest
@@ -84,6 +87,7 @@ StudyPlan quick_plan(const ModelSpec& walker) {
   p.fidelity.reference_dt = 5e-5;
   p.fidelity.dts = {1e-4, 2e-4};
   p.fidelity.repeats = 1;
+  p.fidelity.floor_draws = 1;
   return p;
 }
 

@@ -66,6 +66,10 @@ void write_fidelity(const FidelityResult& r, const std::filesystem::path& dir) {
   CsvTable t({"dt", "spearman", "median_rel_error", "invalid", "wall_s", "within"});
   t.add(r.reference_dt).add(1.0).add(0.0).add(static_cast<double>(r.reference_invalid)).add(r.reference_wall_s);
   t.add(std::string("reference")).end_row();
+  for (const FidelityRow& row : r.floor) {
+    t.add(row.dt).add(row.spearman).add(row.median_rel_error).add(static_cast<double>(row.invalid)).add(row.wall_s);
+    t.add(std::string("floor")).end_row();
+  }
   for (const FidelityRow& row : r.rows) {
     t.add(row.dt).add(row.spearman).add(row.median_rel_error).add(static_cast<double>(row.invalid)).add(row.wall_s);
     t.add(std::string(row.within ? "yes" : "no")).end_row();
@@ -136,6 +140,9 @@ void print_stability(const std::vector<StabilityEntry>& rows, std::ostream& out)
 void print_fidelity(const FidelityResult& r, const FidelityConfig& config, std::ostream& out) {
   out << "fitness fidelity: " << r.reference.size() << " random gaits, reference dt " << fmt("%g", r.reference_dt)
       << " s (" << r.reference_invalid << " invalid, batch " << fmt("%.2f", r.reference_wall_s) << " s)\n";
+  for (std::size_t d = 0; d < r.floor.size(); ++d)
+    out << "  chaos floor " << d << ": the reference with 1e-12 noise on its springs: spearman "
+        << fmt("%.4f", r.floor[d].spearman) << ", median rel. error " << fmt("%.3e", r.floor[d].median_rel_error) << "\n";
   out << "  dt [s]     spearman  median rel. error  invalid  wall [s]  within bounds\n";
   for (const FidelityRow& row : r.rows)
     out << "  " << fmt("%-9.3g", row.dt) << "  " << fmt("%8.4f", row.spearman) << "  " << fmt("%17.3e", row.median_rel_error)
@@ -147,7 +154,13 @@ void print_fidelity(const FidelityResult& r, const FidelityConfig& config, std::
         << "x the wall time of dt = " << fmt("%g", config.baseline_dt) << " s (" << fmt("%.2f", r.speedup_steps)
         << "x fewer steps)\n";
   else
-    out << "  no dt of the sweep keeps both bounds\n";
+    out << "  no dt of the sweep keeps spearman >= " << config.min_correlation << " and median rel. error <= "
+        << config.max_median_error << "\n";
+  if (r.floor_dt > 0.0)
+    out << "  no worse than the chaos floor (spearman >= " << fmt("%.4f", r.floor_spearman) << ", median rel. error <= "
+        << fmt("%.3e", r.floor_median_error) << ") up to dt = " << fmt("%g", r.floor_dt) << " s: "
+        << fmt("%.2f", r.floor_speedup_wall) << "x the wall time of dt = " << fmt("%g", config.baseline_dt) << " s ("
+        << fmt("%.2f", r.floor_speedup_steps) << "x fewer steps)\n";
 }
 
 void print_audit(const AuditReport& r, std::ostream& out) {

@@ -1,6 +1,7 @@
 #include "study/study_scenes.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "core/primitives.hpp"
 
@@ -50,9 +51,9 @@ StudyScene dropped_cube_scene(double duration) {
   return s;
 }
 
-StudyScene walking_scene(const ModelSpec& walker, double duration) {
+StudyScene walking_scene(const ModelSpec& walker, double duration, std::string name) {
   StudyScene s;
-  s.name = "walking_cube";
+  s.name = std::move(name);
   s.description = "the walking cube; error of the COM horizontal displacement";
   s.spec = walker;
   s.spec.sim.duration = duration;

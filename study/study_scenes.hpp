@@ -34,7 +34,7 @@ StudyScene two_masses_scene(double duration);
 StudyScene dropped_cube_scene(double duration);
 
 // A walking robot (the walking cube's masses, springs and physics) over `duration`.
-StudyScene walking_scene(const ModelSpec& walker, double duration);
+StudyScene walking_scene(const ModelSpec& walker, double duration, std::string name = "walking_cube");
 
 // Positions of the two masses at time t, exactly: the relative coordinate
 // oscillates about the rest length, the centre of mass stays put.

@@ -69,7 +69,8 @@ TEST(StudyCli, QuickStudyWritesEveryTableAndChart) {
   EXPECT_TRUE(rk4_fitted);
   // six gaits; the reference row plus the quick sweep's two dts
   EXPECT_EQ(read_csv(dir / "fidelity_gaits.csv").size(), 1u + 6u);
-  EXPECT_EQ(read_csv(dir / "fidelity.csv").size(), 1u + 3u);
+  // header, reference, one chaos-floor draw, two dts
+  EXPECT_EQ(read_csv(dir / "fidelity.csv").size(), 1u + 1u + 1u + 2u);
   EXPECT_NE(r.out.find("fitness fidelity: 6 random gaits"), std::string::npos) << r.out;
   fs::remove_all(dir);
 }
