@@ -93,14 +93,21 @@ FidelityResult run_fitness_fidelity(const GenomeSpace& space, const FidelityConf
   out.reference_invalid = ref.invalid;
 
   // 3. the chaos floor: the reference again, perturbed far below any physical meaning
-  for (int d = 0; d < config.floor_draws; ++d) {
-    std::vector<ModelSpec> perturbed;
-    for (const ModelSpec& g : gaits)
-      perturbed.push_back(with_spring_noise(g, config.floor_noise, config.seed, static_cast<std::uint32_t>(d)));
-    out.floor.push_back(compare(measure(perturbed, config.reference_dt, config, 1), ref, config.reference_dt));
-    out.floor_spearman = std::min(out.floor_spearman, out.floor.back().spearman);
-    out.floor_median_error = std::max(out.floor_median_error, out.floor.back().median_rel_error);
-  }
+  const double saturated = config.floor_noises.empty()
+                              ? 0.0
+                              : *std::max_element(config.floor_noises.begin(), config.floor_noises.end());
+  for (double noise : config.floor_noises)
+    for (int d = 0; d < config.floor_draws; ++d) {
+      std::vector<ModelSpec> perturbed;
+      for (const ModelSpec& g : gaits)
+        perturbed.push_back(with_spring_noise(g, noise, config.seed, static_cast<std::uint32_t>(d)));
+      FidelityRow row = compare(measure(perturbed, config.reference_dt, config, 1), ref, config.reference_dt);
+      row.noise = noise;
+      out.floor.push_back(row);
+      if (noise != saturated) continue;
+      out.floor_spearman = std::min(out.floor_spearman, row.spearman);
+      out.floor_median_error = std::max(out.floor_median_error, row.median_rel_error);
+    }
 
   // 4. the sweep
   for (double dt : config.dts) {
@@ -123,7 +130,7 @@ FidelityResult run_fitness_fidelity(const GenomeSpace& space, const FidelityConf
   };
   speedups(largest_within(out.rows, [](const FidelityRow& r) { return r.within; }), out.chosen_dt, out.speedup_wall,
            out.speedup_steps);
-  if (config.floor_draws > 0)
+  if (config.floor_draws > 0 && !config.floor_noises.empty())
     speedups(largest_within(out.rows,
                             [&](const FidelityRow& r) {
                               return r.spearman >= out.floor_spearman && r.median_rel_error <= out.floor_median_error;

@@ -24,15 +24,17 @@ struct FidelityConfig {
   double min_correlation = 0.99;         // the evolution default's bounds
   double max_median_error = 0.01;
   // The chaos floor: the reference dt again with every spring's k, b, c
-  // perturbed by this relative amount (far below any physical meaning), one
-  // batch per draw. Stick-slip amplifies such differences, so this is how well
-  // the fitness of a gait is defined at all.
-  double floor_noise = 1e-12;            // [-]
-  int floor_draws = 3;
+  // perturbed by these relative amounts (far below any physical meaning),
+  // floor_draws batches each. Stick-slip amplifies such differences, so this
+  // is how well the fitness of a gait is defined at all. The tiniest do not
+  // grow to saturation within the run; the largest level sets the floor.
+  std::vector<double> floor_noises{1e-12, 1e-9, 1e-6};  // [-]
+  int floor_draws = 2;
 };
 
 struct FidelityRow {
   double dt = 0.0;                       // [s]
+  double noise = 0.0;                    // chaos-floor rows: the relative spring noise [-]
   double spearman = 0.0;                 // against the reference, invalid gaits ranked lowest
   double median_rel_error = 0.0;         // over gaits valid at both dt [-]
   int invalid = 0;                       // gaits invalid at this dt (diverged)
@@ -48,14 +50,14 @@ struct FidelityResult {
   std::vector<double> reference;         // fitness per gait at the reference dt [m]
   std::vector<std::vector<double>> fitness;  // [row][gait] [m], -inf where invalid
   std::vector<FidelityRow> floor;        // the perturbed reference batches (dt = reference_dt)
-  double floor_spearman = 1.0;           // the lowest over the floor's draws
-  double floor_median_error = 0.0;       // the highest over the floor's draws
+  double floor_spearman = 1.0;           // the lowest over the largest noise level's draws
+  double floor_median_error = 0.0;       // the highest over the largest noise level's draws
   // the largest dt that, with every smaller dt of the sweep, keeps both bounds; 0: none
   double chosen_dt = 0.0;
   double speedup_wall = 0.0;             // wall(baseline_dt) / wall(chosen_dt) [-]
   double speedup_steps = 0.0;            // chosen_dt / baseline_dt [-]
   // the same walk with the floor's own correlation and error as the bounds:
-  // the largest dt no worse than a 1e-12 perturbation of the reference
+  // the largest dt no worse than the floor's largest perturbation of the reference
   double floor_dt = 0.0;
   double floor_speedup_wall = 0.0, floor_speedup_steps = 0.0;
 };

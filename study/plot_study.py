@@ -79,14 +79,22 @@ def stability(d):
         mine = [r for r in table if r["scene"] == scene]
         x = range(len(mine))
         measured = [number(r["measured_dt"]) for r in mine]
-        theory = [number(r["theory_dt"]) for r in mine]
-        contact = [number(r["theory_contact_dt"]) for r in mine]
-        ax.bar([i - 0.27 for i in x], measured, width=0.27, label="measured (bisection)", color="#1f77b4")
-        finite = [t if (t > 0 and math.isfinite(t)) else math.nan for t in theory]
-        ax.bar(list(x), finite, width=0.27, label="2/ω etc., ω_max at start", color="#aaaaaa")
-        if any(c > 0 and math.isfinite(c) for c in contact):
-            ax.bar([i + 0.27 for i in x], [c if c > 0 and math.isfinite(c) else math.nan for c in contact],
-                   width=0.27, label="theory, ω_max in contact", color="#555555")
+
+        def limit(key):
+            return [v if v > 0 and math.isfinite(v) else math.nan for v in (number(r[key]) for r in mine)]
+
+        bars = [(measured, "measured (bisection)", "#1f77b4"),
+                (limit("theory_dt"), "theory, ω_max at the start", "#aaaaaa")]
+        if any(math.isfinite(v) for v in limit("theory_contact_dt")):
+            bars.append((limit("theory_contact_dt"), "theory, largest ω_max along the run", "#555555"))
+        if "theory_bound_dt" in mine[0] and limit("theory_bound_dt") != limit("theory_dt"):
+            bars.append((limit("theory_bound_dt"), "theory, K_G on every node (scene check)", "#000000"))
+        width = 0.8 / len(bars)
+        for k, (values, label, colour) in enumerate(bars):
+            ax.bar([i + (k - (len(bars) - 1) / 2) * width for i in x], values, width=width, label=label, color=colour)
+        for i, r in enumerate(mine):
+            if r["stable_everywhere"] == "yes":
+                ax.annotate("stable to\nthe largest\ndt tried", (i - 0.4, measured[i]), fontsize=7, va="bottom")
         ax.set_yscale("log")
         ax.set_xticks(list(x))
         ax.set_xticklabels([r["method"].replace("_", "\n") for r in mine], fontsize=8)
@@ -110,8 +118,11 @@ def fidelity(d):
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(16, 4.5), dpi=DPI)
     a.semilogx(dt, [number(r["spearman"]) for r in sweep], "o-", color="#1f77b4")
     a.axhline(0.99, color="#999999", linestyle="--", label="0.99")
+    top = max((number(r["noise"]) for r in floor), default=0.0)
+    floor = [r for r in floor if number(r["noise"]) == top]  # the saturated level
     for i, r in enumerate(floor):
-        a.axhline(number(r["spearman"]), color="#2ca02c", linestyle=":", label="chaos floor" if i == 0 else None)
+        a.axhline(number(r["spearman"]), color="#2ca02c", linestyle=":",
+                  label=f"chaos floor ({top:g} spring noise)" if i == 0 else None)
     a.set_xlabel("dt [s]")
     a.set_ylabel("Spearman rank correlation vs reference")
     a.legend(frameon=False)
@@ -119,7 +130,7 @@ def fidelity(d):
     b.axhline(0.01, color="#999999", linestyle="--", label="1%")
     for i, r in enumerate(floor):
         b.axhline(number(r["median_rel_error"]), color="#2ca02c", linestyle=":",
-                  label="chaos floor (1e-12 spring noise)" if i == 0 else None)
+                  label=f"chaos floor ({top:g} spring noise)" if i == 0 else None)
     b.set_xlabel("dt [s]")
     b.set_ylabel("median relative fitness error")
     b.legend(frameon=False)

@@ -87,6 +87,7 @@ StudyPlan quick_plan(const ModelSpec& walker) {
   p.fidelity.reference_dt = 5e-5;
   p.fidelity.dts = {1e-4, 2e-4};
   p.fidelity.repeats = 1;
+  p.fidelity.floor_noises = {1e-6};
   p.fidelity.floor_draws = 1;
   return p;
 }
@@ -104,6 +105,9 @@ std::vector<StabilityEntry> run_stability(const StudyPlan& plan) {
     const Model model = build_model(scene.spec);
     const double omega_start = max_natural_frequency(model, initial_state(scene.spec));
     const double omega_run = scene.spec.ground.enabled ? omega_along_run(scene) : 0.0;
+    // what dt = "auto" and the scene check use: K_G on every node, cables taut
+    const double omega_bound =
+        max_natural_frequency(model, initial_state(scene.spec), ContactStiffness::all_nodes);
     for (Integrator method : plan.stability_methods) {
       StabilityEntry e;
       e.row = largest_stable_dt(scene, method, plan.stability);
@@ -113,6 +117,8 @@ std::vector<StabilityEntry> run_stability(const StudyPlan& plan) {
         e.omega_contact = omega_run;
         e.theory_contact = stability_limit(method, omega_run);
       }
+      e.omega_bound = omega_bound;
+      e.theory_bound = stability_limit(method, omega_bound);
       out.push_back(e);
     }
   }

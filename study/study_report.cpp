@@ -52,26 +52,26 @@ void write_work_precision(const WorkPrecisionResult& r, const std::filesystem::p
 
 void write_stability(const std::vector<StabilityEntry>& rows, const std::filesystem::path& dir) {
   CsvTable t({"scene", "method", "measured_dt", "unstable_dt", "stable_everywhere", "unstable_everywhere", "omega_max",
-              "theory_dt", "omega_contact", "theory_contact_dt", "runs", "why"});
+              "theory_dt", "omega_contact", "theory_contact_dt", "omega_bound", "theory_bound_dt", "runs", "why"});
   for (const StabilityEntry& e : rows) {
     t.add(e.row.scene).add(name(e.row.method)).add(e.row.measured).add(e.row.unstable);
     t.add(std::string(e.row.stable_everywhere ? "yes" : "no")).add(std::string(e.row.unstable_everywhere ? "yes" : "no"));
-    t.add(e.omega_max).add(e.theory).add(e.omega_contact).add(e.theory_contact);
+    t.add(e.omega_max).add(e.theory).add(e.omega_contact).add(e.theory_contact).add(e.omega_bound).add(e.theory_bound);
     t.add(static_cast<double>(e.row.runs)).add(e.row.why).end_row();
   }
   t.write(dir / "stability.csv");
 }
 
 void write_fidelity(const FidelityResult& r, const std::filesystem::path& dir) {
-  CsvTable t({"dt", "spearman", "median_rel_error", "invalid", "wall_s", "within"});
-  t.add(r.reference_dt).add(1.0).add(0.0).add(static_cast<double>(r.reference_invalid)).add(r.reference_wall_s);
+  CsvTable t({"dt", "noise", "spearman", "median_rel_error", "invalid", "wall_s", "within"});
+  t.add(r.reference_dt).add(0.0).add(1.0).add(0.0).add(static_cast<double>(r.reference_invalid)).add(r.reference_wall_s);
   t.add(std::string("reference")).end_row();
   for (const FidelityRow& row : r.floor) {
-    t.add(row.dt).add(row.spearman).add(row.median_rel_error).add(static_cast<double>(row.invalid)).add(row.wall_s);
+    t.add(row.dt).add(row.noise).add(row.spearman).add(row.median_rel_error).add(static_cast<double>(row.invalid)).add(row.wall_s);
     t.add(std::string("floor")).end_row();
   }
   for (const FidelityRow& row : r.rows) {
-    t.add(row.dt).add(row.spearman).add(row.median_rel_error).add(static_cast<double>(row.invalid)).add(row.wall_s);
+    t.add(row.dt).add(0.0).add(row.spearman).add(row.median_rel_error).add(static_cast<double>(row.invalid)).add(row.wall_s);
     t.add(std::string(row.within ? "yes" : "no")).end_row();
   }
   t.write(dir / "fidelity.csv");
@@ -141,7 +141,7 @@ void print_fidelity(const FidelityResult& r, const FidelityConfig& config, std::
   out << "fitness fidelity: " << r.reference.size() << " random gaits, reference dt " << fmt("%g", r.reference_dt)
       << " s (" << r.reference_invalid << " invalid, batch " << fmt("%.2f", r.reference_wall_s) << " s)\n";
   for (std::size_t d = 0; d < r.floor.size(); ++d)
-    out << "  chaos floor " << d << ": the reference with 1e-12 noise on its springs: spearman "
+    out << "  chaos floor: the reference with " << fmt("%g", r.floor[d].noise) << " noise on its springs: spearman "
         << fmt("%.4f", r.floor[d].spearman) << ", median rel. error " << fmt("%.3e", r.floor[d].median_rel_error) << "\n";
   out << "  dt [s]     spearman  median rel. error  invalid  wall [s]  within bounds\n";
   for (const FidelityRow& row : r.rows)

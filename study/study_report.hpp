@@ -20,6 +20,8 @@ struct StabilityEntry {
   double omega_contact = 0.0;    // largest along the scene's own run, contact included; 0: never above omega_max [rad/s]
   double theory = 0.0;           // stability_limit(method, omega_max) [s]
   double theory_contact = 0.0;   // stability_limit(method, omega_contact) [s]
+  double omega_bound = 0.0;      // K_G on every node, every cable taut: the scene check's bound [rad/s]
+  double theory_bound = 0.0;     // stability_limit(method, omega_bound) [s]
 };
 
 // work_precision.csv, orders.csv, references.csv

@@ -36,7 +36,7 @@ GaitSetup gait_setup() {
 TEST(FitnessFidelity, TheReferenceAgainIsExact) {
   GaitSetup s = gait_setup();
   s.config.dts = {5e-5, 1e-4};
-  s.config.floor_noise = 0.0;
+  s.config.floor_noises = {0.0};
   s.config.floor_draws = 1;
   const FidelityResult r = run_fitness_fidelity(*s.space, s.config);
   ASSERT_EQ(r.rows.size(), 2u);
