@@ -130,12 +130,27 @@ FidelityResult run_fitness_fidelity(const GenomeSpace& space, const FidelityConf
   };
   speedups(largest_within(out.rows, [](const FidelityRow& r) { return r.within; }), out.chosen_dt, out.speedup_wall,
            out.speedup_steps);
-  if (config.floor_draws > 0 && !config.floor_noises.empty())
+  if (config.floor_draws > 0 && !config.floor_noises.empty()) {
+    // Both statistics of a dt and of the floor are estimates from the same n
+    // gaits, so "no worse than the floor" allows two standard errors of their
+    // difference (sqrt 2 times one). Spearman: the Fisher z of rho has standard
+    // error 1.06 / sqrt(n - 3) (Fieller, Hartley and Pearson 1957), which is
+    // (1 - rho^2) 1.06 / sqrt(n - 3) back on rho. Median: for half-normal
+    // errors the median's standard error is 0.117 of the median
+    // (1 / (2 f(m) sqrt n) with n = 100 gives 0.117; it scales as 1 / sqrt n).
+    const double n = static_cast<double>(config.gaits);
+    const double rho = out.floor_spearman;
+    const double se_rho = (1.0 - rho * rho) * 1.06 / std::sqrt(n - 3.0);
+    const double se_median = 1.17 / std::sqrt(n);
+    out.floor_spearman_bound = rho - 2.0 * std::sqrt(2.0) * se_rho;
+    out.floor_median_bound = out.floor_median_error * (1.0 + 2.0 * std::sqrt(2.0) * se_median);
     speedups(largest_within(out.rows,
                             [&](const FidelityRow& r) {
-                              return r.spearman >= out.floor_spearman && r.median_rel_error <= out.floor_median_error;
+                              return r.spearman >= out.floor_spearman_bound &&
+                                     r.median_rel_error <= out.floor_median_bound;
                             }),
              out.floor_dt, out.floor_speedup_wall, out.floor_speedup_steps);
+  }
   return out;
 }
 

@@ -56,8 +56,10 @@ struct FidelityResult {
   double chosen_dt = 0.0;
   double speedup_wall = 0.0;             // wall(baseline_dt) / wall(chosen_dt) [-]
   double speedup_steps = 0.0;            // chosen_dt / baseline_dt [-]
-  // the same walk with the floor's own correlation and error as the bounds:
-  // the largest dt no worse than the floor's largest perturbation of the reference
+  // the same walk with bounds from the floor: the largest dt statistically
+  // indistinguishable (two standard errors) from the floor's largest perturbation
+  double floor_spearman_bound = 0.0;     // [-]
+  double floor_median_bound = 0.0;       // [-]
   double floor_dt = 0.0;
   double floor_speedup_wall = 0.0, floor_speedup_steps = 0.0;
 };

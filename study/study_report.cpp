@@ -157,8 +157,8 @@ void print_fidelity(const FidelityResult& r, const FidelityConfig& config, std::
     out << "  no dt of the sweep keeps spearman >= " << config.min_correlation << " and median rel. error <= "
         << config.max_median_error << "\n";
   if (r.floor_dt > 0.0)
-    out << "  no worse than the chaos floor (spearman >= " << fmt("%.4f", r.floor_spearman) << ", median rel. error <= "
-        << fmt("%.3e", r.floor_median_error) << ") up to dt = " << fmt("%g", r.floor_dt) << " s: "
+    out << "  indistinguishable from the chaos floor (spearman >= " << fmt("%.4f", r.floor_spearman_bound)
+        << ", median rel. error <= " << fmt("%.3e", r.floor_median_bound) << ", two standard errors) up to dt = " << fmt("%g", r.floor_dt) << " s: "
         << fmt("%.2f", r.floor_speedup_wall) << "x the wall time of dt = " << fmt("%g", config.baseline_dt) << " s ("
         << fmt("%.2f", r.floor_speedup_steps) << "x fewer steps)\n";
 }
