@@ -64,7 +64,7 @@ def work_precision(d):
             ax.grid(True, which="both", alpha=0.3)
         row[0].legend(fontsize=8, frameon=False)
     fig.suptitle("work-precision (damping per second held fixed across dt; diverged runs left out)", fontsize=12)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.985))
     out = os.path.join(d, "work_precision.png")
     fig.savefig(out)
     plt.close(fig)

@@ -66,16 +66,18 @@ OrderFit fit_order(std::span<const double> dt, std::span<const double> error) {
   const double n = static_cast<double>(x.size());
   const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n;
   const double my = std::accumulate(y.begin(), y.end(), 0.0) / n;
-  double sxy = 0.0, sxx = 0.0;
+  double sxy = 0.0, sxx = 0.0, syy = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     sxy += (x[i] - mx) * (y[i] - my);
     sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
   }
   if (sxx == 0.0) throw std::invalid_argument("fit_order: every dt is the same");
   OrderFit fit;
   fit.order = sxy / sxx;
   fit.log_constant = my - fit.order * mx;
   fit.points = x.size();
+  fit.r2 = syy > 0.0 ? sxy * sxy / (sxx * syy) : 1.0;
   return fit;
 }
 

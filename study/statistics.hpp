@@ -29,6 +29,7 @@ struct OrderFit {
   double order = 0.0;        // slope [-]
   double log_constant = 0.0; // intercept: log C
   std::size_t points = 0;    // points used
+  double r2 = 0.0;           // coefficient of determination of the line in log-log [-]
 };
 
 // Fits the points with dt > 0 and error > 0; throws std::invalid_argument

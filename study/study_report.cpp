@@ -34,14 +34,14 @@ void write_work_precision(const WorkPrecisionResult& r, const std::filesystem::p
   }
   points.write(dir / "work_precision.csv");
 
-  CsvTable orders({"scene", "method", "fitted", "order", "points", "dt_min", "dt_max"});
+  CsvTable orders({"scene", "method", "fitted", "order", "points", "dt_min", "dt_max", "r2"});
   for (const OrderRow& o : r.orders) {
     orders.add(o.scene).add(name(o.method)).add(std::string(o.fitted ? "yes" : "no"));
     if (o.fitted)
       orders.add(o.order).add(static_cast<double>(o.points)).add(o.dt_min).add(o.dt_max);
     else
       orders.add(std::string("")).add(static_cast<double>(o.points)).add(std::string("")).add(std::string(""));
-    orders.end_row();
+    orders.add(o.r2).end_row();
   }
   orders.write(dir / "orders.csv");
 
@@ -107,7 +107,9 @@ void print_work_precision(const WorkPrecisionResult& r, std::ostream& out) {
         << std::string(18 - std::min<std::size_t>(17, name(o.method).size()), ' ');
     if (o.fitted)
       out << fmt("%5.2f", o.order) << "  over dt " << fmt("%.3g", o.dt_min) << " .. " << fmt("%.3g", o.dt_max) << " ("
-          << o.points << " points)\n";
+          << o.points << " points, r2 " << fmt("%.3f", o.r2) << ")\n";
+    else if (o.points >= 3)
+      out << "  -    no power law over the range (r2 " << fmt("%.2f", o.r2) << ")\n";
     else
       out << "  -    fewer than three points between the reference's error and a tenth of the scene's size\n";
   }

@@ -109,6 +109,9 @@ OrderRow fit_asymptotic_order(const std::vector<WorkPrecisionPoint>& sweep, doub
   }
   if (dt.size() < 3) return row;
   const OrderFit fit = fit_order(dt, err);
+  row.r2 = fit.r2;
+  row.points = fit.points;
+  if (fit.r2 < kMinOrderR2) return row;
   row.fitted = true;
   row.order = fit.order;
   row.points = fit.points;

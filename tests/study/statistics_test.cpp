@@ -67,6 +67,7 @@ TEST(FitOrder, RecoversThePowerOfSyntheticData) {
   EXPECT_NEAR(fit.order, 2.0, 0.01);
   EXPECT_NEAR(std::exp(fit.log_constant), 7.0, 0.2);
   EXPECT_EQ(fit.points, 6u);
+  EXPECT_GT(fit.r2, 0.999);
   EXPECT_THROW(fit_order(std::vector<double>{1e-3, 1e-3}, std::vector<double>{1.0, 2.0}), std::invalid_argument);
   EXPECT_THROW(fit_order(std::vector<double>{1e-3}, std::vector<double>{1.0}), std::invalid_argument);
 }
@@ -96,6 +97,22 @@ TEST(FitOrder, AsymptoticRangeLeavesOutFloorCeilingAndDiverged) {
 
   sweep.resize(4);  // only two points left in range: no fit
   EXPECT_FALSE(fit_asymptotic_order(sweep, floor, scale).fitted);
+}
+
+// Errors that wander up and down with dt (a chaotic run) have a slope but no order.
+TEST(FitOrder, AScatterIsNotAnOrder) {
+  std::vector<WorkPrecisionPoint> sweep;
+  const double errors[] = {3e-3, 8e-4, 5e-3, 1e-3, 4e-3};
+  for (int i = 0; i < 5; ++i) {
+    WorkPrecisionPoint p;
+    p.dt = 1.6e-3 / std::pow(2.0, i);
+    p.error = errors[i];
+    sweep.push_back(p);
+  }
+  const OrderRow row = fit_asymptotic_order(sweep, 1e-9, 0.1);
+  EXPECT_FALSE(row.fitted);
+  EXPECT_EQ(row.points, 5u);
+  EXPECT_LT(row.r2, kMinOrderR2);
 }
 
 }  // namespace
