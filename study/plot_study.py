@@ -147,7 +147,7 @@ def fidelity(d):
     c.legend(fontsize=7, frameon=False)
     for ax in (a, b, c):
         ax.grid(True, which="both", alpha=0.3)
-    fig.suptitle(f"fitness fidelity of {len(gaits)} random gaits (reference dt = {table[0]['dt']} s)", fontsize=12)
+    fig.suptitle(f"fitness fidelity of {len(gaits)} random gaits (reference dt = {number(table[0]['dt']):g} s)", fontsize=12)
     fig.tight_layout()
     out = os.path.join(d, "fidelity.png")
     fig.savefig(out)
