@@ -108,8 +108,10 @@ void print_work_precision(const WorkPrecisionResult& r, std::ostream& out) {
     if (o.fitted)
       out << fmt("%5.2f", o.order) << "  over dt " << fmt("%.3g", o.dt_min) << " .. " << fmt("%.3g", o.dt_max) << " ("
           << o.points << " points, r2 " << fmt("%.3f", o.r2) << ")\n";
-    else if (o.points >= 3)
+    else if (o.points >= 3 && o.r2 < kMinOrderR2)
       out << "  -    no power law over the range (r2 " << fmt("%.2f", o.r2) << ")\n";
+    else if (o.points >= 3)
+      out << "  -    no convergence: the error grows as dt shrinks (slope " << fmt("%.2f", o.order) << ")\n";
     else
       out << "  -    fewer than three points between the reference's error and a tenth of the scene's size\n";
   }

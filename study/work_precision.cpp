@@ -111,7 +111,8 @@ OrderRow fit_asymptotic_order(const std::vector<WorkPrecisionPoint>& sweep, doub
   const OrderFit fit = fit_order(dt, err);
   row.r2 = fit.r2;
   row.points = fit.points;
-  if (fit.r2 < kMinOrderR2) return row;
+  row.order = fit.order;
+  if (fit.r2 < kMinOrderR2 || !(fit.order > 0.0)) return row;
   row.fitted = true;
   row.order = fit.order;
   row.points = fit.points;

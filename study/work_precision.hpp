@@ -35,8 +35,8 @@ struct WorkPrecisionPoint {
 struct OrderRow {
   std::string scene;
   Integrator method = Integrator::symplectic_euler;
-  bool fitted = false;                   // false: fewer than three points in range, or no power law
-  double order = 0.0;
+  bool fitted = false;                   // false: fewer than three points in range, no power law, or slope <= 0
+  double order = 0.0;                    // the slope, also when not fitted (0 below three points)
   double r2 = 0.0;                       // of the log-log line; below kMinOrderR2 it is not an order
   std::size_t points = 0;
   double dt_min = 0.0, dt_max = 0.0;     // the range fitted [s]
@@ -59,8 +59,9 @@ WorkPrecisionResult run_work_precision(const std::vector<StudyScene>& scenes, co
 // The asymptotic range of one method's sweep: converged points (not
 // diverged) whose error is above 10x the reference's own error and below a
 // tenth of the scene's scale; the observed order is the least-squares slope
-// there, if at least three points are in range and the line explains
-// kMinOrderR2 of their log error (a scatter is not an order). Exposed for tests.
+// there, if at least three points are in range, the line explains
+// kMinOrderR2 of their log error (a scatter is not an order) and the slope is
+// positive (an error growing as dt shrinks is not convergence). Exposed for tests.
 inline constexpr double kMinOrderR2 = 0.9;
 OrderRow fit_asymptotic_order(const std::vector<WorkPrecisionPoint>& sweep, double floor, double scale);
 

@@ -115,5 +115,20 @@ TEST(FitOrder, AScatterIsNotAnOrder) {
   EXPECT_LT(row.r2, kMinOrderR2);
 }
 
+// Errors that fall as dt grows (a method gaining energy over more steps) are no order.
+TEST(FitOrder, ANegativeSlopeIsNotConvergence) {
+  std::vector<WorkPrecisionPoint> sweep;
+  for (int i = 0; i < 4; ++i) {
+    WorkPrecisionPoint p;
+    p.dt = 1.6e-3 / std::pow(2.0, i);
+    p.error = 1e-3 * std::pow(2.0, 0.3 * i);
+    sweep.push_back(p);
+  }
+  const OrderRow row = fit_asymptotic_order(sweep, 1e-9, 0.1);
+  EXPECT_FALSE(row.fitted);
+  EXPECT_NEAR(row.order, -0.3, 1e-9);
+  EXPECT_GT(row.r2, 0.999);
+}
+
 }  // namespace
 }  // namespace springbok::study
