@@ -41,6 +41,7 @@ add_subdirectory(master)
 add_subdirectory(worker)
 add_subdirectory(io)
 add_subdirectory(bench)
+add_subdirectory(study)
 add_subdirectory(cli)
 
 if(SPRINGBOK_BUILD_TESTS)

@@ -16,14 +16,16 @@ add_library(springbok_cli STATIC
   evolve_summary.cpp
   run_recorder.cpp
   console_log.cpp
+  study_command.cpp
+  audit_command.cpp
 )
 target_include_directories(springbok_cli PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench springbok_evolution
-  springbok_master springbok_worker CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+  springbok_study springbok_master springbok_worker CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
-# view / render / plot run the scripts in viewer/ of this source tree
-set_source_files_properties(tool_commands.cpp PROPERTIES
+# view / render / plot run the scripts in viewer/, study its plot script in study/, of this source tree
+set_source_files_properties(tool_commands.cpp study_command.cpp PROPERTIES
   COMPILE_DEFINITIONS "SPRINGBOK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(springbok main.cpp)

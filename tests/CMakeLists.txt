@@ -19,4 +19,4 @@ add_subdirectory(viewer)
 add_subdirectory(evolution)
 add_subdirectory(proto)
 add_subdirectory(mpi)
-
+add_subdirectory(study)
