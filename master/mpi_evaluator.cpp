@@ -91,14 +91,27 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
   const int attempts = std::min<int>(options_.max_attempts, static_cast<int>(workers_.size()));
   std::size_t done = 0;
 
-  auto send_work = [&](std::size_t w) {
-    const WorkerInfo& worker = workers_[w];
-    const std::size_t size = pack_size(worker, n);
+  auto new_request = [&] {
     proto::EvaluationRequest request;
     request.config_hash = config_hash_;
     request.request_id = next_request_++;
     request.kind = config_.genome.kind;
     request.fitness = config_.fitness;
+    return request;
+  };
+  // sends `request` holding `flight.items` to worker w
+  auto dispatch = [&](std::size_t w, const proto::EvaluationRequest& request, InFlight flight) {
+    endpoint_.send(workers_[w].rank, proto::encode(request));
+    ++last_.requests;
+    ++outstanding[w];
+    for (const std::size_t i : flight.items) ++copies[i];
+    in_flight.emplace(request.request_id, std::move(flight));
+  };
+
+  auto send_work = [&](std::size_t w) {
+    const WorkerInfo& worker = workers_[w];
+    const std::size_t size = pack_size(worker, n);
+    proto::EvaluationRequest request = new_request();
     InFlight flight{w, {}};
     // A retried candidate goes first, alone (a request that throws fails
     // every candidate in it, and the others may be innocent), and never back
@@ -116,11 +129,7 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
       if (retry) break;
     }
     if (flight.items.empty()) return false;
-    endpoint_.send(worker.rank, proto::encode(request));
-    ++last_.requests;
-    ++outstanding[w];
-    for (const std::size_t i : flight.items) ++copies[i];
-    in_flight.emplace(request.request_id, std::move(flight));
+    dispatch(w, request, std::move(flight));
     return true;
   };
 
@@ -136,11 +145,7 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
     if (oldest == 0) return false;
     InFlight& original = in_flight.at(oldest);
     original.copied = true;
-    proto::EvaluationRequest request;
-    request.config_hash = config_hash_;
-    request.request_id = next_request_++;
-    request.kind = config_.genome.kind;
-    request.fitness = config_.fitness;
+    proto::EvaluationRequest request = new_request();
     InFlight copy{w, {}, true};
     for (const std::size_t i : original.items) {
       const auto& tried = failed_on[i];
@@ -149,12 +154,8 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
       copy.items.push_back(i);
     }
     if (copy.items.empty()) return true;   // nothing left to copy from it; look at the next
-    endpoint_.send(worker.rank, proto::encode(request));
-    ++last_.requests;
     ++last_.copies;
-    ++outstanding[w];
-    for (const std::size_t i : copy.items) ++copies[i];
-    in_flight.emplace(request.request_id, std::move(copy));
+    dispatch(w, request, std::move(copy));
     return true;
   };
 
