@@ -12,3 +12,8 @@ foreach(case determinism_gait determinism_morphology two_ranks three_ranks_resum
     RESOURCE_LOCK mpi
     ENVIRONMENT "SPRINGBOK_EXE=$<TARGET_FILE:springbok>;FAULT_RUNNER=$<TARGET_FILE:mpi_fault_runner>;SOURCE_DIR=${PROJECT_SOURCE_DIR};WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cases")
 endforeach()
+
+# the launch scripts that cannot run here (Slurm) at least parse
+add_test(NAME launch_scripts_parse
+  COMMAND bash -c "for s in ${PROJECT_SOURCE_DIR}/launch/*.sh ${PROJECT_SOURCE_DIR}/launch/slurm.sbatch; do bash -n \"$s\" || exit 1; done")
+set_tests_properties(launch_scripts_parse PROPERTIES LABELS mpi)
