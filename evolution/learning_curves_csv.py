@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""Turns `springbok evolve --summary` JSONs into one learning-curve CSV.
+
+    /usr/bin/python3 evolution/learning_curves_csv.py curves/gait/*.json > docs/data/curves_gait.csv
+
+One row per run per generation: algorithm, seed, evaluations (the run's total
+after that generation), best (the best valid fitness seen so far over all
+islands, in the summary's unit; empty while every individual has been
+invalid), bl_per_s (best in body lengths per second of measured time T), and
+the run's duration (T) and unit repeated so that the CSV alone can be drawn.
+A fitness in body lengths is divided by T; one in metres, of a fixed body
+(gait, materials), by the body length and T; a morphology run in metres has
+no single body length and gets an empty bl_per_s. The best is a running maximum: a generational GA with
+elitism never loses its best, but migration may replace it on an island, and
+the curve is "best found so far".
+"""
+import csv
+import json
+import sys
+
+
+def rows(path):
+    summary = json.load(open(path))
+    run = summary["run"]
+    algorithm = run["algorithm"].split(" ")[0]  # "ga (afpo)" -> "ga"
+    if run["fitness_unit"] == "body lengths":
+        per_bl_s = 1.0 / run["duration"]
+    elif not run["kind"].startswith("morphology"):
+        per_bl_s = 1.0 / (summary["champion"]["body_length"] * run["duration"])
+    else:
+        per_bl_s = None
+    best = None
+    for generation in summary["generations"]:
+        for island in generation["islands"]:
+            if island["best"] is not None and (best is None or island["best"] > best):
+                best = island["best"]
+        yield {
+            "algorithm": algorithm,
+            "seed": run["seed"],
+            "evaluations": generation["evaluations_total"],
+            "best": "" if best is None else repr(best),
+            "bl_per_s": "" if best is None or per_bl_s is None else repr(best * per_bl_s),
+            "duration": run["duration"],
+            "unit": run["fitness_unit"],
+        }
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    fields = ["algorithm", "seed", "evaluations", "best", "bl_per_s", "duration", "unit"]
+    writer = csv.DictWriter(sys.stdout, fieldnames=fields, lineterminator="\n")
+    writer.writeheader()
+    for path in sys.argv[1:]:
+        writer.writerows(rows(path))
+
+
+if __name__ == "__main__":
+    main()

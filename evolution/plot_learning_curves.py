@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""Draws learning curves from a CSV of evolution/learning_curves_csv.py.
+
+    /usr/bin/python3 evolution/plot_learning_curves.py docs/data/curves_gait.csv \\
+        --title "Gait" --out docs/img/curves_gait.png --line 1.03 "published GA" > table.md
+
+x: evaluations; y: best fitness so far in body lengths per second of measured
+time; per algorithm the mean over seeds with a band of plus and minus one
+standard error (sample standard deviation / sqrt(seeds)). Each run's curve is
+a step function: after x evaluations a run has the best of its last
+generation that ended at or before x. `--line VALUE LABEL` draws a reference
+line (repeatable). Prints a markdown table of the runs' final values (mean,
+SE, min, max per algorithm) to stdout. Needs Debian's python3-matplotlib.
+"""
+import argparse
+import csv
+import math
+import statistics
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+NAMES = {"ga": "GA", "hill_climber": "hill climber", "random_search": "random search"}
+COLOURS = {"ga": "tab:blue", "hill_climber": "tab:orange", "random_search": "tab:green"}
+
+
+def load(path):
+    """{algorithm: {seed: [(evaluations, bl_per_s or None, best or None)]}}, and the unit and T."""
+    runs = defaultdict(lambda: defaultdict(list))
+    unit = duration = None
+    for row in csv.DictReader(open(path)):
+        value = float(row["bl_per_s"]) if row["bl_per_s"] else None
+        best = float(row["best"]) if row["best"] else None
+        runs[row["algorithm"]][int(row["seed"])].append((int(row["evaluations"]), value, best))
+        unit, duration = row["unit"], float(row["duration"])
+    for seeds in runs.values():
+        for points in seeds.values():
+            points.sort()
+    return runs, unit, duration
+
+
+def at(points, x):
+    """The run's best so far after x evaluations (None before its first generation ends)."""
+    value = None
+    for evaluations, v, _ in points:
+        if evaluations > x:
+            break
+        value = v
+    return value
+
+
+def mean_se(values):
+    m = statistics.fmean(values)
+    se = statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else 0.0
+    return m, se
+
+
+def plot(runs, title, out, lines):
+    budget = max(p[-1][0] for seeds in runs.values() for p in seeds.values())
+    xs = [round(budget * i / 400) for i in range(401)]
+    fig, ax = plt.subplots(figsize=(8, 5), dpi=100)
+    for algorithm in sorted(runs, key=list(NAMES).index):
+        seeds = runs[algorithm]
+        x_kept, means, lo, hi = [], [], [], []
+        for x in xs:
+            values = [at(points, x) for points in seeds.values()]
+            if any(v is None for v in values):
+                continue  # plotted only where every seed has a value
+            m, se = mean_se(values)
+            x_kept.append(x), means.append(m), lo.append(m - se), hi.append(m + se)
+        colour = COLOURS[algorithm]
+        ax.plot(x_kept, means, color=colour, label=f"{NAMES[algorithm]} ({len(seeds)} seeds)")
+        ax.fill_between(x_kept, lo, hi, color=colour, alpha=0.25, linewidth=0)
+    for value, label in lines:
+        ax.axhline(value, color="0.4", linestyle=(0, (4, 3)), linewidth=1)
+        ax.annotate(label, (0, value), xytext=(4, 3), textcoords="offset points", fontsize=8, color="0.3")
+    ax.set_xlim(0, budget)
+    ax.set_ylim(bottom=0)
+    ax.set_xlabel("evaluations")
+    ax.set_ylabel("best fitness so far [body lengths / s]")
+    ax.set_title(title + "\nmean \u00b1 standard error over seeds")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right")
+    fig.tight_layout()
+    fig.savefig(out)
+
+
+def table(runs, unit, duration):
+    raw = "m" if unit == "m" else "body lengths"
+    print(f"| algorithm | seeds | evaluations | mean [bl/s] | SE | min | max | mean [{raw} in {duration:g} s] |")
+    print("|---|---|---|---|---|---|---|---|")
+    for algorithm in sorted(runs, key=list(NAMES).index):
+        finals = [points[-1] for points in runs[algorithm].values()]
+        values = [f[1] for f in finals]
+        m, se = mean_se(values)
+        counts = sorted({f[0] for f in finals})
+        evaluations = ", ".join(f"{c:,}" for c in counts)
+        raw_mean = statistics.fmean(f[2] for f in finals)
+        print(f"| {NAMES[algorithm]} | {len(finals)} | {evaluations} | {m:.3f} | {se:.3f} | "
+              f"{min(values):.3f} | {max(values):.3f} | {raw_mean:.3f} |")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("csv")
+    parser.add_argument("--out", required=True, help="PNG to write")
+    parser.add_argument("--title", default="")
+    parser.add_argument("--line", nargs=2, action="append", default=[], metavar=("VALUE", "LABEL"))
+    args = parser.parse_args()
+    runs, unit, duration = load(args.csv)
+    plot(runs, args.title, args.out, [(float(v), label) for v, label in args.line])
+    table(runs, unit, duration)
+
+
+if __name__ == "__main__":
+    main()
