@@ -5,7 +5,8 @@
 #   launch/learning_curves.sh OUT_DIR CONFIG EVALUATIONS [CONFIG EVALUATIONS ...]
 #   launch/learning_curves.sh curves launch/configs/gait.toml 10000 launch/configs/morphology_small.toml 3000
 #
-# Writes OUT_DIR/TASK/ALGORITHM-SEED.json (the --summary) and .log, and one
+# Writes OUT_DIR/TASK/ALGORITHM-SEED.json (the --summary), .log and
+# .champion.toml (the --champion-scene), and one
 # line per run to OUT_DIR/TASK/wall.tsv (algorithm, seed, wall seconds).
 # TASK is the config's file name without .toml. SEEDS (default "1 2 3 4 5"),
 # JOBS (default 2) and SPRINGBOK (default build/springbok) come from the
@@ -48,7 +49,8 @@ run_one() {
   start=$(date +%s.%N)
   nice -n 19 "$springbok" evolve --config "$config" --algorithm "$algorithm" --seed "$seed" \
     --generations 1000000 --max-evaluations "$evaluations" --threads 1 \
-    --summary "$dir/$algorithm-$seed.json" >"$dir/$algorithm-$seed.log"
+    --summary "$dir/$algorithm-$seed.json" --champion-scene "$dir/$algorithm-$seed.champion.toml" \
+    >"$dir/$algorithm-$seed.log"
   end=$(date +%s.%N)
   awk -v a="$algorithm" -v s="$seed" -v t0="$start" -v t1="$end" \
     'BEGIN { printf "%s\t%s\t%.1f\n", a, s, t1 - t0 }' >>"$dir/wall.tsv"
