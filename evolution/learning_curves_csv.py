@@ -3,8 +3,9 @@
 
     /usr/bin/python3 evolution/learning_curves_csv.py curves/gait/*.json > docs/data/curves_gait.csv
 
-One row per run per generation: algorithm, seed, evaluations (the run's total
-after that generation), best (the best valid fitness seen so far over all
+One row per run per generation where the best so far changed, and one for
+the run's last generation (the curve is a step function, so nothing is lost):
+algorithm, seed, evaluations (the run's total after that generation), best (the best valid fitness seen so far over all
 islands, in the summary's unit; empty while every individual has been
 invalid), bl_per_s (best in body lengths per second of measured time T), and
 the run's duration (T) and unit repeated so that the CSV alone can be drawn.
@@ -30,10 +31,14 @@ def rows(path):
     else:
         per_bl_s = None
     best = None
-    for generation in summary["generations"]:
+    generations = summary["generations"]
+    for index, generation in enumerate(generations):
+        before = best
         for island in generation["islands"]:
             if island["best"] is not None and (best is None or island["best"] > best):
                 best = island["best"]
+        if index > 0 and best == before and index < len(generations) - 1:
+            continue
         yield {
             "algorithm": algorithm,
             "seed": run["seed"],
