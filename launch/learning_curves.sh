@@ -54,7 +54,7 @@ run_one() {
   end=$(date +%s.%N)
   awk -v a="$algorithm" -v s="$seed" -v t0="$start" -v t1="$end" \
     'BEGIN { printf "%s\t%s\t%.1f\n", a, s, t1 - t0 }' >>"$dir/wall.tsv"
-  echo "$dir: $algorithm seed $seed: $(tail -n 2 "$dir/$algorithm-$seed.log" | head -n 1)"
+  echo "$dir: $algorithm seed $seed: $(grep "^champion i" "$dir/$algorithm-$seed.log")"
 }
 export -f run_one
 export springbok
