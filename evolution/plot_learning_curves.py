@@ -76,14 +76,16 @@ def plot(runs, title, out, lines):
         ax.fill_between(x_kept, lo, hi, color=colour, alpha=0.25, linewidth=0)
     for value, label in lines:
         ax.axhline(value, color="0.4", linestyle=(0, (4, 3)), linewidth=1)
-        ax.annotate(label, (0, value), xytext=(4, 3), textcoords="offset points", fontsize=8, color="0.3")
+        # at the right end, under the curves' late plateaus rather than their early rise
+        ax.annotate(label, (budget, value), xytext=(-4, 2), textcoords="offset points", ha="right",
+                    fontsize=8, color="0.25")
     ax.set_xlim(0, budget)
-    ax.set_ylim(bottom=0)
+    ax.set_ylim(0, ax.get_ylim()[1] * 1.05)  # room above the highest line's label
     ax.set_xlabel("evaluations")
     ax.set_ylabel("best fitness so far [body lengths / s]")
     ax.set_title(title + "\nmean \u00b1 standard error over seeds")
     ax.grid(alpha=0.3)
-    ax.legend(loc="lower right")
+    ax.legend(loc="upper left")
     fig.tight_layout()
     fig.savefig(out)
 
