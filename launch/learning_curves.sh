@@ -6,19 +6,21 @@
 #   launch/learning_curves.sh curves launch/configs/gait.toml 10000 launch/configs/morphology_small.toml 3000
 #
 # Writes OUT_DIR/TASK/ALGORITHM-SEED.json (the --summary), .log and
-# .champion.toml (the --champion-scene), and one
-# line per run to OUT_DIR/TASK/wall.tsv (algorithm, seed, wall seconds).
-# TASK is the config's file name without .toml. SEEDS (default "1 2 3 4 5"),
-# JOBS (default 2) and SPRINGBOK (default build/springbok) come from the
-# environment. JOBS processes run side by side at one simulation thread each:
-# on two cores that beat one process at two threads, whose batches wait at
-# every generation for their slowest robot. Runs are niced to 19 so a shared
-# machine's other work keeps priority. The seed-major job order means a set
-# cut short still has every algorithm on the first seeds.
+# .champion.toml (the --champion-scene), and one line per run to
+# OUT_DIR/TASK/wall.tsv (algorithm, seed, wall seconds). TASK is the config's
+# file name without .toml. SEEDS (default "1 2 3 4 5"), ALGORITHMS (default
+# "ga hill_climber random_search"), JOBS (default 2) and SPRINGBOK (default
+# build/springbok) come from the environment. JOBS runs go side by side at
+# one simulation thread each: a run at two threads waits every generation for
+# its batch's slowest robot, and bodies of different sizes make that wait
+# long. Runs are niced to 19 so a shared machine's other work keeps priority.
+# The seed-major job order means a set cut short still has every algorithm
+# on the first seeds.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 springbok=${SPRINGBOK:-$root/build/springbok}
 seeds=${SEEDS:-1 2 3 4 5}
+algorithms=${ALGORITHMS:-ga hill_climber random_search}
 jobs=${JOBS:-2}
 
 if (($# < 3 || ($# - 1) % 2 != 0)); then
@@ -36,7 +38,7 @@ while (($# > 0)); do
   task=$(basename "$config" .toml)
   mkdir -p "$out/$task"
   for seed in $seeds; do
-    for algorithm in ga hill_climber random_search; do
+    for algorithm in $algorithms; do
       echo "$config $evaluations $out/$task $algorithm $seed" >>"$list"
     done
   done

@@ -27,7 +27,8 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(ConfigFile, ExampleConfigsParse) {
-  for (const auto* name : {"gait.toml", "materials.toml", "morphology.toml", "morphology_small.toml", "default.toml"}) {
+  for (const auto* name : {"gait.toml", "materials.toml", "morphology.toml", "morphology_small.toml",
+                            "morphology_small_elitism4.toml", "default.toml"}) {
     SCOPED_TRACE(name);
     EvolutionConfig c;
     ASSERT_NO_THROW(c = load_config(configs() / name));
