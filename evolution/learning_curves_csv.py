@@ -2,6 +2,7 @@
 """Turns `springbok evolve --summary` JSONs into one learning-curve CSV.
 
     /usr/bin/python3 evolution/learning_curves_csv.py curves/gait/*.json > docs/data/curves_gait.csv
+    /usr/bin/python3 evolution/learning_curves_csv.py --name ga_elitism4 curves/variant/ga-*.json > variant.csv
 
 One row per run per generation where the best so far changed, and one for
 the run's last generation (the curve is a step function, so nothing is lost):
@@ -13,17 +14,19 @@ A fitness in body lengths is divided by T; one in metres, of a fixed body
 (gait, materials), by the body length and T; a morphology run in metres has
 no single body length and gets an empty bl_per_s. The best is a running maximum: a generational GA with
 elitism never loses its best, but migration may replace it on an island, and
-the curve is "best found so far".
+the curve is "best found so far". --name replaces the algorithm column, so
+runs of a variant config can be drawn next to the runs they are compared with.
 """
+import argparse
 import csv
 import json
 import sys
 
 
-def rows(path):
+def rows(path, name):
     summary = json.load(open(path))
     run = summary["run"]
-    algorithm = run["algorithm"].split(" ")[0]  # "ga (afpo)" -> "ga"
+    algorithm = name or run["algorithm"].split(" ")[0]  # "ga (afpo)" -> "ga"
     if run["fitness_unit"] == "body lengths":
         per_bl_s = 1.0 / run["duration"]
     elif not run["kind"].startswith("morphology"):
@@ -51,13 +54,15 @@ def rows(path):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("summaries", nargs="+", help="JSON files of `springbok evolve --summary`")
+    parser.add_argument("--name", help="the algorithm column for every run")
+    args = parser.parse_args()
     fields = ["algorithm", "seed", "evaluations", "best", "bl_per_s", "duration", "unit"]
     writer = csv.DictWriter(sys.stdout, fieldnames=fields, lineterminator="\n")
     writer.writeheader()
-    for path in sys.argv[1:]:
-        writer.writerows(rows(path))
+    for path in args.summaries:
+        writer.writerows(rows(path, args.name))
 
 
 if __name__ == "__main__":
