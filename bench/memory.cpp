@@ -53,6 +53,13 @@ std::vector<FieldBytes> list_model(const M& obj) {
   FIELD(rest_sin, Per::spring);
   FIELD(rest_cos, Per::spring);
   FIELD(spring_cable, Per::spring);
+  FIELD(slot_a, Per::spring);
+  FIELD(slot_b, Per::spring);
+  FIELD(slot_k, Per::spring);
+  FIELD(slot_rest, Per::spring);
+  FIELD(slot_sin, Per::spring);
+  FIELD(slot_cos, Per::spring);
+  FIELD(slot_cable, Per::spring);
   FIELD(node_spring, Per::spring);       // 2 per spring
   FIELD(node_spring_sign, Per::spring);  // 2 per spring
   FIELD(spring_slot_a, Per::spring);

@@ -2,6 +2,7 @@
 # cereal or logging here.
 add_library(springbok_core
   model.cpp
+  spring_order.cpp
   primitives.cpp
   forces.cpp
   impulses.cpp

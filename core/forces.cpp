@@ -9,13 +9,15 @@
 #include "core/model.hpp"
 #include "core/parallel_for.hpp"
 #include "core/scratch.hpp"
+#include "core/spring_pairs.hpp"
 
 namespace springbok {
 
 namespace {
 
 // ---------------------------------------------------------------------------
-// spring pass: force on endpoint a of every spring, independently of the others
+// spring pass: force on endpoint a of every spring, independently of the others,
+// in slot order (core/spring_order.hpp)
 
 // Springs [first, last). Pointers come in as restrict arguments, not through a
 // lambda's captures: that is what lets GCC vectorise the loop without alias
@@ -52,23 +54,25 @@ void spring_pass(const Model& m, double t, const double* x, const double* y, con
   // (times the ramp's scale, while breathing ramps in)
   const Model::BreathingPhase phase = Breathing ? m.breathing_phase(t) : Model::BreathingPhase{};
   const double sin_wt = phase.sin_wt, cos_wt = phase.cos_wt;
-  const auto range = [&](std::size_t first, std::size_t last) {
-    spring_range<Breathing, Cables>(first, last, m.spring_a.data(), m.spring_b.data(),
-                                    m.spring_k.data(), m.spring_rest.data(), m.rest_sin.data(),
-                                    m.rest_cos.data(), m.spring_cable.data(), x, y, z, sin_wt,
-                                    cos_wt, s.spring_fx.data(), s.spring_fy.data(),
-                                    s.spring_fz.data());
+  const SpringSlots sl{m.slot_a.data(), m.slot_b.data(), m.slot_k.data(), m.slot_rest.data(),
+                       m.slot_sin.data(), m.slot_cos.data(), m.slot_cable.data()};
+  double *fx = s.spring_fx.data(), *fy = s.spring_fy.data(), *fz = s.spring_fz.data();
+  const std::size_t pairs = m.n_spring_pairs, singles = ns - 2 * pairs;
+  // share `me` of `threads`: its block of the pairs, then its block of the rest
+  const auto range = [&](std::size_t me, std::size_t threads) {
+    spring_pairs<Breathing, Cables>(pairs * me / threads, pairs * (me + 1) / threads, sl, x, y, z,
+                                    sin_wt, cos_wt, fx, fy, fz);
+    spring_range<Breathing, Cables>(2 * pairs + singles * me / threads,
+                                    2 * pairs + singles * (me + 1) / threads, sl.a, sl.b, sl.k,
+                                    sl.rest, sl.rs, sl.rc, sl.cable, x, y, z, sin_wt, cos_wt, fx,
+                                    fy, fz);
   };
   if (s.threads > 1) {
-    // each thread takes one contiguous block of springs
 #pragma omp parallel num_threads(s.threads)
-    {
-      const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-      const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
-      range(ns * me / threads, ns * (me + 1) / threads);
-    }
+    range(static_cast<std::size_t>(omp_get_thread_num()),
+          static_cast<std::size_t>(omp_get_num_threads()));
   } else {
-    range(0, ns);
+    range(0, 1);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/spring_order.hpp"
 #include "core/state.hpp"
 
 namespace springbok {
@@ -138,12 +139,33 @@ Model build_model(const ModelSpec& spec) {
     m.node_spring_split[i] = m.node_spring_start[i] + as_a[i];
     m.node_spring_start[i + 1] = m.node_spring_split[i] + as_b[i];
   }
+  const SpringOrder order = order_springs(m.spring_a, m.spring_b);
+  m.n_spring_pairs = order.pairs;
+  std::vector<std::int32_t> slot_of(ns);
+  m.slot_a.resize(ns);
+  m.slot_b.resize(ns);
+  m.slot_k.resize(ns);
+  m.slot_rest.resize(ns);
+  m.slot_sin.resize(ns);
+  m.slot_cos.resize(ns);
+  m.slot_cable.resize(ns);
+  for (std::size_t p = 0; p < ns; ++p) {
+    const std::int32_t s = order.spring_of_slot[p];
+    slot_of[s] = static_cast<std::int32_t>(p);
+    m.slot_a[p] = m.spring_a[s];
+    m.slot_b[p] = m.spring_b[s];
+    m.slot_k[p] = m.spring_k[s];
+    m.slot_rest[p] = m.spring_rest[s];
+    m.slot_sin[p] = m.rest_sin[s];
+    m.slot_cos[p] = m.rest_cos[s];
+    m.slot_cable[p] = m.spring_cable[s];
+  }
   m.node_spring.resize(2 * ns);
   std::vector<std::int32_t> fill_a(m.node_spring_start.begin(), m.node_spring_start.end() - 1);
   std::vector<std::int32_t> fill_b(m.node_spring_split);
   for (std::size_t s = 0; s < ns; ++s) {
-    m.node_spring[fill_a[m.spring_a[s]]++] = static_cast<std::int32_t>(s);
-    m.node_spring[fill_b[m.spring_b[s]]++] = static_cast<std::int32_t>(s);
+    m.node_spring[fill_a[m.spring_a[s]]++] = slot_of[s];
+    m.node_spring[fill_b[m.spring_b[s]]++] = slot_of[s];
   }
 
   Features& f = m.features;

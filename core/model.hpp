@@ -46,10 +46,20 @@ struct Model {
   std::vector<double> rest_sin, rest_cos;  // [m]
   std::vector<std::uint8_t> spring_cable;  // 1 for tension-only springs
 
-  // per-mass spring lists (CSR): the springs of mass i where it is endpoint a are
-  // node_spring[node_spring_start[i] .. node_spring_split[i]), those where it is
-  // endpoint b follow up to node_spring_start[i+1]; each part in increasing
-  // spring order. A mass adds the first part's forces and subtracts the second's.
+  // The spring pass's copy of the per-spring data, in its own order
+  // (core/spring_order.hpp): slot p holds one spring's ends and parameters, slots
+  // [0, 2 n_spring_pairs) two by two with consecutive ends. The per-spring forces
+  // of a step are kept in slot order.
+  std::size_t n_spring_pairs = 0;
+  std::vector<std::int32_t> slot_a, slot_b;
+  std::vector<double> slot_k, slot_rest, slot_sin, slot_cos;
+  std::vector<std::uint8_t> slot_cable;
+
+  // per-mass spring lists (CSR), naming slots: the springs of mass i where it is
+  // endpoint a are node_spring[node_spring_start[i] .. node_spring_split[i]), those
+  // where it is endpoint b follow up to node_spring_start[i+1]; each part in
+  // increasing spring order (not slot order), so the sums do not depend on the
+  // spring pass's order. A mass adds the first part's forces and subtracts the second's.
   std::vector<std::int32_t> node_spring_start;  // (n_masses + 1)
   std::vector<std::int32_t> node_spring_split;  // (n_masses)
   std::vector<std::int32_t> node_spring;        // (2 n_springs)

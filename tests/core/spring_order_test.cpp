@@ -1,0 +1,88 @@
+// The spring pass's order: a permutation of the springs whose pairs really have
+// consecutive ends, and whose paired (2-wide) pass gives bit for bit the forces
+// of the one-spring-at-a-time pass.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/model.hpp"
+#include "core/primitives.hpp"
+#include "core/spring_order.hpp"
+#include "core/state.hpp"
+#include "core/step.hpp"
+#include "core/scratch.hpp"
+
+namespace springbok {
+namespace {
+
+ModelSpec breathing_lattice() {
+  ModelSpec spec;
+  spec.sim.omega = 6.0;
+  spec.ground.enabled = true;
+  spec.ground.mu_s = 0.5;
+  spec.ground.mu_k = 0.4;
+  LatticeParams lattice;
+  lattice.center = {0.0, 0.0, 0.0999};  // the bottom face just below the ground
+  lattice.cells = {4, 3, 2};
+  lattice.material.amplitude = 0.1;
+  lattice.material.phase = 0.7;
+  add_lattice(spec, lattice);
+  for (std::size_t s = 0; s < spec.springs.size(); s += 5) spec.springs[s].cable = true;
+  for (std::size_t i = 0; i < spec.masses.size(); ++i)
+    spec.masses[i].velocity = {0.01 * static_cast<double>(i % 5), -0.02 * static_cast<double>(i % 3), 0.0};
+  return spec;
+}
+
+TEST(SpringOrder, PermutationWithConsecutivePairs) {
+  const Model m = build_model(breathing_lattice());
+  const SpringOrder order = order_springs(m.spring_a, m.spring_b);
+  std::vector<std::int32_t> sorted = order.spring_of_slot;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t s = 0; s < sorted.size(); ++s) EXPECT_EQ(sorted[s], static_cast<std::int32_t>(s));
+  ASSERT_EQ(order.pairs, m.n_spring_pairs);
+  // a lattice is rows of springs with constant offsets: most of them pair up
+  EXPECT_GT(2 * order.pairs, m.n_springs / 2);
+  for (std::size_t p = 0; p < order.pairs; ++p) {
+    const std::int32_t s = order.spring_of_slot[2 * p], t = order.spring_of_slot[2 * p + 1];
+    EXPECT_EQ(m.spring_a[t], m.spring_a[s] + 1);
+    EXPECT_EQ(m.spring_b[t], m.spring_b[s] + 1);
+  }
+  // the slots carry the data of the springs they hold
+  for (std::size_t p = 0; p < m.n_springs; ++p) {
+    const std::int32_t s = order.spring_of_slot[p];
+    EXPECT_EQ(m.slot_a[p], m.spring_a[s]);
+    EXPECT_EQ(m.slot_b[p], m.spring_b[s]);
+    EXPECT_EQ(m.slot_k[p], m.spring_k[s]);
+    EXPECT_EQ(m.slot_rest[p], m.spring_rest[s]);
+    EXPECT_EQ(m.slot_sin[p], m.rest_sin[s]);
+    EXPECT_EQ(m.slot_cos[p], m.rest_cos[s]);
+    EXPECT_EQ(m.slot_cable[p], m.spring_cable[s]);
+  }
+}
+
+TEST(SpringOrder, PairedPassMatchesSinglePassBitForBit) {
+  const ModelSpec spec = breathing_lattice();
+  const Model paired = build_model(spec);
+  ASSERT_GT(paired.n_spring_pairs, 0u);
+  Model single = paired;
+  single.n_spring_pairs = 0;  // every slot through the one-at-a-time loop
+  State a = initial_state(spec), b = initial_state(spec);
+  StepScratch sa = make_scratch(paired), sb = make_scratch(single);
+  for (int k = 0; k < 300; ++k) {
+    step(paired, a, sa, false);
+    step(single, b, sb, false);
+  }
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.z, b.z);
+  EXPECT_EQ(a.vx, b.vx);
+  EXPECT_EQ(a.vy, b.vy);
+  EXPECT_EQ(a.vz, b.vz);
+  EXPECT_EQ(sa.spring_fx, sb.spring_fx);
+  EXPECT_EQ(sa.spring_fz, sb.spring_fz);
+}
+
+}  // namespace
+}  // namespace springbok
