@@ -28,7 +28,7 @@ void evaluate_forces(const Model& model, double t, const PositionsVelocities& in
                      const ForceOut& out, StepScratch& scratch);
 
 // The spring pass alone: each spring's force on its endpoint a, into
-// scratch.spring_f{x,y,z}.
+// scratch.spring_f{x,y,z} at the spring's slot (core/spring_order.hpp).
 void evaluate_spring_forces(const Model& model, double t, const double* x, const double* y,
                             const double* z, StepScratch& scratch);
 

@@ -13,7 +13,7 @@ struct Force3 {
   double x = 0.0, y = 0.0, z = 0.0;
 };
 
-// spring_f{x,y,z}: each spring's force on its endpoint a. A mass adds the forces
+// spring_f{x,y,z}: each spring slot's force on its endpoint a. A mass adds the forces
 // of the springs it is endpoint a of and subtracts those it is endpoint b of, in
 // list order. (Four interleaved partial sums measured no faster on the 10^3
 // lattice and slower on small robots, whose lists are a few springs long.)

@@ -11,7 +11,8 @@ struct Model;
 struct ImplicitEulerWorkspace;
 
 struct StepScratch {
-  // per spring: force on endpoint a (endpoint b gets the opposite) [N] (n_springs)
+  // per spring slot (the spring pass's order, core/spring_order.hpp): force on
+  // endpoint a (endpoint b gets the opposite) [N] (n_springs)
   std::vector<double> spring_fx, spring_fy, spring_fz;
 
   // per mass: total force at the start of the step, without friction [N] (n_masses)
