@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/damping.hpp"
 #include "core/scene.hpp"
 #include "core/strict_toml.hpp"
 #include "evolution/toml_reader.hpp"
@@ -95,7 +96,8 @@ void read_fitness(const Errors& err, const toml::table& root, FitnessConfig& f) 
 
 void read_physics(const Errors& err, const toml::table& root, PhysicsConfig& p) {
   const TableReader s = top_level_table(err, root, "simulation",
-                                        {"dt", "integrator", "gravity", "damping", "drag", "duration", "omega"});
+                                        {"dt", "integrator", "gravity", "damping", "damping_per_second", "drag",
+                                         "duration", "omega"});
   s.forbid("duration", "set by the fitness: use fitness.settle and fitness.duration");
   s.forbid("omega", "a gene: use genome.omega (a number keeps it fixed)");
   p.sim.dt = s.number("dt", p.sim.dt);
@@ -106,7 +108,16 @@ void read_physics(const Errors& err, const toml::table& root, PhysicsConfig& p) 
                                {"rk4", Integrator::rk4},
                                {"implicit_euler", Integrator::implicit_euler}});
   p.sim.gravity = s.vec3("gravity", p.sim.gravity);
+  if (s.has("damping") && s.has("damping_per_second"))
+    s.fail("damping_per_second",
+           "give either damping (a factor per step) or damping_per_second (a factor per second), not both");
   p.sim.damping = s.number("damping", p.sim.damping);
+  // the same physics at any dt: the factor per step follows from the one per second
+  if (s.has("damping_per_second")) {
+    const double per_second = s.number("damping_per_second", 1.0);
+    if (!(per_second > 0.0 && per_second <= 1.0)) s.fail("damping_per_second", "must be in (0, 1]");
+    p.sim.damping = damping_per_step(per_second, p.sim.dt);
+  }
   p.sim.drag = s.number("drag", p.sim.drag);
 
   const TableReader g = top_level_table(err, root, "ground", {"enabled", "stiffness", "mu_s", "mu_k", "normal"});

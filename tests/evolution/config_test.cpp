@@ -2,6 +2,7 @@
 // keys that do not apply to the genome kind are refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -43,6 +44,17 @@ TEST(ConfigFile, ExampleConfigsParse) {
   EXPECT_EQ(def.genome.kind, GenomeKind::morphology);
   EXPECT_EQ(def.genome.encoding, MorphologyEncoding::spheres);
   EXPECT_EQ(def.algorithm.survival, Survival::afpo);
+}
+
+TEST(ConfigFile, DampingPerSecondHoldsThePhysicsAtAnyDt) {
+  const std::string head = "[genome]\nkind = \"gait\"\n[simulation]\n";
+  const EvolutionConfig fine = parse(head + "dt = 1e-4\ndamping_per_second = 0.25\n");
+  const EvolutionConfig coarse = parse(head + "dt = 4e-4\ndamping_per_second = 0.25\n");
+  EXPECT_NEAR(std::pow(fine.physics.sim.damping, 1e4), 0.25, 1e-12);
+  EXPECT_NEAR(std::pow(coarse.physics.sim.damping, 2.5e3), 0.25, 1e-12);
+  EXPECT_NE(error_of(head + "damping = 0.999\ndamping_per_second = 0.5\n").find("not both"), std::string::npos);
+  EXPECT_NE(error_of(head + "damping_per_second = 1.5\n").find("damping_per_second: must be in (0, 1]"),
+            std::string::npos);
 }
 
 TEST(ConfigFile, MinimalConfigKeepsTheDefaults) {
