@@ -29,7 +29,7 @@ std::string error_of(const std::string& text) {
 
 TEST(ConfigFile, ExampleConfigsParse) {
   for (const auto* name : {"gait.toml", "materials.toml", "morphology.toml", "morphology_small.toml",
-                            "morphology_small_elitism4.toml", "default.toml", "large.toml"}) {
+                            "morphology_small_elitism4.toml", "morphology_small_fast.toml", "default.toml", "large.toml"}) {
     SCOPED_TRACE(name);
     EvolutionConfig c;
     ASSERT_NO_THROW(c = load_config(configs() / name));
