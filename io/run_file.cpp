@@ -34,15 +34,6 @@ using namespace h5;
 constexpr const char* kFormat = "springbok-run";
 constexpr std::int32_t kFormatVersion = 1;
 
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t hash = 1469598103934665603ull;
-  for (const char c : bytes) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
-
 void write_u64(hid_t owner, const char* name, std::uint64_t value, const std::string& path) {
   write_attribute(owner, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {}, &value, path);
 }
@@ -182,7 +173,7 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   const std::vector<std::uint8_t> bytes(state.begin(), state.end());
   write_column(group.get(), "state", bytes, 0, "bytes", path);
   Hid dataset = checked(H5Dopen2(group.get(), "state", H5P_DEFAULT), H5Dclose, path, "cannot reopen state");
-  write_u64(dataset.get(), "fnv1a", fnv1a(state), path);
+  write_u64(dataset.get(), "fnv1a", proto::fnv1a(state), path);
   write_string(dataset.get(), "encoding", "cereal portable binary: config, archipelago state, history", path);
   if (!file.reset()) fail(path, "cannot close " + file_path);
 }
@@ -279,7 +270,7 @@ RunRecord read_run_file(const std::string& path) {
   if (n > 0 && H5Dread(dataset.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, state.data()) < 0)
     refuse(path, "checkpoint/state is unreadable (" + hdf5_reason() + ")");
   const auto stored_hash = read_number<std::uint64_t>(dataset.get(), "fnv1a", H5T_NATIVE_UINT64, path);
-  if (fnv1a(state) != stored_hash) refuse(path, "the checkpoint is damaged: its bytes do not match their checksum");
+  if (proto::fnv1a(state) != stored_hash) refuse(path, "the checkpoint is damaged: its bytes do not match their checksum");
 
   std::istringstream in(state, std::ios::binary);
   try {

@@ -58,18 +58,22 @@ void throw_undecodable(MessageKind kind, int from_rank, const std::string& what)
                       " cannot be decoded: " + what);
 }
 
+std::uint64_t fnv1a(std::string_view bytes) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
 std::uint64_t config_hash(const EvolutionConfig& config) {
   std::ostringstream out(std::ios::binary);
   {
     cereal::PortableBinaryOutputArchive archive(out);
     archive(config);
   }
-  std::uint64_t hash = 1469598103934665603ull;
-  for (const char c : std::move(out).str()) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ull;
-  }
-  return hash;
+  return fnv1a(std::move(out).str());
 }
 
 }  // namespace springbok::proto

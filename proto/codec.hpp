@@ -9,6 +9,7 @@
 #include <span>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <cereal/archives/portable_binary.hpp>
@@ -69,6 +70,9 @@ T decode(std::span<const char> bytes, int from_rank) {
     throw_undecodable(kind, from_rank, "bytes left over after the message: not what this build writes");
   return message;
 }
+
+// 64-bit FNV-1a of some bytes: a checksum that is the same on every machine.
+std::uint64_t fnv1a(std::string_view bytes);
 
 // FNV-1a of the config's encoding: the same config gives the same hash on
 // every rank and machine.
