@@ -4,7 +4,8 @@
 #                        JSON/text report, memory per mass/spring, machine info.
 #                        Used by `springbok bench` (cli/bench_command.cpp).
 #  springbok_benchmarks  Google Benchmark executable, one benchmark per table row,
-#                        feature variant and baseline (not part of ctest).
+#                        feature variant and baseline, and the ceilings of the
+#                        design on this CPU (not part of ctest).
 #  step_allocations      checks, registered with ctest (correctness, not timings):
 #                        step() allocates nothing after make_scratch
 #                        (step_allocations); the memory field lists cover every heap
@@ -33,7 +34,7 @@ target_include_directories(springbok_bench PUBLIC ${PROJECT_SOURCE_DIR}
 target_link_libraries(springbok_bench PUBLIC springbok_core nlohmann_json::nlohmann_json
   PRIVATE OpenMP::OpenMP_CXX)
 
-add_executable(springbok_benchmarks springbok_benchmarks.cpp)
+add_executable(springbok_benchmarks springbok_benchmarks.cpp ceiling_benchmarks.cpp)
 target_link_libraries(springbok_benchmarks PRIVATE springbok_bench benchmark::benchmark)
 set_target_properties(springbok_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -13,9 +13,8 @@
 //   naive/<scene>                the naive object-oriented baseline
 //   step/<scene>/threads:<n>     step() in a loop on one scratch: the kernel without run()'s
 //                                per-step divergence check and per-call set-up
-//   ceiling/...                  not springbok: the arithmetic one spring needs (a sqrt and a
-//                                divide in double precision), on contiguous arrays with no
-//                                index gathers, 1 thread: what this CPU can do at best
+//   ceiling/...                  not springbok's step: upper bounds for the design on this
+//                                CPU, 1 thread (bench/ceiling_benchmarks.cpp)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -26,6 +25,8 @@
 #include <vector>
 
 #include "bench/bench_scenes.hpp"
+#include "bench/benchmark_counters.hpp"
+#include "bench/ceiling_benchmarks.hpp"
 #include "bench/naive_baseline.hpp"
 #include "core/batch.hpp"
 #include "core/model.hpp"
@@ -37,23 +38,8 @@
 namespace {
 
 using namespace springbok;
-
-// Steps per benchmark iteration: about 5e6 spring evaluations (~10-50 ms).
-std::uint64_t chunk_steps(std::size_t springs) {
-  return std::max<std::uint64_t>(10, 5'000'000 / std::max<std::size_t>(springs, 1));
-}
-
-void set_counters(benchmark::State& st, std::size_t springs, std::size_t masses, int threads,
-                  double steps_per_iteration) {
-  const auto iterations = static_cast<double>(st.iterations());
-  st.SetItemsProcessed(static_cast<std::int64_t>(iterations * steps_per_iteration *
-                                                 static_cast<double>(springs)));
-  st.counters["springs"] = static_cast<double>(springs);
-  st.counters["masses"] = static_cast<double>(masses);
-  st.counters["threads"] = threads;
-  st.counters["steps"] = benchmark::Counter(iterations * steps_per_iteration,
-                                            benchmark::Counter::kIsRate);
-}
+using bench::chunk_steps;
+using bench::set_counters;
 
 void register_run(const std::string& name, const ModelSpec& spec, int threads) {
   auto model = std::make_shared<Model>(build_model(spec));
@@ -132,42 +118,6 @@ void register_naive(const std::string& name, const ModelSpec& spec) {
   })->UseRealTime()->Unit(benchmark::kMillisecond);
 }
 
-// The floating-point core of a spring evaluation on contiguous arrays (no gathers,
-// no mass pass): L = |d|, f = k (L - L0) / L, F = f d. An upper bound for the spring
-// pass on this CPU.
-void register_ceiling(const std::string& name, std::size_t n, bool with_force) {
-  benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
-    std::vector<double> dx(n), dy(n), dz(n), k(n, 1e4), l0(n, 0.1), fx(n), fy(n), fz(n);
-    bench::SplitMix64 rng(7);
-    for (std::size_t i = 0; i < n; ++i) {
-      dx[i] = rng.uniform(0.05, 0.15);
-      dy[i] = rng.uniform(-0.1, 0.1);
-      dz[i] = rng.uniform(-0.1, 0.1);
-    }
-    for (auto _ : st) {
-      const double *__restrict px = dx.data(), *__restrict py = dy.data(), *__restrict pz = dz.data();
-      const double *__restrict pk = k.data(), *__restrict pl = l0.data();
-      double *__restrict ox = fx.data(), *__restrict oy = fy.data(), *__restrict oz = fz.data();
-      if (with_force) {
-        for (std::size_t i = 0; i < n; ++i) {
-          const double len = std::sqrt(px[i] * px[i] + py[i] * py[i] + pz[i] * pz[i]);
-          const double f = pk[i] * (len - pl[i]) / len;
-          ox[i] = f * px[i];
-          oy[i] = f * py[i];
-          oz[i] = f * pz[i];
-        }
-      } else {
-        for (std::size_t i = 0; i < n; ++i)
-          ox[i] = pk[i] / std::sqrt(px[i] * px[i] + py[i] * py[i] + pz[i] * pz[i]);
-      }
-      benchmark::DoNotOptimize(fx.data());
-      benchmark::ClobberMemory();
-    }
-    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(n));
-    st.counters["springs"] = static_cast<double>(n);
-  })->UseRealTime();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -197,8 +147,7 @@ int main(int argc, char** argv) {
   register_step("step/lattice_20/threads:1", l20, 1);
   register_step("step/lattice_20/threads:2", l20, 2);
 
-  register_ceiling("ceiling/sqrt_div/14230", 14230, false);
-  register_ceiling("ceiling/spring_force/14230", 14230, true);
+  bench::register_ceilings(cube, l3, l10);
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
