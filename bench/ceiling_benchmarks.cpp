@@ -207,6 +207,7 @@ void register_ceilings(const ModelSpec& cube, const ModelSpec& lattice_3,
   register_recipe("ceiling/recipe/lattice_10", lattice_10, false);
   register_recipe("ceiling/recipe_pairs/lattice_10", lattice_10, true);
   register_recipe("ceiling/recipe_pairs/lattice_3", lattice_3, true);
+  register_recipe("ceiling/recipe_pairs/single_cube", cube, true);
   register_recipe_lanes("ceiling/recipe_lanes/lattice_3", lattice_3);
   register_recipe_lanes("ceiling/recipe_lanes/single_cube", cube);
 }
