@@ -31,6 +31,7 @@
 
 #include "bench/bench_scenes.hpp"
 #include "bench/memory.hpp"
+#include "core/lane_pair.hpp"
 #include "core/model.hpp"
 #include "core/scratch.hpp"
 #include "core/state.hpp"
@@ -199,6 +200,36 @@ bool check_steps() {
   return all_zero;
 }
 
+// A pair of models stepped side by side (core/lane_pair.hpp) allocates its
+// buffers once per run: as many allocations for 1,000 steps as for 10.
+bool check_lane_pair() {
+  ModelSpec a = bench::apply_variant(bench::lattice_3(), bench::Variant::cables_on);
+  a.masses[0].fixed = true;
+  a.masses[1].locked_axes = {true, false, false};
+  ModelSpec b = a;
+  for (SpringSpec& s : b.springs) s.k *= 1.1;
+  RunOptions o;
+  o.track_energy = false;
+  long counts[2] = {0, 0};
+  const int steps[2] = {10, 1000};
+  for (int r = 0; r < 2; ++r) {
+    a.sim.duration = b.sim.duration = steps[r] * a.sim.dt;
+    const Model ma = build_model(a), mb = build_model(b);
+    State sa = initial_state(a), sb = initial_state(b);
+    new_calls = 0;
+    malloc_calls = 0;
+    armed = true;
+    const bool ran = run_lane_pair(ma, mb, sa, sb, o).has_value();
+    armed = false;
+    counts[r] = ran ? new_calls.load() + malloc_calls.load() : -1;
+  }
+  const bool ok = counts[0] >= 0 && counts[0] == counts[1];
+  std::printf("\nrun_lane_pair, 3x3x3 with cables, an anchor and a locked axis: %ld allocations "
+              "for %d steps, %ld for %d steps %s\n",
+              counts[0], steps[0], counts[1], steps[1], ok ? "ok" : "ALLOCATES PER STEP");
+  return ok;
+}
+
 std::size_t sum(const std::vector<bench::FieldBytes>& fields) {
   std::size_t total = 0;
   for (const auto& f : fields) total += f.bytes;
@@ -256,7 +287,7 @@ int main(int argc, char** argv) {
     }
   }
   bool ok = true;
-  if (steps) ok = check_steps() && ok;
+  if (steps) ok = check_steps() && check_lane_pair() && ok;
   if (fields) ok = check_memory_fields() && ok;
   return ok ? 0 : 1;
 }

@@ -14,6 +14,7 @@ add_library(springbok_core
   energy.cpp
   simulation.cpp
   batch.cpp
+  lane_pair.cpp
   strict_toml.cpp
   scene.cpp
   scene_time_step.cpp

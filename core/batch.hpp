@@ -1,14 +1,14 @@
 // Evaluating many models at once, the call evolution's workers make: each model
 // runs from its initial state for its own duration, with the energy ledger off.
-// Small models run one per thread; a model of parallel_min_springs springs or
-// more runs alone with its loops spread over the threads. Each result depends
-// only on its own model and state: bit-identical whatever the thread count and
-// the order of the batch.
+// Small models run one per thread, two at a time when they share a shape
+// (core/lane_pair.hpp: a gait population's bodies); a model of
+// parallel_min_springs springs or more runs alone with its loops spread over the
+// threads. Each result depends only on its own model and state: bit-identical
+// whatever the thread count, the order of the batch and the pairing.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,6 +31,7 @@ struct Evaluation {
 struct BatchOptions {
   int threads = 0;                              // 0: OpenMP's default
   std::uint64_t parallel_min_springs = 10000;   // from this size a model runs alone, in parallel
+  bool share_lanes = true;                      // small models of one shape two at a time
 };
 
 // models[i] starts from initial[i]; returns one Evaluation per model, in order.
@@ -38,11 +39,11 @@ std::vector<Evaluation> evaluate_batch(std::span<const Model> models,
                                        std::span<const State> initial,
                                        const BatchOptions& options = {});
 
-// The scheduling under evaluate_batch, for runs that keep their final state:
-// calls job(i, run_options) once for every model i, shared out as above, with
-// run_options set from options and the energy ledger off. Jobs run
-// concurrently, so each may touch only what belongs to its own i.
-void for_each_model(std::span<const Model> models, const BatchOptions& options,
-                    const std::function<void(std::size_t i, const RunOptions& run_options)>& job);
+// The runs under evaluate_batch, for callers that keep the final states: runs
+// every model i from states[i] for its duration and leaves its final state there
+// (when diverged, the state of the step that was caught), returning what run()
+// returns for it.
+std::vector<RunResult> run_batch(std::span<const Model> models, std::span<State> states,
+                                 const BatchOptions& options = {});
 
 }  // namespace springbok

@@ -24,29 +24,8 @@ std::string describe(const std::string& what, std::size_t node, double t) {
   return out.str();
 }
 
-// Where and how far the model may go before it counts as diverged.
-struct Bounds {
-  Vec3 origin{};
-  double radius2 = 0.0;  // squared [m^2]
-  double speed2 = 0.0;   // squared [m^2/s^2]
-};
-
-Bounds make_bounds(const Model& m, const State& st, const RunOptions& o) {
-  Bounds b;
-  b.origin = center_of_mass(m, st);
-  double extent2 = 0.0;
-  for (std::size_t i = 0; i < m.n_masses; ++i) {
-    const double dx = st.x[i] - b.origin[0], dy = st.y[i] - b.origin[1], dz = st.z[i] - b.origin[2];
-    extent2 = std::max(extent2, dx * dx + dy * dy + dz * dz);
-  }
-  const double r = std::sqrt(extent2) + o.max_distance;
-  b.radius2 = r * r;
-  b.speed2 = o.max_speed * o.max_speed;
-  return b;
-}
-
 // Empty when the state is sane; otherwise what went wrong, where and when.
-std::string check(const Model& m, const State& st, const Bounds& b) {
+std::string check(const Model& m, const State& st, const RunBounds& b) {
   for (std::size_t i = 0; i < m.n_masses; ++i) {
     const double x = st.x[i], y = st.y[i], z = st.z[i];
     const double v2 = st.vx[i] * st.vx[i] + st.vy[i] * st.vy[i] + st.vz[i] * st.vz[i];
@@ -71,6 +50,20 @@ double absolute_momentum(const Model& m, const State& st) {
 
 }  // namespace
 
+RunBounds run_bounds(const Model& m, const State& st, const RunOptions& o) {
+  RunBounds b;
+  b.origin = center_of_mass(m, st);
+  double extent2 = 0.0;
+  for (std::size_t i = 0; i < m.n_masses; ++i) {
+    const double dx = st.x[i] - b.origin[0], dy = st.y[i] - b.origin[1], dz = st.z[i] - b.origin[2];
+    extent2 = std::max(extent2, dx * dx + dy * dy + dz * dz);
+  }
+  const double r = std::sqrt(extent2) + o.max_distance;
+  b.radius2 = r * r;
+  b.speed2 = o.max_speed * o.max_speed;
+  return b;
+}
+
 RunResult run(const Model& m, State& st, const RunOptions& o) {
   RunResult r;
   StepScratch scratch = make_scratch(m);
@@ -81,7 +74,7 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double dt = m.sim.dt;
   const auto total_steps = static_cast<std::uint64_t>(std::llround(m.sim.duration / dt));
-  const Bounds bounds = make_bounds(m, st, o);
+  const RunBounds bounds = run_bounds(m, st, o);
   scratch.bound_x = bounds.origin[0];
   scratch.bound_y = bounds.origin[1];
   scratch.bound_z = bounds.origin[2];

@@ -65,6 +65,16 @@ struct RunResult {
   double spring_evals_per_s = 0.0;    // springs x steps / wall time
 };
 
+// Where a run lets the model go before it counts as diverged: every node within
+// options.max_distance plus the model's initial radius of the centre of mass it
+// started from, no node faster than options.max_speed.
+struct RunBounds {
+  Vec3 origin{};         // [m]
+  double radius2 = 0.0;  // [m^2]
+  double speed2 = 0.0;   // [m^2/s^2]
+};
+RunBounds run_bounds(const Model& model, const State& state, const RunOptions& options);
+
 // Runs from the state's current time for model.sim.duration and leaves the final
 // state in `state` (when diverged: the state of the step that was caught).
 RunResult run(const Model& model, State& state, const RunOptions& options = {});

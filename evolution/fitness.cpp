@@ -5,6 +5,7 @@
 #include <exception>
 #include <utility>
 
+#include "core/batch.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/state.hpp"
@@ -28,21 +29,6 @@ double body_length(const ModelSpec& spec) {
     }
   return std::max(hi[0] - lo[0], hi[1] - lo[1]);
 }
-
-namespace {
-
-// The settle phase: run() leaves each final state in place, which
-// evaluate_batch (whose runs keep their state to themselves) cannot.
-std::vector<RunResult> settle(const std::vector<Model>& models, std::vector<State>& states,
-                              const BatchOptions& options) {
-  std::vector<RunResult> results(models.size());
-  for_each_model(models, options, [&](std::size_t i, const RunOptions& run_options) {
-    results[i] = run(models[i], states[i], run_options);
-  });
-  return results;
-}
-
-}  // namespace
 
 std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
                                      const BatchOptions& options, std::vector<EvaluationCost>* costs) {
@@ -73,7 +59,7 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
   }
 
   // 2. settle
-  const std::vector<RunResult> settled = settle(models, states, options);
+  const std::vector<RunResult> settled = run_batch(models, states, options);
 
   // 3. measure, from the settled states, the models that survived settling
   std::vector<Model> measured;
