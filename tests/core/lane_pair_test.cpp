@@ -18,6 +18,7 @@
 #include "core/primitives.hpp"
 #include "core/simulation.hpp"
 #include "core/state.hpp"
+#include "tests/core/same_state.hpp"
 
 namespace springbok {
 namespace {
@@ -65,15 +66,7 @@ Alone run_alone(const ModelSpec& spec) {
   return a;
 }
 
-void expect_same(const State& a, const State& b) {
-  EXPECT_EQ(a.t, b.t);
-  EXPECT_EQ(a.x, b.x);
-  EXPECT_EQ(a.y, b.y);
-  EXPECT_EQ(a.z, b.z);
-  EXPECT_EQ(a.vx, b.vx);
-  EXPECT_EQ(a.vy, b.vy);
-  EXPECT_EQ(a.vz, b.vz);
-}
+using testing::expect_same_state;
 
 void expect_same(const RunResult& a, const RunResult& b) {
   EXPECT_EQ(a.status, b.status);
@@ -99,8 +92,8 @@ void expect_pair_matches_alone(const ModelSpec& a, const ModelSpec& b) {
   const Alone alone_a = run_alone(a), alone_b = run_alone(b);
   ASSERT_EQ(alone_a.result.status, RunStatus::ok);
   ASSERT_EQ(alone_b.result.status, RunStatus::ok);
-  expect_same(sa, alone_a.state);
-  expect_same(sb, alone_b.state);
+  expect_same_state(sa, alone_a.state);
+  expect_same_state(sb, alone_b.state);
   expect_same((*both)[0], alone_a.result);
   expect_same((*both)[1], alone_b.result);
   EXPECT_NE(alone_a.result.displacement, alone_b.result.displacement);  // two different robots
@@ -195,8 +188,8 @@ TEST(LanePair, ADivergingModelLeavesBothStatesAsTheyCame) {
   RunOptions o;
   o.track_energy = false;
   EXPECT_FALSE(run_lane_pair(ma, mb, sa, sb, o).has_value());
-  expect_same(sa, initial_state(a));
-  expect_same(sb, initial_state(b));
+  expect_same_state(sa, initial_state(a));
+  expect_same_state(sb, initial_state(b));
 }
 
 std::vector<Evaluation> evaluate(const std::vector<ModelSpec>& specs, bool share_lanes,

@@ -13,6 +13,7 @@
 #include "core/state.hpp"
 #include "core/step.hpp"
 #include "core/scratch.hpp"
+#include "tests/core/same_state.hpp"
 
 namespace springbok {
 namespace {
@@ -74,12 +75,7 @@ TEST(SpringOrder, PairedPassMatchesSinglePassBitForBit) {
     step(paired, a, sa, false);
     step(single, b, sb, false);
   }
-  EXPECT_EQ(a.x, b.x);
-  EXPECT_EQ(a.y, b.y);
-  EXPECT_EQ(a.z, b.z);
-  EXPECT_EQ(a.vx, b.vx);
-  EXPECT_EQ(a.vy, b.vy);
-  EXPECT_EQ(a.vz, b.vz);
+  testing::expect_same_state(a, b);
   EXPECT_EQ(sa.spring_fx, sb.spring_fx);
   EXPECT_EQ(sa.spring_fz, sb.spring_fz);
 }
