@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "core/coulomb.hpp"
@@ -259,6 +260,10 @@ bool can_share_lanes(const Model& a, const Model& b) {
 
 std::optional<std::array<RunResult, 2>> run_lane_pair(const Model& a, const Model& b, State& sa,
                                                       State& sb, const RunOptions& options) {
+  if (!can_share_lanes(a, b) || sa.t != sb.t)
+    throw std::invalid_argument("run_lane_pair: the two models cannot share lanes");
+  if (options.track_energy || options.observer != nullptr)
+    throw std::invalid_argument("run_lane_pair: no energy ledger or observer side by side");
   const auto wall_start = std::chrono::steady_clock::now();
   LanePair p{a,
              a.n_masses,

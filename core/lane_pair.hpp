@@ -26,6 +26,8 @@ bool can_share_lanes(const Model& a, const Model& b);
 // leaves the final states there, each with the RunResult run() gives it (wall
 // time shared half and half). When either model diverges both states are left
 // as they came and nothing is returned: run them alone to learn where and why.
+// Throws std::invalid_argument when the models cannot share lanes, the states
+// are at different times, or the options ask for the ledger or an observer.
 std::optional<std::array<RunResult, 2>> run_lane_pair(const Model& a, const Model& b, State& sa,
                                                       State& sb, const RunOptions& options);
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -171,6 +172,23 @@ TEST(LanePair, DifferentShapesOrSettingsDoNotShare) {
   EXPECT_TRUE(differs([](ModelSpec& s) { s.sim.integrator = Integrator::verlet; }));
   EXPECT_TRUE(differs([](ModelSpec& s) { s.ground.mu_k = 0.5; }));
   EXPECT_TRUE(differs([](ModelSpec& s) { s.springs[0].cable = true; }));  // cables on in one only
+}
+
+TEST(LanePair, RefusesWhatItCannotDo) {
+  const ModelSpec a = robot(1), b = robot(2);
+  const Model ma = build_model(a), mb = build_model(b);
+  ModelSpec other = b;
+  other.sim.dt = 2e-4;
+  const Model mo = build_model(other);
+  State sa = initial_state(a), sb = initial_state(b);
+  RunOptions o;
+  o.track_energy = false;
+  EXPECT_THROW(run_lane_pair(ma, mo, sa, sb, o), std::invalid_argument);
+  sb.t = 0.5;
+  EXPECT_THROW(run_lane_pair(ma, mb, sa, sb, o), std::invalid_argument);
+  sb.t = sa.t;
+  o.track_energy = true;
+  EXPECT_THROW(run_lane_pair(ma, mb, sa, sb, o), std::invalid_argument);
 }
 
 // A genome that blows up: stiff springs far beyond the step's stability limit.
