@@ -1,6 +1,10 @@
 #include "core/lane_pair.hpp"
 
-#include <emmintrin.h>  // SSE2, which every x86-64 CPU has
+// SSE2, which every x86-64 CPU has; elsewhere no model shares lanes and each
+// runs alone through run()
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <chrono>
 #include <cmath>
@@ -11,12 +15,19 @@
 
 #include "core/coulomb.hpp"
 #include "core/model.hpp"
+#include "core/spring_pairs.hpp"
 #include "core/state.hpp"
 
 namespace springbok {
 
 namespace {
 
+bool same_features(const Features& a, const Features& b) {
+  return a.ground == b.ground && a.friction == b.friction && a.drag == b.drag &&
+         a.damping == b.damping && a.breathing == b.breathing && a.cables == b.cables;
+}
+
+#if defined(__SSE2__)
 // A per-mass or per-slot array of both models, element i of model r at [2 i + r].
 std::vector<double> side_by_side(const std::vector<double>& a, const std::vector<double>& b) {
   std::vector<double> out(2 * a.size());
@@ -66,28 +77,16 @@ bool step_both(LanePair& p, double t) {
   const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
   double *fx = p.fx.data(), *fy = p.fy.data(), *fz = p.fz.data();
 
-  // spring pass: the operations of core/spring_pairs.hpp, in each lane
+  // spring pass: the paired pass's two_springs, lane r for model r
   for (std::size_t s = 0; s < p.ns; ++s) {
     const std::size_t a = 2 * static_cast<std::size_t>(slot_a[s]),
                       b = 2 * static_cast<std::size_t>(slot_b[s]), i = 2 * s;
-    const __m128d dx = _mm_sub_pd(_mm_loadu_pd(x + b), _mm_loadu_pd(x + a));
-    const __m128d dy = _mm_sub_pd(_mm_loadu_pd(y + b), _mm_loadu_pd(y + a));
-    const __m128d dz = _mm_sub_pd(_mm_loadu_pd(z + b), _mm_loadu_pd(z + a));
-    const __m128d len = _mm_sqrt_pd(
-        _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz)));
-    __m128d l0 = _mm_loadu_pd(&p.rest[i]);
-    if constexpr (Breathing)
-      l0 = _mm_add_pd(_mm_add_pd(l0, _mm_mul_pd(_mm_loadu_pd(&p.rest_sin[i]), sin_wt)),
-                      _mm_mul_pd(_mm_loadu_pd(&p.rest_cos[i]), cos_wt));
-    __m128d per_length = _mm_div_pd(_mm_mul_pd(_mm_loadu_pd(&p.k[i]), _mm_sub_pd(len, l0)), len);
-    if constexpr (Cables) {
-      const __m128d cable =
-          _mm_castsi128_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(&p.cable[i])));
-      per_length = _mm_andnot_pd(_mm_and_pd(cable, _mm_cmple_pd(len, l0)), per_length);
-    }
-    _mm_storeu_pd(fx + i, _mm_mul_pd(per_length, dx));
-    _mm_storeu_pd(fy + i, _mm_mul_pd(per_length, dy));
-    _mm_storeu_pd(fz + i, _mm_mul_pd(per_length, dz));
+    __m128d cable = _mm_setzero_pd();
+    if constexpr (Cables)
+      cable = _mm_castsi128_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(&p.cable[i])));
+    two_springs<Breathing, Cables>({x + a, x + b, y + a, y + b, z + a, z + b}, &p.k[i],
+                                   &p.rest[i], &p.rest_sin[i], &p.rest_cos[i], cable, sin_wt,
+                                   cos_wt, fx + i, fy + i, fz + i);
   }
 
   // mass pass: the operations of mass_range in core/symplectic_kernel.cpp
@@ -211,11 +210,6 @@ bool dispatch(LanePair& p, double& t, std::uint64_t steps) {
   }
 }
 
-bool same_features(const Features& a, const Features& b) {
-  return a.ground == b.ground && a.friction == b.friction && a.drag == b.drag &&
-         a.damping == b.damping && a.breathing == b.breathing && a.cables == b.cables;
-}
-
 std::vector<std::int64_t> cable_masks(const Model& a, const Model& b) {
   std::vector<std::int64_t> out(2 * a.n_springs);
   for (std::size_t s = 0; s < a.n_springs; ++s) {
@@ -241,9 +235,14 @@ RunResult result_of(const Model& m, const State& st, const Vec3& com_start, std:
   return r;
 }
 
+#endif  // __SSE2__
+
 }  // namespace
 
 bool can_share_lanes(const Model& a, const Model& b) {
+#if !defined(__SSE2__)
+  return false;
+#endif
   const SimulationParams &sa = a.sim, &sb = b.sim;
   const GroundParams &ga = a.ground, &gb = b.ground;
   return sa.integrator == Integrator::symplectic_euler &&
@@ -264,6 +263,7 @@ std::optional<std::array<RunResult, 2>> run_lane_pair(const Model& a, const Mode
     throw std::invalid_argument("run_lane_pair: the two models cannot share lanes");
   if (options.track_energy || options.observer != nullptr)
     throw std::invalid_argument("run_lane_pair: no energy ledger or observer side by side");
+#if defined(__SSE2__)
   const auto wall_start = std::chrono::steady_clock::now();
   LanePair p{a,
              a.n_masses,
@@ -315,6 +315,9 @@ std::optional<std::array<RunResult, 2>> run_lane_pair(const Model& a, const Mode
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return std::array<RunResult, 2>{result_of(a, sa, com_a, steps, 0.5 * wall),
                                   result_of(b, sb, com_b, steps, 0.5 * wall)};
+#else
+  return std::nullopt;  // not reached: can_share_lanes is false
+#endif
 }
 
 }  // namespace springbok

@@ -69,6 +69,13 @@ Alone run_alone(const ModelSpec& spec) {
 
 using testing::expect_same_state;
 
+// Without SSE2 no two models share lanes and every model runs alone.
+#if defined(__SSE2__)
+#define REQUIRE_LANES()
+#else
+#define REQUIRE_LANES() GTEST_SKIP() << "no SSE2: models never share lanes"
+#endif
+
 void expect_same(const RunResult& a, const RunResult& b) {
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.cause, b.cause);
@@ -112,6 +119,7 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 class LanePairMatchesRun : public ::testing::TestWithParam<Case> {};
 
 TEST_P(LanePairMatchesRun, BitForBit) {
+  REQUIRE_LANES();
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     ModelSpec a = robot(seed), b = robot(seed + 10);
     GetParam().change(a, 0);
@@ -153,6 +161,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
 
 TEST(LanePair, DifferentShapesOrSettingsDoNotShare) {
+  REQUIRE_LANES();
   const ModelSpec base = robot(1);
   const Model m = build_model(base);
   const auto differs = [&](const std::function<void(ModelSpec&)>& change) {
@@ -199,6 +208,7 @@ ModelSpec diverging(std::uint64_t seed) {
 }
 
 TEST(LanePair, ADivergingModelLeavesBothStatesAsTheyCame) {
+  REQUIRE_LANES();
   const ModelSpec a = robot(1), b = diverging(2);
   const Model ma = build_model(a), mb = build_model(b);
   ASSERT_TRUE(can_share_lanes(ma, mb));
