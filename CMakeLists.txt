@@ -28,6 +28,7 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(hwy REQUIRED)
 
 if(SPRINGBOK_BUILD_TESTS)
   enable_testing()  # before the folders: bench/ registers correctness checks too

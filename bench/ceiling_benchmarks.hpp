@@ -2,11 +2,8 @@
 // design at best (bench/ceiling_benchmarks.cpp).
 #pragma once
 
-#include "core/model_spec.hpp"
-
 namespace springbok::bench {
 
-void register_ceilings(const ModelSpec& cube, const ModelSpec& lattice_3,
-                       const ModelSpec& lattice_10);
+void register_ceilings();
 
 }  // namespace springbok::bench

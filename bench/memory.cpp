@@ -38,6 +38,7 @@ template <class M>
 std::vector<FieldBytes> list_model(const M& obj) {
   std::vector<FieldBytes> out;
   FIELD(mass, Per::mass);
+  FIELD(site, Per::mass);
   FIELD(inv_mass, Per::mass);
   FIELD(free_x, Per::mass);
   FIELD(free_y, Per::mass);
@@ -55,6 +56,7 @@ std::vector<FieldBytes> list_model(const M& obj) {
   FIELD(spring_cable, Per::spring);
   FIELD(slot_a, Per::spring);
   FIELD(slot_b, Per::spring);
+  FIELD(spring_slot, Per::spring);
   FIELD(slot_k, Per::spring);
   FIELD(slot_rest, Per::spring);
   FIELD(slot_sin, Per::spring);
@@ -84,6 +86,8 @@ std::vector<FieldBytes> list_scratch(const S& obj) {
   FIELD(start_x, Per::mass);
   FIELD(start_y, Per::mass);
   FIELD(dissipated, Per::mass);
+  FIELD(spring_energy, Per::spring);
+  FIELD(spring_power, Per::spring);
   FIELD(px, Per::mass);
   FIELD(py, Per::mass);
   FIELD(pz, Per::mass);

@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   register_step("step/lattice_20/threads:1", l20, 1);
   register_step("step/lattice_20/threads:2", l20, 2);
 
-  bench::register_ceilings(cube, l3, l10);
+  bench::register_ceilings();
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -31,7 +31,8 @@
 
 #include "bench/bench_scenes.hpp"
 #include "bench/memory.hpp"
-#include "core/lane_pair.hpp"
+#include "core/lane_group.hpp"
+#include "core/lane_kernel.hpp"
 #include "core/model.hpp"
 #include "core/scratch.hpp"
 #include "core/state.hpp"
@@ -200,33 +201,49 @@ bool check_steps() {
   return all_zero;
 }
 
-// A pair of models stepped side by side (core/lane_pair.hpp) allocates its
-// buffers once per run: as many allocations for 1,000 steps as for 10.
-bool check_lane_pair() {
+// Robots stepped side by side (core/lane_group.hpp) allocate their buffers
+// once per run: as many allocations for 1,000 steps as for 10.
+bool check_lane_group() {
   ModelSpec a = bench::apply_variant(bench::lattice_3(), bench::Variant::cables_on);
   a.masses[0].fixed = true;
   a.masses[1].locked_axes = {true, false, false};
-  ModelSpec b = a;
-  for (SpringSpec& s : b.springs) s.k *= 1.1;
+  const LaneKernels& kernels = lane_kernels(available_simd_targets().front());
+  const std::size_t width = std::max<std::size_t>(2, kernels.max_width);
   RunOptions o;
   o.track_energy = false;
   long counts[2] = {0, 0};
   const int steps[2] = {10, 1000};
   for (int r = 0; r < 2; ++r) {
-    a.sim.duration = b.sim.duration = steps[r] * a.sim.dt;
-    const Model ma = build_model(a), mb = build_model(b);
-    State sa = initial_state(a), sb = initial_state(b);
+    std::vector<ModelSpec> specs(width, a);
+    for (std::size_t i = 0; i < width; ++i)
+      for (SpringSpec& s : specs[i].springs) s.k *= 1.0 + 0.1 * static_cast<double>(i);
+    std::vector<Model> models;
+    std::vector<State> states;
+    for (ModelSpec& spec : specs) {
+      spec.sim.duration = steps[r] * spec.sim.dt;
+      models.push_back(build_model(spec));
+      states.push_back(initial_state(spec));
+    }
+    std::vector<const Model*> robots;
+    std::vector<State*> together;
+    for (std::size_t i = 0; i < width; ++i) {
+      robots.push_back(&models[i]);
+      together.push_back(&states[i]);
+    }
+    std::optional<LaneGroup> group = LaneGroup::make(robots, width);
     new_calls = 0;
     malloc_calls = 0;
     armed = true;
-    const bool ran = run_lane_pair(ma, mb, sa, sb, o).has_value();
+    const bool ran = group && kernels.max_width >= width &&
+                     group->run(together, o, kernels)[0].status == RunStatus::ok;
     armed = false;
     counts[r] = ran ? new_calls.load() + malloc_calls.load() : -1;
   }
-  const bool ok = counts[0] >= 0 && counts[0] == counts[1];
-  std::printf("\nrun_lane_pair, 3x3x3 with cables, an anchor and a locked axis: %ld allocations "
-              "for %d steps, %ld for %d steps %s\n",
-              counts[0], steps[0], counts[1], steps[1], ok ? "ok" : "ALLOCATES PER STEP");
+  const bool ok = kernels.max_width < 2 || (counts[0] >= 0 && counts[0] == counts[1]);
+  std::printf("\n%zu robots side by side on %s, 3x3x3 with cables, an anchor and a locked axis: "
+              "%ld allocations for %d steps, %ld for %d steps %s\n",
+              width, std::string(simd_target_name(kernels.target)).c_str(), counts[0], steps[0],
+              counts[1], steps[1], ok ? "ok" : "ALLOCATES PER STEP");
   return ok;
 }
 
@@ -287,7 +304,7 @@ int main(int argc, char** argv) {
     }
   }
   bool ok = true;
-  if (steps) ok = check_steps() && check_lane_pair() && ok;
+  if (steps) ok = check_steps() && check_lane_group() && ok;
   if (fields) ok = check_memory_fields() && ok;
   return ok ? 0 : 1;
 }

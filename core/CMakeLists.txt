@@ -10,11 +10,15 @@ add_library(springbok_core
   stiffness.cpp
   implicit_euler.cpp
   stability.cpp
-  symplectic_kernel.cpp
+  simd_target.cpp
+  lane_view.cpp
+  lane_kernel.cpp
+  ledger.cpp
   energy.cpp
   simulation.cpp
+  lane_group.cpp
+  lane_schedule.cpp
   batch.cpp
-  lane_pair.cpp
   strict_toml.cpp
   scene.cpp
   scene_time_step.cpp
@@ -23,4 +27,5 @@ add_library(springbok_core
 target_include_directories(springbok_core PUBLIC ${PROJECT_SOURCE_DIR})
 # PUBLIC: strict_toml.hpp, which evolution/ reads its configs with, speaks toml++ types,
 # and stiffness.hpp Eigen's sparse matrices
-target_link_libraries(springbok_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus Eigen3::Eigen)
+target_link_libraries(springbok_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus Eigen3::Eigen
+                                     PRIVATE hwy::hwy)

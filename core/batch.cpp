@@ -9,42 +9,17 @@
 #include <tuple>
 #include <utility>
 
-#include "core/lane_pair.hpp"
+#include "core/lane_kernel.hpp"
+#include "core/lane_schedule.hpp"
 
 namespace springbok {
 
 namespace {
 
-constexpr std::size_t kAlone = static_cast<std::size_t>(-1);
-
 void check_sizes(std::span<const Model> models, std::size_t states, const char* what) {
   if (models.size() != states)
     throw std::invalid_argument(std::string(what) + ": " + std::to_string(models.size()) +
                                 " models but " + std::to_string(states) + " states");
-}
-
-// The small models as units of work: (i, j) stepped side by side, or (i, kAlone).
-// Models of one shape are brought together first, whatever their order.
-std::vector<std::pair<std::size_t, std::size_t>> units_of(std::span<const Model> models,
-                                                          std::vector<std::size_t> small,
-                                                          bool share_lanes) {
-  std::vector<std::pair<std::size_t, std::size_t>> units;
-  if (share_lanes)
-    std::stable_sort(small.begin(), small.end(), [&](std::size_t i, std::size_t j) {
-      const Model &a = models[i], &b = models[j];
-      return std::tie(a.n_masses, a.n_springs, a.slot_a, a.slot_b) <
-             std::tie(b.n_masses, b.n_springs, b.slot_a, b.slot_b);
-    });
-  for (std::size_t q = 0; q < small.size(); ++q) {
-    if (share_lanes && q + 1 < small.size() &&
-        can_share_lanes(models[small[q]], models[small[q + 1]])) {
-      units.emplace_back(small[q], small[q + 1]);
-      ++q;
-    } else {
-      units.emplace_back(small[q], kAlone);
-    }
-  }
-  return units;
 }
 
 }  // namespace
@@ -94,21 +69,25 @@ std::vector<RunResult> run_batch(std::span<const Model> models, std::span<State>
   }
 
   // small models: one unit per thread, handed out as threads come free
-  const auto units = units_of(models, std::move(small), options.share_lanes);
+  const LaneKernels& kernels = lane_kernels(options.simd ? *options.simd : default_simd_target());
+  run_options.simd = kernels.target;
+  const std::size_t width =
+      options.share_lanes ? (options.max_lanes > 0 ? std::min(options.max_lanes, kernels.max_width)
+                                                   : kernels.max_width)
+                          : 1;
+  std::vector<LaneUnit> units = plan_lanes(models, states, small, width, options.min_fill);
   const auto n_units = static_cast<std::int64_t>(units.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::int64_t u = 0; u < n_units; ++u) {
-    const auto [i, j] = units[static_cast<std::size_t>(u)];
-    if (j != kAlone && states[i].t == states[j].t) {
-      if (const auto both = run_lane_pair(models[i], models[j], states[i], states[j], run_options)) {
-        results[i] = (*both)[0];
-        results[j] = (*both)[1];
-        continue;
-      }
+    LaneUnit& unit = units[static_cast<std::size_t>(u)];
+    if (!unit.group) {
+      results[unit.robots[0]] = run(models[unit.robots[0]], states[unit.robots[0]], run_options);
+      continue;
     }
-    // alone, or a pair in which a model diverged: run() says where and why
-    results[i] = run(models[i], states[i], run_options);
-    if (j != kAlone) results[j] = run(models[j], states[j], run_options);
+    std::vector<State*> together;
+    for (const std::size_t i : unit.robots) together.push_back(&states[i]);
+    const std::vector<RunResult> each = unit.group->run(together, run_options, kernels);
+    for (std::size_t r = 0; r < unit.robots.size(); ++r) results[unit.robots[r]] = each[r];
   }
   return results;
 }

@@ -1,19 +1,23 @@
 // Evaluating many models at once, the call evolution's workers make: each model
 // runs from its initial state for its own duration, with the energy ledger off.
-// Small models run one per thread, two at a time when they share a shape
-// (core/lane_pair.hpp: a gait population's bodies); a model of
-// parallel_min_springs springs or more runs alone with its loops spread over the
-// threads. Each result depends only on its own model and state: bit-identical
-// whatever the thread count, the order of the batch and the pairing.
+// Small models run one unit per thread, a unit being robots side by side in the
+// lanes of the SIMD target's registers (core/lane_schedule.hpp: a gait
+// population's bodies, or bodies cut from one grid) or one robot alone; a model
+// of parallel_min_springs springs or more runs alone with its loops spread over
+// the threads. Each result depends only on its own model and state:
+// bit-identical whatever the thread count, the SIMD target, the order of the
+// batch and who shares lanes with whom.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "core/model.hpp"
+#include "core/simd_target.hpp"
 #include "core/simulation.hpp"
 #include "core/state.hpp"
 
@@ -31,7 +35,12 @@ struct Evaluation {
 struct BatchOptions {
   int threads = 0;                              // 0: OpenMP's default
   std::uint64_t parallel_min_springs = 10000;   // from this size a model runs alone, in parallel
-  bool share_lanes = true;                      // small models of one shape two at a time
+  bool share_lanes = true;                      // small robots side by side in registers
+  std::optional<SimdTarget> simd;               // empty: default_simd_target()
+  std::size_t max_lanes = 0;                    // robots per register at most; 0: the target's widest
+  // robots of different shapes share lanes while their union is at least this
+  // full of real springs (core/lane_schedule.hpp)
+  double min_fill = 0.5;
 };
 
 // models[i] starts from initial[i]; returns one Evaluation per model, in order.

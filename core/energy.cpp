@@ -3,70 +3,68 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/mass_law.hpp"
 #include "core/model.hpp"
+#include "core/ordered_sum.hpp"
+#include "core/scratch.hpp"
+#include "core/spring_law.hpp"
 #include "core/state.hpp"
 
 namespace springbok {
 
-namespace {
-
-double spring_length(const Model& m, const State& st, std::size_t s) {
-  const auto a = m.spring_a[s], b = m.spring_b[s];
-  const double dx = st.x[b] - st.x[a], dy = st.y[b] - st.y[a], dz = st.z[b] - st.z[a];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
+// Slot by slot, the spring pass's formulas (core/lane_kernel-inl.h, spring_lanes).
+SpringLedger spring_ledger(const Model& m, const State& st) {
+  const bool breathing = m.features.breathing;
+  const Model::BreathingPhase phase = m.breathing_phase(st.t);
+  const Model::BreathingRate rate = m.breathing_rate(st.t);
+  OrderedSum energy, power;
+  for (std::size_t p = 0; p < m.n_springs; ++p) {
+    const std::int32_t a = m.slot_a[p], b = m.slot_b[p];
+    const double l0 = breathing ? rest_length(m.slot_rest[p], m.slot_sin[p], m.slot_cos[p],
+                                              phase.sin_wt, phase.cos_wt)
+                                : m.slot_rest[p];
+    const SpringTerms<double> s = spring_terms<true>(st.x[a], st.y[a], st.z[a], st.x[b], st.y[b],
+                                                     st.z[b], m.slot_k[p], l0, m.slot_cable[p] != 0.0);
+    energy.add(spring_energy(s, 0.5));
+    if (breathing)
+      power.add(actuation_power(s, rest_length_rate(m.slot_sin[p], m.slot_cos[p], rate.a, rate.b)));
+  }
+  return {energy.total(), power.total()};
 }
 
-}  // namespace
+SpringLedger spring_ledger(const Model& m, const StepScratch& s) {
+  SpringLedger out;
+  out.energy = OrderedSum::of(s.spring_energy.data(), m.n_springs);
+  if (m.features.breathing) out.power = OrderedSum::of(s.spring_power.data(), m.n_springs);
+  return out;
+}
 
-// Sums run serially in index order so that the ledger is identical whatever the
-// number of threads.
-EnergyTerms energy_terms(const Model& m, const State& st) {
-  EnergyTerms e;
-  const auto& g = m.sim.gravity;
+MassLedger mass_ledger(const Model& m, const State& st) {
+  const MassLaw<double> law = mass_law_of(m);
+  OrderedSum kinetic, gravity, ground, drag, px, py, pz, scale;
   for (std::size_t i = 0; i < m.n_masses; ++i) {
     const double mi = m.mass[i];
-    e.kinetic += 0.5 * mi * (st.vx[i] * st.vx[i] + st.vy[i] * st.vy[i] + st.vz[i] * st.vz[i]);
-    e.gravity -= mi * (g[0] * st.x[i] + g[1] * st.y[i] + g[2] * st.z[i]);
-    if (m.features.ground && st.z[i] < 0.0)
-      e.ground += 0.5 * m.ground.stiffness * st.z[i] * st.z[i];
+    const Vec3Of<double> v{st.vx[i], st.vy[i], st.vz[i]};
+    kinetic.add(kinetic_energy(mi, v, law));
+    gravity.add(gravity_energy(mi, st.x[i], st.y[i], st.z[i], law));
+    if (m.features.ground) ground.add(ground_energy(st.z[i], law));
+    if (m.features.drag) drag.add(drag_power(v, law));
+    px.add(mi * v.x);
+    py.add(mi * v.y);
+    pz.add(mi * v.z);
+    scale.add(mi * std::sqrt(squared_norm(v.x, v.y, v.z)));
   }
-  const Model::BreathingPhase phase = m.breathing_phase(st.t);
-  for (std::size_t s = 0; s < m.n_springs; ++s) {
-    const double stretch = spring_length(m, st, s) - m.rest_length(s, phase);
-    if (m.spring_cable[s] && stretch <= 0.0) continue;
-    e.spring += 0.5 * m.spring_k[s] * stretch * stretch;
-  }
-  return e;
+  return {kinetic.total(), gravity.total(), ground.total(), drag.total(),
+          px.total(),      py.total(),      pz.total(),     scale.total()};
 }
 
-double actuation_power(const Model& m, const State& st) {
-  if (!m.features.breathing) return 0.0;
-  const double w = m.sim.omega, wt = w * st.t;
-  const double c = std::cos(wt), s = std::sin(wt);
-  // L0 = rest + ramp(t) (rs sin wt + rc cos wt), so dL0/dt has the ramp's rate too
-  const double ramp = m.breathing_scale(st.t);
-  const double ramp_rate = st.t < m.sim.breathing_ramp ? 1.0 / m.sim.breathing_ramp : 0.0;
-  const Model::BreathingPhase phase = m.breathing_phase(st.t);
-  double power = 0.0;
-  for (std::size_t i = 0; i < m.n_springs; ++i) {
-    const double rate = ramp * w * (m.rest_sin[i] * c - m.rest_cos[i] * s) +
-                        ramp_rate * (m.rest_sin[i] * s + m.rest_cos[i] * c);  // dL0/dt
-    if (rate == 0.0) continue;
-    const double stretch = spring_length(m, st, i) - m.rest_length(i, phase);
-    if (m.spring_cable[i] && stretch <= 0.0) continue;
-    power -= m.spring_k[i] * stretch * rate;
-  }
-  return power;
+EnergyTerms energy_terms(const Model& m, const State& st) {
+  const MassLedger masses = mass_ledger(m, st);
+  return {masses.kinetic, masses.gravity, spring_ledger(m, st).energy, masses.ground};
 }
 
-double drag_power(const Model& m, const State& st) {
-  if (!m.features.drag) return 0.0;
-  double power = 0.0;
-  for (std::size_t i = 0; i < m.n_masses; ++i) {
-    const double v2 = st.vx[i] * st.vx[i] + st.vy[i] * st.vy[i] + st.vz[i] * st.vz[i];
-    power += v2 * std::sqrt(v2);
-  }
-  return m.sim.drag * power;
-}
+double actuation_power(const Model& m, const State& st) { return spring_ledger(m, st).power; }
+
+double drag_power(const Model& m, const State& st) { return mass_ledger(m, st).drag_power; }
 
 }  // namespace springbok

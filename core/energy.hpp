@@ -1,10 +1,15 @@
 // Energy terms of a state and the power terms the ledger integrates over a run.
+// Each is a sum of per-spring and per-mass terms (core/spring_law.hpp,
+// core/mass_law.hpp) in slot and mass order (core/ordered_sum.hpp); the step's
+// spring pass leaves the same per-spring terms, so a run's ledger takes them
+// from there instead of measuring every spring again (core/ledger.hpp).
 #pragma once
 
 namespace springbok {
 
 struct Model;
 struct State;
+struct StepScratch;
 
 struct EnergyTerms {
   double kinetic = 0.0;  // sum 1/2 m |v|^2 [J]
@@ -15,13 +20,26 @@ struct EnergyTerms {
   double total() const { return kinetic + gravity + spring + ground; }
 };
 
+// The springs' part of the ledger: their energy and the power breathing
+// injects, sum over springs of dU/dt at fixed positions, -k (L - L0) dL0/dt [J, W].
+struct SpringLedger {
+  double energy = 0.0, power = 0.0;
+};
+
+// The masses' part: kinetic, gravitational and ground energy, the power viscous
+// drag removes (c sum |v|^3), and the linear momentum with its scale sum m|v|.
+struct MassLedger {
+  double kinetic = 0.0, gravity = 0.0, ground = 0.0, drag_power = 0.0;  // [J], [W]
+  double px = 0.0, py = 0.0, pz = 0.0, momentum_scale = 0.0;           // [kg m/s]
+};
+
+SpringLedger spring_ledger(const Model& model, const State& state);
+// The same from the terms a force evaluation with the ledger on left in scratch.
+SpringLedger spring_ledger(const Model& model, const StepScratch& scratch);
+MassLedger mass_ledger(const Model& model, const State& state);
+
 EnergyTerms energy_terms(const Model& model, const State& state);
-
-// Power the breathing springs inject, sum over springs of dU/dt at fixed positions:
-// -k (L - L0) dL0/dt [W].
 double actuation_power(const Model& model, const State& state);
-
-// Power viscous drag removes, c sum |v|^3 [W].
 double drag_power(const Model& model, const State& state);
 
 }  // namespace springbok

@@ -1,7 +1,8 @@
-// Force evaluation: a pass over springs (each spring's force, independently),
-// then a pass over masses that gathers its springs through the CSR list and adds
-// gravity, drag and the ground's penalty reaction. Friction is not a force here:
-// it acts on velocities at the end of the step (see impulses.hpp).
+// Force evaluation for the integrators that are not fused with their force
+// pass (explicit Euler, Verlet, RK4, implicit Euler): the spring pass, then a
+// pass over masses that gathers each mass's springs and adds gravity, drag and
+// the ground's penalty reaction (core/lane_kernel.hpp). Friction is not a
+// force here: it acts on velocities at the end of the step (impulses.hpp).
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 namespace springbok {
 
 struct Model;
+struct LaneView;
 struct StepScratch;
 
 struct PositionsVelocities {
@@ -19,20 +21,19 @@ struct PositionsVelocities {
 struct ForceOut {
   double *fx, *fy, *fz;
   // When non-null (the first evaluation of a step), the friction normal load
-  // [N] and the at-rest flag of every mass are written here.
+  // [N] and the at-rest flag (1 or 0) of every mass are written here.
   double* normal = nullptr;
-  std::uint8_t* at_rest = nullptr;
+  double* at_rest = nullptr;
+  // The first evaluation of a step with the ledger on also leaves the ledger's
+  // terms of (t, positions, velocities) in the scratch.
+  bool ledger = false;
 };
 
-void evaluate_forces(const Model& model, double t, const PositionsVelocities& in,
+// Forces of a view's robots, on the kernels of scratch.kernels.
+void evaluate_forces(const LaneView& view, double t, const PositionsVelocities& in,
                      const ForceOut& out, StepScratch& scratch);
 
-// The spring pass alone: each spring's force on its endpoint a, into
-// scratch.spring_f{x,y,z} at the spring's slot (core/spring_order.hpp).
-void evaluate_spring_forces(const Model& model, double t, const double* x, const double* y,
-                            const double* z, StepScratch& scratch);
-
-// Signed axial force k(L - L0(t)) of every spring (0 for a slack cable) [N].
+// Signed axial force k(L - L0(t)) of every spring, in spring order (0 for a slack cable) [N].
 void spring_tensions(const Model& model, double t, const double* x, const double* y,
                      const double* z, double* tension);
 

@@ -8,6 +8,7 @@
 
 #include "core/forces.hpp"
 #include "core/impulses.hpp"
+#include "core/lane_view.hpp"
 #include "core/model.hpp"
 #include "core/scratch.hpp"
 #include "core/state.hpp"
@@ -82,16 +83,18 @@ int implicit_euler_step(const Model& m, State& st, StepScratch& s, bool track) {
   const std::size_t n = m.n_masses;
   int evaluations = 0;
 
-  if (m.features.friction) {
-    // friction's inputs (normal loads, at-rest flags, horizontal forces) come from
-    // the start of the step, as in every other integrator
+  if (m.features.friction || track) {
+    // friction's inputs (normal loads, at-rest flags, horizontal forces) and the
+    // ledger's spring terms come from the start of the step, as in every other
+    // integrator
     for (std::size_t i = 0; i < n; ++i) {
       s.start_x[i] = st.x[i];
       s.start_y[i] = st.y[i];
     }
-    evaluate_forces(m, st.t, {st.x.data(), st.y.data(), st.z.data(), st.vx.data(), st.vy.data(), st.vz.data()},
-                    {s.fx.data(), s.fy.data(), s.fz.data(), s.normal.data(), s.at_rest.data()}, s);
-    ++evaluations;
+    evaluate_forces(lanes_of(m), st.t,
+                    {st.x.data(), st.y.data(), st.z.data(), st.vx.data(), st.vy.data(), st.vz.data()},
+                    {s.fx.data(), s.fy.data(), s.fz.data(), s.normal.data(), s.at_rest.data(), track}, s);
+    if (m.features.friction) ++evaluations;  // one made for the ledger alone is not the integrator's
   }
 
   // the state's positions stay x0 until the end of the step; its velocities hold the iterate v1
@@ -110,7 +113,7 @@ int implicit_euler_step(const Model& m, State& st, StepScratch& s, bool track) {
       s.py[i] = st.y[i] + dt * st.vy[i];
       s.pz[i] = st.z[i] + dt * st.vz[i];
     }
-    evaluate_forces(m, t1, {s.px.data(), s.py.data(), s.pz.data(), st.vx.data(), st.vy.data(), st.vz.data()},
+    evaluate_forces(lanes_of(m), t1, {s.px.data(), s.py.data(), s.pz.data(), st.vx.data(), st.vy.data(), st.vz.data()},
                     {s.gx.data(), s.gy.data(), s.gz.data()}, s);
     ++evaluations;
 
@@ -158,7 +161,7 @@ int implicit_euler_step(const Model& m, State& st, StepScratch& s, bool track) {
     st.y[i] += dt * st.vy[i];
     st.z[i] += dt * st.vz[i];
   }
-  apply_impulses(m, st, s, /*shift_positions=*/true, track);
+  apply_impulses(lanes_of(m), st, s, /*shift_positions=*/true, track);
   return evaluations;
 }
 

@@ -49,6 +49,10 @@ std::string validate(const ModelSpec& spec) {
     if (!finite3(m.velocity)) return who + ": velocity must be finite";
   }
   const auto n = static_cast<std::int64_t>(spec.masses.size());
+  if (spec.site_space != 0)
+    for (std::size_t i = 0; i < spec.masses.size(); ++i)
+      if (spec.masses[i].site < 0 || (i > 0 && spec.masses[i].site <= spec.masses[i - 1].site))
+        return "mass " + std::to_string(i) + ": sites must grow with the mass index";
   for (std::size_t s = 0; s < spec.springs.size(); ++s) {
     const auto& sp = spec.springs[s];
     const std::string who = "spring " + std::to_string(s);
@@ -76,6 +80,13 @@ Model::BreathingPhase Model::breathing_phase(double t) const {
   return {ramp * std::sin(wt), ramp * std::cos(wt)};
 }
 
+Model::BreathingRate Model::breathing_rate(double t) const {
+  const double w = sim.omega, wt = w * t, ramp = breathing_scale(t);
+  const double ramp_rate = t < sim.breathing_ramp ? 1.0 / sim.breathing_ramp : 0.0;
+  const double s = std::sin(wt), c = std::cos(wt);
+  return {ramp_rate * s + ramp * w * c, ramp_rate * c - ramp * w * s};
+}
+
 Model build_model(const ModelSpec& spec) {
   if (auto problem = validate(spec); !problem.empty()) throw std::invalid_argument(problem);
 
@@ -87,6 +98,8 @@ Model build_model(const ModelSpec& spec) {
 
   const std::size_t n = m.n_masses, ns = m.n_springs;
   m.mass.resize(n);
+  m.site.resize(n);
+  m.site_space = spec.site_space;
   m.inv_mass.resize(n);
   m.free_x.resize(n);
   m.free_y.resize(n);
@@ -94,6 +107,7 @@ Model build_model(const ModelSpec& spec) {
   for (std::size_t i = 0; i < n; ++i) {
     const auto& ms = spec.masses[i];
     m.mass[i] = ms.mass;
+    m.site[i] = spec.site_space != 0 ? ms.site : static_cast<std::int64_t>(i);
     m.inv_mass[i] = ms.fixed ? 0.0 : 1.0 / ms.mass;
     m.free_x[i] = (ms.fixed || ms.locked_axes[0]) ? 0.0 : 1.0;
     m.free_y[i] = (ms.fixed || ms.locked_axes[1]) ? 0.0 : 1.0;
@@ -140,8 +154,9 @@ Model build_model(const ModelSpec& spec) {
     m.node_spring_start[i + 1] = m.node_spring_split[i] + as_b[i];
   }
   const SpringOrder order = order_springs(m.spring_a, m.spring_b);
-  m.n_spring_pairs = order.pairs;
-  std::vector<std::int32_t> slot_of(ns);
+  m.spring_runs = order.runs;
+  std::vector<std::int32_t>& slot_of = m.spring_slot;
+  slot_of.resize(ns);
   m.slot_a.resize(ns);
   m.slot_b.resize(ns);
   m.slot_k.resize(ns);
@@ -158,7 +173,7 @@ Model build_model(const ModelSpec& spec) {
     m.slot_rest[p] = m.spring_rest[s];
     m.slot_sin[p] = m.rest_sin[s];
     m.slot_cos[p] = m.rest_cos[s];
-    m.slot_cable[p] = m.spring_cable[s];
+    m.slot_cable[p] = m.spring_cable[s] ? 1.0 : 0.0;
   }
   m.node_spring.resize(2 * ns);
   std::vector<std::int32_t> fill_a(m.node_spring_start.begin(), m.node_spring_start.end() - 1);
@@ -176,6 +191,11 @@ Model build_model(const ModelSpec& spec) {
   f.breathing = breathing;
   f.cables = cables;
   return m;
+}
+
+bool same_topology(const Model& a, const Model& b) {
+  return a.n_masses == b.n_masses && a.n_springs == b.n_springs && a.site_space == b.site_space &&
+         a.site == b.site && a.spring_a == b.spring_a && a.spring_b == b.spring_b;
 }
 
 State initial_state(const ModelSpec& spec) {

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "core/model_spec.hpp"
+#include "core/spring_law.hpp"
+#include "core/spring_order.hpp"
 
 namespace springbok {
 
@@ -31,6 +33,8 @@ struct Model {
 
   // masses (n_masses)
   std::vector<double> mass;        // [kg]
+  std::vector<std::int64_t> site;  // where each mass sits in site_space (ModelSpec)
+  std::uint64_t site_space = 0;
   std::vector<double> inv_mass;    // 1/m, 0 for anchored nodes [1/kg]
   std::vector<double> free_x, free_y, free_z;  // 1 where the axis may move, else 0 [-]
 
@@ -47,13 +51,14 @@ struct Model {
   std::vector<std::uint8_t> spring_cable;  // 1 for tension-only springs
 
   // The spring pass's copy of the per-spring data, in its own order
-  // (core/spring_order.hpp): slot p holds one spring's ends and parameters, slots
-  // [0, 2 n_spring_pairs) two by two with consecutive ends. The per-spring forces
+  // (core/spring_order.hpp): slot p holds one spring's ends and parameters,
+  // springs with consecutive ends in runs at the front. The per-spring forces
   // of a step are kept in slot order.
-  std::size_t n_spring_pairs = 0;
+  SpringRuns spring_runs;
   std::vector<std::int32_t> slot_a, slot_b;
+  std::vector<std::int32_t> spring_slot;  // the slot of each spring (n_springs)
   std::vector<double> slot_k, slot_rest, slot_sin, slot_cos;
-  std::vector<std::uint8_t> slot_cable;
+  std::vector<double> slot_cable;  // 1 for tension-only springs, else 0
 
   // per-mass spring lists (CSR), naming slots: the springs of mass i where it is
   // endpoint a are node_spring[node_spring_start[i] .. node_spring_split[i]), those
@@ -71,16 +76,28 @@ struct Model {
   };
   BreathingPhase breathing_phase(double t) const;
 
-  // rest length of spring s [m]: rest + rest_sin*sin_wt + rest_cos*cos_wt, the
-  // very expression the force kernel evaluates
+  // dL0/dt = rest_sin*a + rest_cos*b for every spring at one time
+  // (core/spring_law.hpp): a = ramp' sin(wt) + ramp w cos(wt),
+  // b = ramp' cos(wt) - ramp w sin(wt), where ramp' is the ramp's rate [1/s].
+  struct BreathingRate {
+    double a = 0.0, b = 0.0;  // [1/s]
+  };
+  BreathingRate breathing_rate(double t) const;
+
+  // rest length of spring s [m], the expression the step evaluates
   double rest_length(std::size_t s, const BreathingPhase& phase) const {
-    return spring_rest[s] + rest_sin[s] * phase.sin_wt + rest_cos[s] * phase.cos_wt;
+    return springbok::rest_length(spring_rest[s], rest_sin[s], rest_cos[s], phase.sin_wt,
+                                  phase.cos_wt);
   }
   double rest_length(std::size_t s, double t) const { return rest_length(s, breathing_phase(t)); }
   // how much of the breathing amplitude acts at time t: t / ramp during the
   // ramp, then 1 [-]
   double breathing_scale(double t) const;
 };
+
+// Whether two models have one topology: the same sites and spring ends, so the
+// same slots and spring lists.
+bool same_topology(const Model& a, const Model& b);
 
 // Compiles a validated spec; throws std::invalid_argument naming the problem otherwise.
 Model build_model(const ModelSpec& spec);

@@ -47,6 +47,10 @@ struct MassSpec {
   Vec3 velocity{0.0, 0.0, 0.0};                    // [m/s]
   bool fixed = false;                              // anchored: never moves
   std::array<bool, 3> locked_axes{false, false, false};  // per-axis velocity held at 0
+  // Where the mass sits in the site space of its model (ModelSpec::site_space):
+  // robots cut from one grid name its corners, so that they can share lanes on
+  // the grid's topology (core/lane_group.hpp); -1: its own index.
+  std::int64_t site = -1;
 };
 
 struct SpringSpec {
@@ -63,6 +67,10 @@ struct ModelSpec {
   GroundParams ground;
   std::vector<MassSpec> masses;
   std::vector<SpringSpec> springs;
+  // What MassSpec::site numbers: 0, the masses' own indices; any other value,
+  // the corners of one grid (the genome space that cut the robot says which).
+  // Robots share lanes only within one site space.
+  std::uint64_t site_space = 0;
 };
 
 // Returns a description of the first problem found, or an empty string when the

@@ -2,16 +2,20 @@
 // frames for an observer (a trajectory writer, say). The physics is in step.hpp.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/energy.hpp"
 #include "core/model_spec.hpp"
+#include "core/simd_target.hpp"
 
 namespace springbok {
 
 struct Model;
 struct State;
+struct StepScratch;
 
 enum class RunStatus { ok, diverged };
 
@@ -31,11 +35,12 @@ class FrameObserver {
 };
 
 struct RunOptions {
-  bool track_energy = true;           // keep the ledger (costs a pass per step)
+  bool track_energy = true;           // keep the energy ledger (core/ledger.hpp)
   std::uint64_t frame_every = 0;      // 0: no frames
   FrameObserver* observer = nullptr;
   std::uint64_t parallel_min_springs = 10000;  // OpenMP inside the model from this size
   int threads = 0;                    // for such a model; 0: OpenMP's default
+  std::optional<SimdTarget> simd;     // the kernels' target; empty: default_simd_target()
   // divergence: a node farther than max_distance from where the model started
   // (plus its initial radius), or faster than max_speed, or total energy off by
   // more than max_energy_factor times the energy scale of the run
@@ -61,6 +66,7 @@ struct RunResult {
   EnergyReport energy;                // zeros unless track_energy
   double momentum_drift = 0.0;        // max_t |P(t) - P(0)| / max_t sum m|v| (0 if at rest)
   int threads = 1;                    // OpenMP threads the model's loops ran on
+  SimdTarget simd = SimdTarget::scalar;  // the kernels' target
   double wall_s = 0.0;
   double spring_evals_per_s = 0.0;    // springs x steps / wall time
 };
@@ -74,6 +80,21 @@ struct RunBounds {
   double speed2 = 0.0;   // [m^2/s^2]
 };
 RunBounds run_bounds(const Model& model, const State& state, const RunOptions& options);
+
+// Empty when every node of the state is within the bounds; otherwise what went
+// wrong, at which mass and when: the cause a diverged run reports.
+std::string check_bounds(const Model& model, const State& state, const RunBounds& bounds);
+
+// The bounds of the robot in lane `lane` of a scratch (core/scratch.hpp).
+void set_bounds(StepScratch& scratch, std::size_t lane, const RunBounds& bounds);
+
+// The steps a run of the model makes: duration / dt, rounded.
+std::uint64_t run_steps(const Model& model);
+
+// Fills what a run reports of its end: time, steps, centre of mass and
+// displacement from r.com_start, wall time and throughput.
+void finish_result(const Model& model, const State& state, std::uint64_t steps, double wall_s,
+                   RunResult& r);
 
 // Runs from the state's current time for model.sim.duration and leaves the final
 // state in `state` (when diverged: the state of the step that was caught).

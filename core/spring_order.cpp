@@ -1,15 +1,16 @@
 #include "core/spring_order.hpp"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <tuple>
-#include <utility>
 
 namespace springbok {
 
 SpringOrder order_springs(const std::vector<std::int32_t>& a, const std::vector<std::int32_t>& b) {
   const std::size_t ns = a.size();
-  // springs of equal offset b - a, by their end a: candidates for a pair are neighbours
+  // springs of equal offset b - a, by their end a: a run is a stretch of this
+  // order in which a grows by one from each spring to the next
   std::vector<std::int32_t> by_offset(ns);
   std::iota(by_offset.begin(), by_offset.end(), 0);
   const auto offset = [&](std::int32_t s) { return static_cast<std::int64_t>(b[s]) - a[s]; };
@@ -17,33 +18,30 @@ SpringOrder order_springs(const std::vector<std::int32_t>& a, const std::vector<
     return std::make_tuple(offset(s), a[s], s) < std::make_tuple(offset(t), a[t], t);
   });
 
-  std::vector<std::pair<std::int32_t, std::int32_t>> found;  // (s, its partner)
-  std::vector<char> paired(ns, 0);
-  for (std::size_t q = 0; q + 1 < ns;) {
-    const std::int32_t s = by_offset[q], t = by_offset[q + 1];
-    if (offset(s) == offset(t) && a[t] == a[s] + 1) {
-      found.emplace_back(s, t);
-      paired[s] = paired[t] = 1;
-      q += 2;
-    } else {
-      ++q;
-    }
+  // each maximal chain cut into runs of 8, then at most one of 4, of 2 and of 1
+  constexpr std::array<std::size_t, 4> kSizes{8, 4, 2, 1};
+  std::array<std::vector<std::size_t>, 4> runs;  // first position in by_offset, per size
+  for (std::size_t q = 0; q < ns;) {
+    std::size_t end = q + 1;
+    while (end < ns && offset(by_offset[end]) == offset(by_offset[q]) &&
+           a[by_offset[end]] == a[by_offset[end - 1]] + 1)
+      ++end;
+    for (std::size_t k = 0; k < kSizes.size(); ++k)
+      for (; end - q >= kSizes[k]; q += kSizes[k]) runs[k].push_back(q);
   }
-  // pairs by end a, so that the pass walks the masses roughly in order
-  std::sort(found.begin(), found.end(), [&](const auto& p, const auto& q) {
-    return std::make_tuple(a[p.first], offset(p.first), p.first) <
-           std::make_tuple(a[q.first], offset(q.first), q.first);
-  });
+  // runs of a size by end a, so that the pass walks the masses roughly in order
+  for (auto& list : runs)
+    std::sort(list.begin(), list.end(), [&](std::size_t p, std::size_t q) {
+      const std::int32_t s = by_offset[p], t = by_offset[q];
+      return std::make_tuple(a[s], offset(s), s) < std::make_tuple(a[t], offset(t), t);
+    });
 
   SpringOrder out;
-  out.pairs = found.size();
+  out.runs = {runs[0].size(), runs[1].size(), runs[2].size()};
   out.spring_of_slot.reserve(ns);
-  for (const auto& [s, t] : found) {
-    out.spring_of_slot.push_back(s);
-    out.spring_of_slot.push_back(t);
-  }
-  for (std::size_t s = 0; s < ns; ++s)
-    if (!paired[s]) out.spring_of_slot.push_back(static_cast<std::int32_t>(s));
+  for (std::size_t k = 0; k < kSizes.size(); ++k)
+    for (const std::size_t q : runs[k])
+      for (std::size_t i = 0; i < kSizes[k]; ++i) out.spring_of_slot.push_back(by_offset[q + i]);
   return out;
 }
 

@@ -11,13 +11,24 @@
 namespace springbok {
 
 struct Model;
+struct LaneView;
 struct State;
 struct StepScratch;
 
 // Advances state by model.sim.dt. When track_energy is set, the kinetic energy
-// removed by friction and damping is left per node in scratch.dissipated.
-// Returns the number of force evaluations the step made.
+// removed by friction and damping is left per node in scratch.dissipated and,
+// when the scratch was made with the ledger on, the springs' ledger terms of
+// the state the step started from (or, for Verlet reusing its forces, of the
+// state it ends at) in scratch (StepScratch::ledger_time). Returns the number
+// of force evaluations the step made.
 int step(const Model& model, State& state, StepScratch& scratch, bool track_energy);
+
+// The same for W robots side by side (core/lane_view.hpp); the state holds
+// them side by side too. Implicit Euler steps one model only (width 1).
+int step(const LaneView& view, State& state, StepScratch& scratch, bool track_energy);
+
+// Whether robots of this integrator can be stepped side by side.
+bool steps_side_by_side(Integrator integrator);
 
 std::string_view integrator_name(Integrator integrator);
 

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libopenmpi-dev openmpi-bin libeigen3-dev libcereal-dev libspdlog-dev libhdf5-dev
-  libgtest-dev libtomlplusplus-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev
+  libgtest-dev libtomlplusplus-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev libhwy-dev
 )
 
 missing=()

@@ -10,5 +10,5 @@ springbok_add_test(scene_writer_test SOURCES scene_writer_test.cpp LIBS springbo
 springbok_add_test(stability_test SOURCES stability_test.cpp LIBS springbok_core)
 springbok_add_test(time_step_test SOURCES time_step_test.cpp LIBS springbok_core)
 springbok_add_test(spring_order_test SOURCES spring_order_test.cpp LIBS springbok_core)
-springbok_add_test(lane_pair_test SOURCES lane_pair_test.cpp LIBS springbok_core)
+springbok_add_test(lane_group_test SOURCES lane_group_test.cpp LIBS springbok_core)
 springbok_add_test(pinned_hash_test SOURCES pinned_hash_test.cpp LIBS springbok_core)

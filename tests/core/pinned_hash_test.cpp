@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/model.hpp"
 #include "core/primitives.hpp"
+#include "core/simd_target.hpp"
 #include "core/simulation.hpp"
 #include "core/state.hpp"
 #include "core/step.hpp"
@@ -82,7 +84,7 @@ std::vector<Scene> scenes(Integrator integrator) {
   return out;
 }
 
-std::uint64_t trajectory_hash(const Scene& scene) {
+std::uint64_t trajectory_hash(const Scene& scene, SimdTarget target) {
   const Model model = build_model(scene.spec);
   State state = initial_state(scene.spec);
   TrajectoryHash hash;
@@ -91,10 +93,12 @@ std::uint64_t trajectory_hash(const Scene& scene) {
   o.observer = &hash;
   o.frame_every = 10;
   o.threads = scene.threads;
+  o.simd = target;
   if (scene.threads > 1) o.parallel_min_springs = 0;
   const RunResult r = run(model, state, o);
   EXPECT_EQ(r.status, RunStatus::ok) << r.cause;
   EXPECT_EQ(r.threads, scene.threads);
+  EXPECT_EQ(r.simd, target);
   return hash.value();
 }
 
@@ -174,21 +178,34 @@ std::uint64_t pinned(std::string_view integrator, std::string_view scene) {
   return 0;
 }
 
-class PinnedHash : public ::testing::TestWithParam<Integrator> {};
+// (integrator, SIMD target): every target compiled in, each skipped, saying
+// so, where this CPU cannot run it.
+using Case = std::tuple<Integrator, SimdTarget>;
+
+class PinnedHash : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PinnedHash, EveryFeatureSet) {
-  const std::string_view integrator = integrator_name(GetParam());
-  for (const Scene& scene : scenes(GetParam())) {
+  const auto [integrator, target] = GetParam();
+  if (!simd_target_available(target))
+    GTEST_SKIP() << simd_target_name(target) << ": this CPU does not run it (it runs "
+                 << available_simd_target_names() << ")";
+  const std::string_view name = integrator_name(integrator);
+  for (const Scene& scene : scenes(integrator)) {
     SCOPED_TRACE(scene.name);
-    const std::uint64_t got = trajectory_hash(scene);
-    EXPECT_EQ(got, pinned(integrator, scene.name))
-        << "    {\"" << integrator << "\", \"" << scene.name << "\", 0x" << std::hex << got
-        << "ull},";
+    const std::uint64_t got = trajectory_hash(scene, target);
+    EXPECT_EQ(got, pinned(name, scene.name))
+        << "    {\"" << name << "\", \"" << scene.name << "\", 0x" << std::hex << got << "ull},";
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, PinnedHash, ::testing::ValuesIn(testing::kAllIntegrators),
-                         testing::integrator_case_name);
+INSTANTIATE_TEST_SUITE_P(
+    IntegratorsAndTargets, PinnedHash,
+    ::testing::Combine(::testing::ValuesIn(testing::kAllIntegrators),
+                       ::testing::ValuesIn(compiled_simd_targets())),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      return std::string(integrator_name(std::get<0>(info.param))) + "_" +
+             std::string(simd_target_name(std::get<1>(info.param)));
+    });
 
 }  // namespace
 }  // namespace springbok

@@ -1,5 +1,5 @@
-// The spring pass's order: a permutation of the springs whose pairs really have
-// consecutive ends, and whose paired (2-wide) pass gives bit for bit the forces
+// The spring pass's order: a permutation of the springs whose runs really have
+// consecutive ends, and whose runs, R lanes wide, give bit for bit the forces
 // of the one-spring-at-a-time pass.
 #include <algorithm>
 #include <cstdint>
@@ -7,12 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include "core/lane_kernel.hpp"
+#include "core/lane_view.hpp"
 #include "core/model.hpp"
 #include "core/primitives.hpp"
+#include "core/scratch.hpp"
 #include "core/spring_order.hpp"
 #include "core/state.hpp"
 #include "core/step.hpp"
-#include "core/scratch.hpp"
 #include "tests/core/same_state.hpp"
 
 namespace springbok {
@@ -26,7 +28,7 @@ ModelSpec breathing_lattice() {
   spec.ground.mu_k = 0.4;
   LatticeParams lattice;
   lattice.center = {0.0, 0.0, 0.0999};  // the bottom face just below the ground
-  lattice.cells = {4, 3, 2};
+  lattice.cells = {9, 3, 2};            // rows of 10 nodes: runs of 8, 4 and 2
   lattice.material.amplitude = 0.1;
   lattice.material.phase = 0.7;
   add_lattice(spec, lattice);
@@ -36,20 +38,33 @@ ModelSpec breathing_lattice() {
   return spec;
 }
 
-TEST(SpringOrder, PermutationWithConsecutivePairs) {
+TEST(SpringOrder, PermutationWithConsecutiveRuns) {
   const Model m = build_model(breathing_lattice());
   const SpringOrder order = order_springs(m.spring_a, m.spring_b);
   std::vector<std::int32_t> sorted = order.spring_of_slot;
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t s = 0; s < sorted.size(); ++s) EXPECT_EQ(sorted[s], static_cast<std::int32_t>(s));
-  ASSERT_EQ(order.pairs, m.n_spring_pairs);
-  // a lattice is rows of springs with constant offsets: most of them pair up
-  EXPECT_GT(2 * order.pairs, m.n_springs / 2);
-  for (std::size_t p = 0; p < order.pairs; ++p) {
-    const std::int32_t s = order.spring_of_slot[2 * p], t = order.spring_of_slot[2 * p + 1];
-    EXPECT_EQ(m.spring_a[t], m.spring_a[s] + 1);
-    EXPECT_EQ(m.spring_b[t], m.spring_b[s] + 1);
-  }
+  const SpringRuns& r = order.runs;
+  EXPECT_EQ(r.eights, m.spring_runs.eights);
+  EXPECT_EQ(r.fours, m.spring_runs.fours);
+  EXPECT_EQ(r.pairs, m.spring_runs.pairs);
+  EXPECT_GT(r.eights, 0u);
+  EXPECT_GT(r.fours, 0u);
+  EXPECT_GT(r.pairs, 0u);
+  // a lattice is rows of springs with constant offsets: most of them are in runs
+  EXPECT_GT(r.singles_begin(), m.n_springs / 2);
+  const auto check_runs = [&](std::size_t begin, std::size_t count, std::size_t size) {
+    for (std::size_t q = 0; q < count; ++q)
+      for (std::size_t i = 1; i < size; ++i) {
+        const std::int32_t s = order.spring_of_slot[begin + q * size + i - 1],
+                           t = order.spring_of_slot[begin + q * size + i];
+        EXPECT_EQ(m.spring_a[t], m.spring_a[s] + 1);
+        EXPECT_EQ(m.spring_b[t], m.spring_b[s] + 1);
+      }
+  };
+  check_runs(0, r.eights, 8);
+  check_runs(r.fours_begin(), r.fours, 4);
+  check_runs(r.pairs_begin(), r.pairs, 2);
   // the slots carry the data of the springs they hold
   for (std::size_t p = 0; p < m.n_springs; ++p) {
     const std::int32_t s = order.spring_of_slot[p];
@@ -59,20 +74,21 @@ TEST(SpringOrder, PermutationWithConsecutivePairs) {
     EXPECT_EQ(m.slot_rest[p], m.spring_rest[s]);
     EXPECT_EQ(m.slot_sin[p], m.rest_sin[s]);
     EXPECT_EQ(m.slot_cos[p], m.rest_cos[s]);
-    EXPECT_EQ(m.slot_cable[p], m.spring_cable[s]);
+    EXPECT_EQ(m.slot_cable[p], m.spring_cable[s] ? 1.0 : 0.0);
   }
 }
 
-TEST(SpringOrder, PairedPassMatchesSinglePassBitForBit) {
+TEST(SpringOrder, RunsMatchTheSingleSpringPassBitForBit) {
   const ModelSpec spec = breathing_lattice();
-  const Model paired = build_model(spec);
-  ASSERT_GT(paired.n_spring_pairs, 0u);
-  Model single = paired;
-  single.n_spring_pairs = 0;  // every slot through the one-at-a-time loop
+  const Model runs = build_model(spec);
+  Model single = runs;
+  single.spring_runs = {};  // every slot through the one-at-a-time loop
+  // the widest target steps runs of 8, 4 and 2 springs in one register
+  const LaneKernels& kernels = lane_kernels(available_simd_targets().front());
   State a = initial_state(spec), b = initial_state(spec);
-  StepScratch sa = make_scratch(paired), sb = make_scratch(single);
+  StepScratch sa = make_scratch(lanes_of(runs), kernels), sb = make_scratch(lanes_of(single), kernels);
   for (int k = 0; k < 300; ++k) {
-    step(paired, a, sa, false);
+    step(runs, a, sa, false);
     step(single, b, sb, false);
   }
   testing::expect_same_state(a, b);

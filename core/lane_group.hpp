@@ -1,0 +1,77 @@
+// Robots stepped side by side, one per lane of every register
+// (core/lane_view.hpp), each ending bit for bit where run() takes it alone.
+//
+// The robots of a group share one shape: the union of theirs. A mass of the
+// union is a site (ModelSpec::site_space: a corner of the grid the robots were
+// cut from, or the mass index), a spring an ordered pair of sites. In a lane
+// whose robot lacks a mass, that mass is frozen (no mass to move, no force that
+// reaches it); lacking a spring, the spring pulls with exactly zero (a cable
+// that is always slack), and a sum plus or minus zero is that sum. Each mass
+// adds its springs in an order that keeps every robot's own order (spring
+// order), so every sum is the one the robot alone computes; robots whose
+// orders cannot be merged do not share a group. A gait population's robots all
+// have one shape, which is then the union itself.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/lane_view.hpp"
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+
+namespace springbok {
+
+struct LaneKernels;
+struct State;
+
+// Same time step, duration, integrator (one that steps side by side),
+// gravity, damping, drag, breathing clock, ground and site space: robots that
+// may share lanes if their shapes merge.
+bool same_lane_settings(const Model& a, const Model& b);
+
+class LaneGroup {
+ public:
+  // The union of the robots' shapes, `width` lanes (1, 2, 4 or 8, at least as
+  // many as robots; lanes beyond them run copies of the first robot). Empty
+  // when the robots' settings differ or their spring orders cannot be merged.
+  static std::optional<LaneGroup> make(std::span<const Model* const> robots, std::size_t width);
+
+  std::size_t width() const { return width_; }
+  std::size_t robots() const { return robots_.size(); }
+  std::size_t union_masses() const { return shape_.n_masses; }
+  std::size_t union_springs() const { return shape_.n_springs; }
+  // How full the lanes are: the robots' springs over width x union springs.
+  double fill() const;
+
+  LaneView view() const;
+
+  // Runs every robot r from *states[r] for its duration with the kernels given
+  // (OpenMP off, no ledger, no observer) and leaves its final state there
+  // (when diverged, the state of the step that was caught), with the
+  // RunResult run() gives it (the group's wall time split evenly).
+  std::vector<RunResult> run(std::span<State* const> states, const RunOptions& options,
+                             const LaneKernels& kernels);
+
+ private:
+  LaneGroup() = default;
+  void share_topology();
+  bool merge_topologies();
+  void place(std::size_t lane, const Model& robot);
+  void freeze(std::size_t lane, State& together);
+
+  std::vector<const Model*> robots_;
+  std::size_t width_ = 1;
+  Model shape_;  // the union's topology and settings; its per-robot arrays stay empty
+  // per robot: union index of each of its masses and slot of each of its springs
+  std::vector<std::vector<std::int32_t>> mass_at_, slot_at_;
+  // the robots' parameters side by side (core/lane_view.hpp)
+  std::vector<double> mass_, inv_mass_, free_x_, free_y_, free_z_;
+  std::vector<double> k_, rest_, rest_sin_, rest_cos_, cable_;
+  std::vector<double> frozen_x_, frozen_y_, frozen_z_;  // where absent masses sit
+};
+
+}  // namespace springbok

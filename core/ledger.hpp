@@ -1,0 +1,58 @@
+// The energy ledger of one run: E(t) + dissipated(t) - actuation(t) stays E(0).
+// Each state's sample is put together from its masses' terms (measured before
+// the step that leaves it, cheap), the springs' terms that the step's first
+// force evaluation leaves in the scratch (core/lane_kernel.hpp: the spring pass
+// has every length at hand), and the energy friction and damping removed
+// during the steps. Drag and actuation powers are integrated by the
+// trapezoidal rule. A state's sample is thus complete one step after it; a
+// frame, the end of the run or an integrator that leaves no terms has its
+// springs measured on the spot, with the same formulas and sums, so the
+// ledger is the same bits either way.
+#pragma once
+
+#include <string>
+
+#include "core/energy.hpp"
+#include "core/simulation.hpp"
+
+namespace springbok {
+
+class RunLedger {
+ public:
+  // Samples the initial state.
+  RunLedger(const Model& model, const State& state, const RunOptions& options);
+
+  // Before a step from `state`.
+  void before_step(const State& state, const StepScratch& scratch);
+  // After it (`state` is where it ended): takes the springs' terms of the state
+  // it started from and the energy it dissipated. Returns why the run diverged
+  // when the energy left its ledger, else an empty string.
+  std::string after_step(const State& state, const StepScratch& scratch);
+  // The current state's sample, complete (for a frame or the end of the run).
+  const LedgerSample& sample_now(const State& state, const StepScratch& scratch);
+
+  EnergyReport report() const;
+  double momentum_drift() const;
+
+ private:
+  struct Pending {
+    double t = -1.0;
+    MassLedger masses;
+    bool has_springs = false;  // the springs' terms were in the scratch before the step
+    SpringLedger springs;
+  };
+  std::string close(const Pending& state, const SpringLedger& springs);
+
+  const Model& model_;
+  const RunOptions& options_;
+  double e0_ = 0.0, e_scale_ = 0.0, max_drift_ = 0.0;
+  double drag_power_ = 0.0, actuation_power_ = 0.0;  // of the last closed sample [W]
+  double stepped_ = 0.0;   // removed by friction and damping in the steps so far [J]
+  double dragged_ = 0.0;   // removed by drag up to the last closed sample [J]
+  double p0_[3] = {0.0, 0.0, 0.0};
+  double momentum_scale_ = 0.0, momentum_deviation_ = 0.0;
+  Pending start_;          // the state the current step started from
+  LedgerSample last_;      // the last closed sample
+};
+
+}  // namespace springbok

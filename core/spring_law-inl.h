@@ -1,0 +1,61 @@
+// The formulas of core/spring_law.hpp, with no include guard and no namespace of
+// their own: core/spring_law.hpp includes them once in namespace springbok, for
+// doubles, and core/lane_kernel-inl.h once per Highway target inside that
+// target's namespace, so that they are compiled for its instruction set. One
+// text, every lane type.
+// NOLINT(build/header_guard)
+// L0(t) = L0_init + rs sin_wt + rc cos_wt, where sin_wt and cos_wt carry the
+// breathing ramp (Model::breathing_phase) and rs = L0_init b cos c,
+// rc = L0_init b sin c (sin(wt + c) = sin wt cos c + cos wt sin c) [m].
+template <class V>
+inline V rest_length(V rest, V rs, V rc, V sin_wt, V cos_wt) {
+  return Add(Add(rest, Mul(rs, sin_wt)), Mul(rc, cos_wt));
+}
+
+// dL0/dt = rs a + rc b, with a and b from Model::breathing_rate [m/s].
+template <class V>
+inline V rest_length_rate(V rs, V rc, V rate_a, V rate_b) {
+  return Add(Mul(rs, rate_a), Mul(rc, rate_b));
+}
+
+template <class V>
+struct SpringTerms {
+  V dx, dy, dz;     // end b - end a [m]
+  V length;         // L [m]
+  V stretch;        // L - L0 [m]
+  V tension;        // k (L - L0), 0 for a slack cable [N]
+  V per_length;     // tension / L: the force on end a is per_length (dx, dy, dz) [N/m]
+};
+
+// A spring from end a to end b, stiffness k [N/m], rest length l0 [m].
+// Cables: `cable` is true where the spring is tension-only; a cable no longer
+// than its rest length is slack and pulls with 0.
+template <bool Cables, class V, class M>
+inline SpringTerms<V> spring_terms(V xa, V ya, V za, V xb, V yb, V zb, V k, V l0, M cable) {
+  SpringTerms<V> s;
+  s.dx = Sub(xb, xa);
+  s.dy = Sub(yb, ya);
+  s.dz = Sub(zb, za);
+  s.length = Sqrt(Add(Add(Mul(s.dx, s.dx), Mul(s.dy, s.dy)), Mul(s.dz, s.dz)));
+  s.stretch = Sub(s.length, l0);
+  s.tension = Mul(k, s.stretch);
+  s.per_length = Div(s.tension, s.length);
+  if constexpr (Cables) {
+    const M slack = And(cable, Le(s.length, l0));
+    s.tension = IfThenZeroElse(slack, s.tension);
+    s.per_length = IfThenZeroElse(slack, s.per_length);
+  }
+  return s;
+}
+
+// 1/2 k (L - L0)^2, 0 for a slack cable [J]; `half` is 0.5.
+template <class V>
+inline V spring_energy(const SpringTerms<V>& s, V half) {
+  return Mul(Mul(half, s.tension), s.stretch);
+}
+
+// The power a breathing spring injects, dU/dt at fixed positions: -k (L - L0) dL0/dt [W].
+template <class V>
+inline V actuation_power(const SpringTerms<V>& s, V rate) {
+  return Neg(Mul(s.tension, rate));
+}
