@@ -14,6 +14,7 @@ add_library(springbok_core
   lane_view.cpp
   lane_kernel.cpp
   ledger.cpp
+  ledger_blocks.cpp
   energy.cpp
   simulation.cpp
   lane_group.cpp

@@ -36,7 +36,7 @@ struct BatchOptions {
   int threads = 0;                              // 0: OpenMP's default
   std::uint64_t parallel_min_springs = 10000;   // from this size a model runs alone, in parallel
   bool share_lanes = true;                      // small robots side by side in registers
-  std::optional<SimdTarget> simd;               // empty: default_simd_target()
+  std::optional<SimdTarget> simd = std::nullopt;  // empty: default_simd_target()
   std::size_t max_lanes = 0;                    // robots per register at most; 0: the target's widest
   // robots of different shapes share lanes while their union is at least this
   // full of real springs (core/lane_schedule.hpp)

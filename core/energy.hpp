@@ -1,8 +1,8 @@
 // Energy terms of a state and the power terms the ledger integrates over a run.
 // Each is a sum of per-spring and per-mass terms (core/spring_law.hpp,
-// core/mass_law.hpp) in slot and mass order (core/ordered_sum.hpp); the step's
-// spring pass leaves the same per-spring terms, so a run's ledger takes them
-// from there instead of measuring every spring again (core/ledger.hpp).
+// core/mass_law.hpp) that the step's passes compute as they go, block by block
+// (core/ledger_blocks.hpp); a run's ledger takes them from there instead of
+// measuring every spring again (core/ledger.hpp).
 #pragma once
 
 namespace springbok {
@@ -33,11 +33,12 @@ struct MassLedger {
   double px = 0.0, py = 0.0, pz = 0.0, momentum_scale = 0.0;           // [kg m/s]
 };
 
-SpringLedger spring_ledger(const Model& model, const State& state);
-// The same from the terms a force evaluation with the ledger on left in scratch.
-SpringLedger spring_ledger(const Model& model, const StepScratch& scratch);
-MassLedger mass_ledger(const Model& model, const State& state);
+// The sums the last force evaluation with the ledger on, or the kernels'
+// measure, left in a scratch (core/ledger_blocks.hpp), block by block in order.
+SpringLedger spring_ledger(const StepScratch& scratch);
+MassLedger mass_ledger(const StepScratch& scratch);
 
+// The same of a state on its own (through the kernels' measure: the same bits).
 EnergyTerms energy_terms(const Model& model, const State& state);
 double actuation_power(const Model& model, const State& state);
 double drag_power(const Model& model, const State& state);

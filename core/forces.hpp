@@ -24,9 +24,10 @@ struct ForceOut {
   // [N] and the at-rest flag (1 or 0) of every mass are written here.
   double* normal = nullptr;
   double* at_rest = nullptr;
-  // The first evaluation of a step with the ledger on also leaves the ledger's
-  // terms of (t, positions, velocities) in the scratch.
-  bool ledger = false;
+  // With the ledger on, the first evaluation of a step also leaves the
+  // ledger's sums of (t, positions) for the springs and of (positions,
+  // velocities) for the masses in the scratch (a scratch made with the ledger).
+  bool ledger_springs = false, ledger_masses = false;
 };
 
 // Forces of a view's robots, on the kernels of scratch.kernels.

@@ -19,11 +19,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "core/forces.hpp"
 #include "core/lane_kernel.hpp"
 #include "core/lane_ops.hpp"
 #include "core/lane_view.hpp"
+#include "core/ledger_blocks.hpp"
 #include "core/model.hpp"
 #include "core/scratch.hpp"
 #include "core/state.hpp"
@@ -45,6 +47,9 @@ inline constexpr std::size_t kMaxWidth = 1;
 #else
 inline constexpr std::size_t kMaxWidth = std::min<std::size_t>(8, HWY_LANES(double));
 #endif
+
+// Lambdas that hold a loop's body, inlined into it like the rest of the pass.
+#define HWY_INLINE_LAMBDA __attribute__((always_inline))
 
 template <std::size_t L>
 using Tag = hn::FixedTag<double, L>;
@@ -69,104 +74,154 @@ HWY_INLINE MassLaw<V<D>> mass_law(D d, const Model& m) {
 // ---------------------------------------------------------------------------
 // the spring pass: each slot's force on its end a
 
+// What the spring pass reads and writes, as plain pointers: each loop keeps
+// its own copy, so that its stores (which may alias anything, as SIMD stores
+// do) do not make it reload them.
 struct SpringPass {
-  const LaneView& view;
-  const double *x, *y, *z;  // positions, side by side
-  double *fx, *fy, *fz;     // out: per slot, side by side
-  double *energy, *power;   // out with the ledger (width 1): per slot
-  double sin_wt, cos_wt;    // breathing phase at t
-  double rate_a, rate_b;    // dL0/dt coefficients at t (ledger)
+  const std::int32_t *a, *b;                  // slot ends (n_springs)
+  const double *k, *rest, *rest_sin, *rest_cos, *cable;  // per slot, side by side
+  const double *x, *y, *z;                    // positions, side by side
+  double *fx, *fy, *fz;                       // out: per slot, side by side
+  double* ledger;                             // out with the ledger: kSpringTerms per block
+  const LedgerBlocks* blocks;                 // where each region's blocks are
+  double sin_wt, cos_wt;                      // breathing phase at t
+  double rate_a, rate_b;                      // dL0/dt coefficients at t (ledger)
+};
+
+// The ledger's running sums of L springs: twice their energy, and the power
+// breathing injects (core/spring_law.hpp).
+template <class D>
+struct SpringSums {
+  V<D> energy, power;
 };
 
 // L springs whose ends a sit at positions [ea, ea + L) and ends b at
-// [eb, eb + L), their parameters and outputs at [p, p + L).
+// [eb, eb + L), their parameters and outputs at [p, p + L); with the ledger,
+// their energy and power added to `sums`.
 template <bool Breathing, bool Cables, bool Ledger, class D>
 HWY_INLINE void spring_lanes(D d, const SpringPass& in, std::size_t ea, std::size_t eb,
-                             std::size_t p) {
-  const LaneView& v = in.view;
-  V<D> l0 = hn::LoadU(d, v.rest + p);
-  if constexpr (Breathing)
-    l0 = rest_length(l0, hn::LoadU(d, v.rest_sin + p), hn::LoadU(d, v.rest_cos + p),
-                     hn::Set(d, in.sin_wt), hn::Set(d, in.cos_wt));
+                             std::size_t p, SpringSums<D>& sums) {
+  V<D> l0 = hn::LoadU(d, in.rest + p), rs = l0, rc = l0;
+  if constexpr (Breathing) {
+    rs = hn::LoadU(d, in.rest_sin + p);
+    rc = hn::LoadU(d, in.rest_cos + p);
+    l0 = rest_length(l0, rs, rc, hn::Set(d, in.sin_wt), hn::Set(d, in.cos_wt));
+  }
   M<D> cable = hn::FirstN(d, 0);
-  if constexpr (Cables) cable = hn::Ne(hn::LoadU(d, v.cable + p), hn::Zero(d));
+  if constexpr (Cables) cable = hn::Ne(hn::LoadU(d, in.cable + p), hn::Zero(d));
   const SpringTerms<V<D>> s = spring_terms<Cables>(
       hn::LoadU(d, in.x + ea), hn::LoadU(d, in.y + ea), hn::LoadU(d, in.z + ea),
       hn::LoadU(d, in.x + eb), hn::LoadU(d, in.y + eb), hn::LoadU(d, in.z + eb),
-      hn::LoadU(d, v.k + p), l0, cable);
+      hn::LoadU(d, in.k + p), l0, cable);
   hn::StoreU(Mul(s.per_length, s.dx), d, in.fx + p);
   hn::StoreU(Mul(s.per_length, s.dy), d, in.fy + p);
   hn::StoreU(Mul(s.per_length, s.dz), d, in.fz + p);
   if constexpr (Ledger) {
-    hn::StoreU(spring_energy(s, hn::Set(d, 0.5)), d, in.energy + p);
-    if constexpr (Breathing) {
-      const V<D> rate = rest_length_rate(hn::LoadU(d, v.rest_sin + p), hn::LoadU(d, v.rest_cos + p),
-                                         hn::Set(d, in.rate_a), hn::Set(d, in.rate_b));
-      hn::StoreU(actuation_power(s, rate), d, in.power + p);
+    add_spring_energy(sums.energy, s);
+    if constexpr (Breathing)
+      add_actuation_power(sums.power, s,
+                          rest_length_rate(rs, rc, hn::Set(d, in.rate_a), hn::Set(d, in.rate_b)));
+  }
+}
+
+// v[0 .. n) added pairwise, neighbours first (n a power of two).
+template <std::size_t N>
+HWY_INLINE double pairwise_sum(double (&v)[N]) {
+  for (std::size_t width = N / 2; width > 0; width /= 2)
+    for (std::size_t q = 0; q < width; ++q) v[q] = v[2 * q] + v[2 * q + 1];
+  return v[0];
+}
+
+// Width 1: the runs of R springs from slot `begin`, each as R / L registers of
+// L springs. Without the ledger, thread `me` of `threads` takes its share of
+// the runs; with it, its share of the region's blocks, whose sums (one partial
+// sum per position in the run, added pairwise: the same on every width) go to
+// in.ledger from block `first_block` on.
+template <std::size_t R, bool Breathing, bool Cables, bool Ledger>
+HWY_INLINE void spring_runs(const SpringPass& pass, std::size_t begin, std::size_t runs,
+                            std::size_t first_block, std::size_t me, std::size_t threads) {
+  constexpr std::size_t L = std::min(R, kMaxWidth), kRegisters = R / L;
+  const Tag<L> d;
+  const SpringPass in = pass;
+  const auto run = [&](std::size_t q, SpringSums<Tag<L>> (&sums)[kRegisters]) HWY_INLINE_LAMBDA {
+    for (std::size_t c = 0; c < kRegisters; ++c) {
+      const std::size_t p = begin + R * q + L * c;
+      spring_lanes<Breathing, Cables, Ledger>(d, in, static_cast<std::size_t>(in.a[p]),
+                                              static_cast<std::size_t>(in.b[p]), p, sums[c]);
+    }
+  };
+  SpringSums<Tag<L>> sums[kRegisters];
+  if constexpr (!Ledger) {
+    for (std::size_t q = runs * me / threads; q < runs * (me + 1) / threads; ++q) run(q, sums);
+  } else {
+    constexpr std::size_t kRunsPerBlock = kLedgerBlock / R;
+    const std::size_t blocks = blocks_of(runs, kRunsPerBlock);
+    for (std::size_t block = blocks * me / threads; block < blocks * (me + 1) / threads; ++block) {
+      for (auto& s : sums) s = {hn::Zero(d), hn::Zero(d)};
+      const std::size_t last = std::min(runs, (block + 1) * kRunsPerBlock);
+      for (std::size_t q = block * kRunsPerBlock; q < last; ++q) run(q, sums);
+      double energy[R], power[R];
+      for (std::size_t c = 0; c < kRegisters; ++c) {
+        hn::StoreU(sums[c].energy, d, energy + L * c);
+        hn::StoreU(sums[c].power, d, power + L * c);
+      }
+      double* out = in.ledger + kSpringTerms * (first_block + block);
+      out[0] = 0.5 * pairwise_sum(energy);
+      out[1] = pairwise_sum(power);
     }
   }
 }
 
-// Width 1: the runs of R springs from slot `begin`, share `me` of `threads`,
-// each run as R / L registers of L springs.
-template <std::size_t R, bool Breathing, bool Cables, bool Ledger>
-HWY_INLINE void spring_runs(const SpringPass& in, std::size_t begin, std::size_t runs,
-                            std::size_t me, std::size_t threads) {
-  constexpr std::size_t L = std::min(R, kMaxWidth);
-  const Tag<L> d;
-  const std::int32_t *a = in.view.shape->slot_a.data(), *b = in.view.shape->slot_b.data();
-  const std::size_t first = begin + R * (runs * me / threads),
-                    last = begin + R * (runs * (me + 1) / threads);
-  for (std::size_t p = first; p < last; p += L)
-    spring_lanes<Breathing, Cables, Ledger>(d, in, static_cast<std::size_t>(a[p]),
-                                            static_cast<std::size_t>(b[p]), p);
-}
-
 template <std::size_t W, bool Breathing, bool Cables, bool Ledger>
-void spring_pass(const SpringPass& in, std::size_t me, std::size_t threads) {
-  const Model& m = *in.view.shape;
+void spring_pass(const Model& m, const SpringPass& pass, std::size_t me, std::size_t threads) {
   if constexpr (W == 1) {
     const SpringRuns& r = m.spring_runs;
-    spring_runs<8, Breathing, Cables, Ledger>(in, 0, r.eights, me, threads);
-    spring_runs<4, Breathing, Cables, Ledger>(in, r.fours_begin(), r.fours, me, threads);
-    spring_runs<2, Breathing, Cables, Ledger>(in, r.pairs_begin(), r.pairs, me, threads);
-    spring_runs<1, Breathing, Cables, Ledger>(in, r.singles_begin(),
-                                              m.n_springs - r.singles_begin(), me, threads);
+    const LedgerBlocks& blocks = *pass.blocks;
+    spring_runs<8, Breathing, Cables, Ledger>(pass, 0, r.eights, blocks.region[0], me, threads);
+    spring_runs<4, Breathing, Cables, Ledger>(pass, r.fours_begin(), r.fours, blocks.region[1], me, threads);
+    spring_runs<2, Breathing, Cables, Ledger>(pass, r.pairs_begin(), r.pairs, blocks.region[2], me, threads);
+    spring_runs<1, Breathing, Cables, Ledger>(pass, r.singles_begin(), m.n_springs - r.singles_begin(),
+                                              blocks.region[3], me, threads);
   } else {
-    // one slot of all W robots per register
+    // one slot of all W robots per register (never with the ledger)
     const Tag<W> d;
-    const std::int32_t *a = m.slot_a.data(), *b = m.slot_b.data();
+    const SpringPass in = pass;
+    SpringSums<Tag<W>> unused;
     const std::size_t ns = m.n_springs;
     for (std::size_t s = ns * me / threads; s < ns * (me + 1) / threads; ++s)
-      spring_lanes<Breathing, Cables, Ledger>(d, in, W * static_cast<std::size_t>(a[s]),
-                                              W * static_cast<std::size_t>(b[s]), W * s);
+      spring_lanes<Breathing, Cables, false>(d, in, W * static_cast<std::size_t>(in.a[s]),
+                                             W * static_cast<std::size_t>(in.b[s]), W * s, unused);
   }
 }
 
 // The spring pass of a view at time t, on scratch.threads threads (width 1).
+// With the ledger (and a scratch made for it), the springs' sums too.
 template <std::size_t W>
 void run_spring_pass(const LaneView& v, double t, const double* x, const double* y,
                      const double* z, StepScratch& s, bool ledger) {
-  ledger = ledger && !s.spring_energy.empty();  // a scratch made with the ledger on
+  ledger = W == 1 && ledger && !s.ledger_springs.empty();
   const Model& m = *v.shape;
   const Features& f = m.features;
-  const Model::BreathingPhase phase = f.breathing ? m.breathing_phase(t) : Model::BreathingPhase{};
-  const Model::BreathingRate rate = f.breathing && ledger ? m.breathing_rate(t) : Model::BreathingRate{};
-  if (ledger) s.ledger_time = t;
-  const SpringPass in{v, x, y, z, s.spring_fx.data(), s.spring_fy.data(), s.spring_fz.data(),
-                      s.spring_energy.data(), s.spring_power.data(), phase.sin_wt, phase.cos_wt,
-                      rate.a, rate.b};
+  const auto [phase, rate] =
+      f.breathing ? m.breathing_clock(t) : std::pair<Model::BreathingPhase, Model::BreathingRate>{};
+  if (ledger) s.spring_ledger_time = t;
+  const SpringPass in{m.slot_a.data(),       m.slot_b.data(),      v.k,
+                      v.rest,                v.rest_sin,           v.rest_cos,
+                      v.cable,               x,                    y,
+                      z,                     s.spring_fx.data(),   s.spring_fy.data(),
+                      s.spring_fz.data(),    s.ledger_springs.data(), &s.ledger_blocks, phase.sin_wt,
+                      phase.cos_wt,          rate.a,               rate.b};
   with_flag(f.breathing, [&](auto breathing) {
     with_flag(f.cables, [&](auto cables) {
-      with_flag(W == 1 && ledger, [&](auto track) {
+      with_flag(ledger, [&](auto track) {
         constexpr bool Breathing = decltype(breathing)::value, Cables = decltype(cables)::value;
         constexpr bool Ledger = W == 1 && decltype(track)::value;
         if (W == 1 && s.threads > 1) {
 #pragma omp parallel num_threads(s.threads)
-          spring_pass<W, Breathing, Cables, Ledger>(in, static_cast<std::size_t>(omp_get_thread_num()),
+          spring_pass<W, Breathing, Cables, Ledger>(m, in, static_cast<std::size_t>(omp_get_thread_num()),
                                                     static_cast<std::size_t>(omp_get_num_threads()));
         } else {
-          spring_pass<W, Breathing, Cables, Ledger>(in, 0, 1);
+          spring_pass<W, Breathing, Cables, Ledger>(m, in, 0, 1);
         }
       });
     });
@@ -176,59 +231,122 @@ void run_spring_pass(const LaneView& v, double t, const double* x, const double*
 // ---------------------------------------------------------------------------
 // the mass pass
 
+// What the mass passes read, as plain pointers (see SpringPass).
+struct MassPass {
+  const std::int32_t *start, *split, *list;       // CSR (core/model.hpp)
+  const double *sfx, *sfy, *sfz;                  // each slot's force on its end a
+  const double *mass, *inv_mass, *free_x, *free_y, *free_z;  // per mass, side by side
+};
+
+template <class Scratch>
+HWY_INLINE MassPass mass_pass_of(const LaneView& v, Scratch& s) {
+  const Model& m = *v.shape;
+  return {m.node_spring_start.data(), m.node_spring_split.data(), m.node_spring.data(),
+          s.spring_fx.data(),         s.spring_fy.data(),         s.spring_fz.data(),
+          v.mass,                     v.inv_mass,                 v.free_x,
+          v.free_y,                   v.free_z};
+}
+
 // The springs' force on mass i of every robot: its "end a" springs added, its
 // "end b" springs subtracted, each list in spring order.
 template <std::size_t W, class D>
-HWY_INLINE Vec3Of<V<D>> gather(D d, const Model& m, std::size_t i, const StepScratch& s) {
-  const std::int32_t* list = m.node_spring.data();
-  const std::int32_t first = m.node_spring_start[i], split = m.node_spring_split[i],
-                     last = m.node_spring_start[i + 1];
-  const double *fx = s.spring_fx.data(), *fy = s.spring_fy.data(), *fz = s.spring_fz.data();
+HWY_INLINE Vec3Of<V<D>> gather(D d, const MassPass& in, std::size_t i) {
+  const std::int32_t first = in.start[i], split = in.split[i], last = in.start[i + 1];
   Vec3Of<V<D>> f{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
   for (std::int32_t j = first; j < split; ++j) {
-    const std::size_t at = W * static_cast<std::size_t>(list[j]);
-    f.x = Add(f.x, hn::LoadU(d, fx + at));
-    f.y = Add(f.y, hn::LoadU(d, fy + at));
-    f.z = Add(f.z, hn::LoadU(d, fz + at));
+    const std::size_t at = W * static_cast<std::size_t>(in.list[j]);
+    f.x = Add(f.x, hn::LoadU(d, in.sfx + at));
+    f.y = Add(f.y, hn::LoadU(d, in.sfy + at));
+    f.z = Add(f.z, hn::LoadU(d, in.sfz + at));
   }
   for (std::int32_t j = split; j < last; ++j) {
-    const std::size_t at = W * static_cast<std::size_t>(list[j]);
-    f.x = Sub(f.x, hn::LoadU(d, fx + at));
-    f.y = Sub(f.y, hn::LoadU(d, fy + at));
-    f.z = Sub(f.z, hn::LoadU(d, fz + at));
+    const std::size_t at = W * static_cast<std::size_t>(in.list[j]);
+    f.x = Sub(f.x, hn::LoadU(d, in.sfx + at));
+    f.y = Sub(f.y, hn::LoadU(d, in.sfy + at));
+    f.z = Sub(f.z, hn::LoadU(d, in.sfz + at));
   }
   return f;
 }
 
+// Masses [first, last) in the ledger's blocks: body(i, terms) for each mass,
+// the block's sums (started at zero, added mass by mass) stored after its last
+// mass. [first, last) starts at a block's first mass.
+template <class D, class Body>
+HWY_INLINE void mass_blocks(D, std::size_t first, std::size_t last, double* out,
+                            const MassLaw<V<D>>& law, Body&& body) {
+  for (std::size_t begin = first; begin < last; begin += kLedgerBlock) {
+    MassTerms<V<D>> t = no_mass_terms(law);
+    const std::size_t end = std::min(last, begin + kLedgerBlock);
+    for (std::size_t i = begin; i < end; ++i) body(i, t);
+    double* block = out + kMassTerms * (begin / kLedgerBlock);
+    const V<D> terms[kMassTerms] = {t.kinetic, t.gravity, t.ground, t.drag_power,
+                                    t.px,      t.py,      t.pz,     t.scale};
+    for (std::size_t k = 0; k < kMassTerms; ++k) block[k] = hn::GetLane(terms[k]);
+  }
+}
+
+// The masses of thread `me` of `threads`: whole ledger blocks when the ledger
+// sums them.
+inline std::pair<std::size_t, std::size_t> mass_share(std::size_t n, bool blocks, std::size_t me,
+                                                      std::size_t threads) {
+  if (!blocks) return {n * me / threads, n * (me + 1) / threads};
+  const std::size_t count = blocks_of(n, kLedgerBlock);
+  return {std::min(n, kLedgerBlock * (count * me / threads)),
+          std::min(n, kLedgerBlock * (count * (me + 1) / threads))};
+}
+
+// Calls body(first, last) for each thread's share of the masses, on
+// scratch.threads threads (width 1), OR-ing what the bodies return.
+template <class Body>
+HWY_INLINE unsigned for_mass_shares(std::size_t n, bool blocks, const StepScratch& s, Body&& body) {
+  unsigned out = 0;
+  if (s.threads > 1) {
+#pragma omp parallel num_threads(s.threads) reduction(| : out)
+    {
+      const auto [first, last] = mass_share(n, blocks, static_cast<std::size_t>(omp_get_thread_num()),
+                                            static_cast<std::size_t>(omp_get_num_threads()));
+      out |= body(first, last);
+    }
+  } else {
+    out = body(0, n);
+  }
+  return out;
+}
+
 // Symplectic Euler on masses [first, last): gather, external forces,
 // v += dt F/m, friction, damping, x += dt v, bounds. Returns the lanes that
-// left their bounds (or went NaN, which fails every comparison), bit r for robot r.
-template <std::size_t W, bool Ground, bool Friction, bool Drag, bool Damping, bool Track>
+// left their bounds (or went NaN, which fails every comparison), bit r for
+// robot r. Track (width 1): the energy each mass lost to friction and damping
+// into scratch.dissipated, and the ledger's sums of the state it started from.
+template <std::size_t W, bool Ground, bool Friction, bool Drag, bool Damping, bool Track,
+          bool Momentum>
 unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::size_t first,
                            std::size_t last) {
   const Tag<W> d;
-  const Model& m = *v.shape;
-  const MassLaw<V<Tag<W>>> law = mass_law(d, m);
-  double *x = st.x.data(), *y = st.y.data(), *z = st.z.data();
-  double *vx = st.vx.data(), *vy = st.vy.data(), *vz = st.vz.data();
+  const MassLaw<V<Tag<W>>> law = mass_law(d, *v.shape);
+  const MassPass in = mass_pass_of(v, s);
+  double *const x = st.x.data(), *const y = st.y.data(), *const z = st.z.data();
+  double *const vx = st.vx.data(), *const vy = st.vy.data(), *const vz = st.vz.data();
+  double* const dissipated = s.dissipated.data();
   const V<Tag<W>> cx = hn::LoadU(d, s.bound_x.data()), cy = hn::LoadU(d, s.bound_y.data()),
                   cz = hn::LoadU(d, s.bound_z.data());
   const V<Tag<W>> radius2 = hn::LoadU(d, s.bound_radius2.data()),
                   speed2 = hn::LoadU(d, s.bound_speed2.data());
   M<Tag<W>> sane = hn::FirstN(d, W);
 
-  for (std::size_t i = first; i < last; ++i) {
+  const auto one_mass = [&](std::size_t i, MassTerms<V<Tag<W>>>& terms) HWY_INLINE_LAMBDA {
     const std::size_t at = W * i;
-    Vec3Of<V<Tag<W>>> f = gather<W>(d, m, i, s);
-    const V<Tag<W>> mass = hn::LoadU(d, v.mass + at);
+    Vec3Of<V<Tag<W>>> f = gather<W>(d, in, i);
+    const V<Tag<W>> mass = hn::LoadU(d, in.mass + at);
     Vec3Of<V<Tag<W>>> u{hn::LoadU(d, vx + at), hn::LoadU(d, vy + at), hn::LoadU(d, vz + at)};
-    const V<Tag<W>> zi = hn::LoadU(d, z + at);
+    const V<Tag<W>> xi = hn::LoadU(d, x + at), yi = hn::LoadU(d, y + at), zi = hn::LoadU(d, z + at);
+    if constexpr (Track) add_mass_terms<Ground, Drag, Momentum>(terms, mass, u, xi, yi, zi, law);
     const V<Tag<W>> normal = add_external_forces<Ground, Friction, Drag>(f, mass, u, zi, law);
     const M<Tag<W>> at_rest = hn::And(hn::Eq(u.x, law.zero), hn::Eq(u.y, law.zero));
-    const V<Tag<W>> im = hn::LoadU(d, v.inv_mass + at);
-    u.x = accelerate(u.x, f.x, im, hn::LoadU(d, v.free_x + at), law);
-    u.y = accelerate(u.y, f.y, im, hn::LoadU(d, v.free_y + at), law);
-    u.z = accelerate(u.z, f.z, im, hn::LoadU(d, v.free_z + at), law);
+    const V<Tag<W>> im = hn::LoadU(d, in.inv_mass + at);
+    u.x = accelerate(u.x, f.x, im, hn::LoadU(d, in.free_x + at), law);
+    u.y = accelerate(u.y, f.y, im, hn::LoadU(d, in.free_y + at), law);
+    u.z = accelerate(u.z, f.z, im, hn::LoadU(d, in.free_z + at), law);
     V<Tag<W>> before = law.zero;
     if constexpr (Track) before = squared_norm(u.x, u.y, u.z);
     if constexpr (Friction) {
@@ -241,19 +359,24 @@ unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::si
       u.z = Mul(u.z, law.damping);
     }
     if constexpr (Track)
-      hn::StoreU(dissipated_energy(mass, before, squared_norm(u.x, u.y, u.z), law), d,
-                 s.dissipated.data() + at);
+      hn::StoreU(dissipated_energy(mass, before, squared_norm(u.x, u.y, u.z), law), d, dissipated + at);
     hn::StoreU(u.x, d, vx + at);
     hn::StoreU(u.y, d, vy + at);
     hn::StoreU(u.z, d, vz + at);
-    const V<Tag<W>> px = Add(hn::LoadU(d, x + at), Mul(law.dt, u.x));
-    const V<Tag<W>> py = Add(hn::LoadU(d, y + at), Mul(law.dt, u.y));
+    const V<Tag<W>> px = Add(xi, Mul(law.dt, u.x));
+    const V<Tag<W>> py = Add(yi, Mul(law.dt, u.y));
     const V<Tag<W>> pz = Add(zi, Mul(law.dt, u.z));
     hn::StoreU(px, d, x + at);
     hn::StoreU(py, d, y + at);
     hn::StoreU(pz, d, z + at);
     const M<Tag<W>> inside = hn::Le(squared_norm(Sub(px, cx), Sub(py, cy), Sub(pz, cz)), radius2);
     sane = hn::And(sane, hn::And(inside, hn::Le(squared_norm(u.x, u.y, u.z), speed2)));
+  };
+  if constexpr (Track) {
+    mass_blocks(d, first, last, s.ledger_masses.data(), law, one_mass);
+  } else {
+    MassTerms<V<Tag<W>>> unused;
+    for (std::size_t i = first; i < last; ++i) one_mass(i, unused);
   }
   if (hn::AllTrue(d, sane)) return 0;
   std::uint8_t bits[8] = {};
@@ -261,27 +384,9 @@ unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::si
   return bits[0];
 }
 
-template <std::size_t W, bool Ground, bool Friction, bool Drag, bool Damping, bool Track>
-unsigned symplectic_mass_pass(const LaneView& v, State& st, StepScratch& s) {
-  const std::size_t n = v.shape->n_masses;
-  unsigned insane = 0;
-  if (W == 1 && s.threads > 1) {
-    // each thread takes one contiguous block of masses
-#pragma omp parallel num_threads(s.threads) reduction(| : insane)
-    {
-      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      insane |= symplectic_masses<W, Ground, Friction, Drag, Damping, Track>(
-          v, st, s, n * me / threads, n * (me + 1) / threads);
-    }
-  } else {
-    insane = symplectic_masses<W, Ground, Friction, Drag, Damping, Track>(v, st, s, 0, n);
-  }
-  return insane;
-}
-
 template <std::size_t W>
 void symplectic_euler(const LaneView& v, State& st, StepScratch& s, bool ledger) {
+  ledger = W == 1 && ledger && !s.ledger_masses.empty();
   run_spring_pass<W>(v, st.t, st.x.data(), st.y.data(), st.z.data(), s, ledger);
   const Features& f = v.shape->features;
   unsigned insane = 0;
@@ -289,15 +394,24 @@ void symplectic_euler(const LaneView& v, State& st, StepScratch& s, bool ledger)
     with_flag(f.friction, [&](auto friction) {
       with_flag(f.drag, [&](auto drag) {
         with_flag(f.damping, [&](auto damping) {
-          with_flag(W == 1 && ledger, [&](auto track) {
+          with_flag(ledger, [&](auto track) {
             constexpr bool G = decltype(ground)::value, Fr = G && decltype(friction)::value;
-            insane = symplectic_mass_pass<W, G, Fr, decltype(drag)::value, decltype(damping)::value,
-                                          W == 1 && decltype(track)::value>(v, st, s);
+            constexpr bool Track = W == 1 && decltype(track)::value;
+            // momentum is conserved only with no ground, drag or damping
+            constexpr bool Momentum = Track && !G && !decltype(drag)::value && !decltype(damping)::value;
+            insane = for_mass_shares(v.shape->n_masses, Track, s, [&](std::size_t first, std::size_t last) {
+              if (Momentum && !f.conserves_momentum)
+                return symplectic_masses<W, G, Fr, decltype(drag)::value, decltype(damping)::value, Track,
+                                         false>(v, st, s, first, last);
+              return symplectic_masses<W, G, Fr, decltype(drag)::value, decltype(damping)::value, Track,
+                                       Momentum>(v, st, s, first, last);
+            });
           });
         });
       });
     });
   });
+  if (ledger) s.mass_ledger_time = st.t;
   s.checked = true;
   s.insane_lanes = insane;
 }
@@ -305,19 +419,23 @@ void symplectic_euler(const LaneView& v, State& st, StepScratch& s, bool ledger)
 // ---------------------------------------------------------------------------
 // the force pass of the other integrators: gather and external forces
 
-template <std::size_t W, bool Ground, bool Drag, bool Normal>
-void node_masses(const LaneView& v, const PositionsVelocities& in, const ForceOut& out,
+template <std::size_t W, bool Ground, bool Drag, bool Normal, bool Ledger, bool Momentum>
+void node_masses(const LaneView& v, const PositionsVelocities& pv, const ForceOut& out_ref,
                  StepScratch& s, std::size_t first, std::size_t last) {
   const Tag<W> d;
-  const Model& m = *v.shape;
-  const MassLaw<V<Tag<W>>> law = mass_law(d, m);
-  for (std::size_t i = first; i < last; ++i) {
+  const MassLaw<V<Tag<W>>> law = mass_law(d, *v.shape);
+  const MassPass in = mass_pass_of(v, s);
+  const PositionsVelocities p = pv;
+  const ForceOut out = out_ref;
+  const auto one_mass = [&](std::size_t i, MassTerms<V<Tag<W>>>& terms) HWY_INLINE_LAMBDA {
     const std::size_t at = W * i;
-    Vec3Of<V<Tag<W>>> f = gather<W>(d, m, i, s);
-    const V<Tag<W>> mass = hn::LoadU(d, v.mass + at);
-    const Vec3Of<V<Tag<W>>> u{hn::LoadU(d, in.vx + at), hn::LoadU(d, in.vy + at),
-                              hn::LoadU(d, in.vz + at)};
-    const V<Tag<W>> zi = hn::LoadU(d, in.z + at);
+    Vec3Of<V<Tag<W>>> f = gather<W>(d, in, i);
+    const V<Tag<W>> mass = hn::LoadU(d, in.mass + at);
+    const Vec3Of<V<Tag<W>>> u{hn::LoadU(d, p.vx + at), hn::LoadU(d, p.vy + at), hn::LoadU(d, p.vz + at)};
+    const V<Tag<W>> zi = hn::LoadU(d, p.z + at);
+    if constexpr (Ledger)
+      add_mass_terms<Ground, Drag, Momentum>(terms, mass, u, hn::LoadU(d, p.x + at), hn::LoadU(d, p.y + at),
+                                              zi, law);
     const V<Tag<W>> normal = add_external_forces<Ground, Normal, Drag>(f, mass, u, zi, law);
     if constexpr (Normal) {
       hn::StoreU(normal, d, out.normal + at);
@@ -327,39 +445,67 @@ void node_masses(const LaneView& v, const PositionsVelocities& in, const ForceOu
     hn::StoreU(f.x, d, out.fx + at);
     hn::StoreU(f.y, d, out.fy + at);
     hn::StoreU(f.z, d, out.fz + at);
-  }
-}
-
-template <std::size_t W, bool Ground, bool Drag, bool Normal>
-void node_pass(const LaneView& v, const PositionsVelocities& in, const ForceOut& out,
-               StepScratch& s) {
-  const std::size_t n = v.shape->n_masses;
-  if (W == 1 && s.threads > 1) {
-#pragma omp parallel num_threads(s.threads)
-    {
-      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      node_masses<W, Ground, Drag, Normal>(v, in, out, s, n * me / threads, n * (me + 1) / threads);
-    }
+  };
+  if constexpr (Ledger) {
+    mass_blocks(d, first, last, s.ledger_masses.data(), law, one_mass);
   } else {
-    node_masses<W, Ground, Drag, Normal>(v, in, out, s, 0, n);
+    MassTerms<V<Tag<W>>> unused;
+    for (std::size_t i = first; i < last; ++i) one_mass(i, unused);
   }
 }
 
 template <std::size_t W>
 void force_pass(const LaneView& v, double t, const PositionsVelocities& in, const ForceOut& out,
                 StepScratch& s) {
-  const bool ledger = W == 1 && out.ledger;
-  run_spring_pass<W>(v, t, in.x, in.y, in.z, s, ledger);
+  run_spring_pass<W>(v, t, in.x, in.y, in.z, s, out.ledger_springs);
+  const bool ledger = W == 1 && out.ledger_masses && !s.ledger_masses.empty();
   const Features& f = v.shape->features;
   with_flag(f.ground, [&](auto ground) {
     with_flag(f.drag, [&](auto drag) {
       with_flag(f.friction && out.normal != nullptr, [&](auto normal) {
-        constexpr bool G = decltype(ground)::value;
-        node_pass<W, G, decltype(drag)::value, G && decltype(normal)::value>(v, in, out, s);
+        with_flag(ledger, [&](auto track) {
+          constexpr bool G = decltype(ground)::value, Ledger = W == 1 && decltype(track)::value;
+          constexpr bool Momentum = Ledger && !G && !decltype(drag)::value;
+          for_mass_shares(v.shape->n_masses, Ledger, s, [&](std::size_t first, std::size_t last) {
+            constexpr bool D = decltype(drag)::value, N = G && decltype(normal)::value;
+            if (Momentum && !f.conserves_momentum)
+              node_masses<W, G, D, N, Ledger, false>(v, in, out, s, first, last);
+            else
+              node_masses<W, G, D, N, Ledger, Momentum>(v, in, out, s, first, last);
+            return 0u;
+          });
+        });
       });
     });
   });
+  if (ledger) s.mass_ledger_time = t;
+}
+
+// The ledger's sums of a state on its own (width 1): its springs' and/or its masses'.
+template <std::size_t W>
+void measure(const LaneView& v, const State& st, StepScratch& s, bool springs, bool masses) {
+  if constexpr (W == 1) {
+    if (springs) run_spring_pass<W>(v, st.t, st.x.data(), st.y.data(), st.z.data(), s, true);
+    if (!masses || s.ledger_masses.empty()) return;
+    const Tag<1> d;
+    const MassLaw<V<Tag<1>>> law = mass_law(d, *v.shape);
+    const Features& f = v.shape->features;
+    with_flag(f.ground, [&](auto ground) {
+      with_flag(f.drag, [&](auto drag) {
+        with_flag(f.conserves_momentum, [&](auto momentum) {
+          mass_blocks(d, 0, v.shape->n_masses, s.ledger_masses.data(), law,
+                      [&](std::size_t i, MassTerms<V<Tag<1>>>& t) {
+                        const Vec3Of<V<Tag<1>>> u{hn::LoadU(d, st.vx.data() + i), hn::LoadU(d, st.vy.data() + i),
+                                                  hn::LoadU(d, st.vz.data() + i)};
+                        add_mass_terms<decltype(ground)::value, decltype(drag)::value, decltype(momentum)::value>(
+                            t, hn::LoadU(d, v.mass + i), u, hn::LoadU(d, st.x.data() + i),
+                            hn::LoadU(d, st.y.data() + i), hn::LoadU(d, st.z.data() + i), law);
+                      });
+        });
+      });
+    });
+    s.mass_ledger_time = st.t;
+  }
 }
 
 // The kernels of this target: every width up to kMaxWidth.
@@ -368,6 +514,7 @@ void fill_width(LaneKernels& k) {
   if constexpr (W <= kMaxWidth) {
     k.symplectic_euler[width_index(W)] = &symplectic_euler<W>;
     k.forces[width_index(W)] = &force_pass<W>;
+    if constexpr (W == 1) k.measure = &measure<W>;
     k.max_width = W;
   }
 }

@@ -59,7 +59,8 @@ constexpr CompiledTarget kCompiled[] = {
 };
 
 bool cpu_runs(const CompiledTarget& c) {
-  return c.target == SimdTarget::scalar || (hwy::SupportedTargets() & c.hwy_target) != 0;
+  static const std::int64_t supported = hwy::SupportedTargets();  // asking costs microseconds
+  return c.target == SimdTarget::scalar || (supported & c.hwy_target) != 0;
 }
 
 }  // namespace

@@ -42,6 +42,12 @@ struct LaneKernels {
   using ForcePass = void (*)(const LaneView&, double t, const PositionsVelocities&,
                              const ForceOut&, StepScratch&);
   std::array<ForcePass, 4> forces{};
+
+  // The ledger's sums of one model's state on its own (width 1, a scratch
+  // made with the ledger): its springs' and/or its masses', as a step's first
+  // force evaluation leaves them (core/ledger_blocks.hpp).
+  using Measure = void (*)(const LaneView&, const State&, StepScratch&, bool springs, bool masses);
+  Measure measure = nullptr;
 };
 
 // The kernels of a target this binary holds and the CPU runs

@@ -3,61 +3,70 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
+#include "core/lane_kernel.hpp"
+#include "core/lane_view.hpp"
 #include "core/model.hpp"
-#include "core/ordered_sum.hpp"
 #include "core/scratch.hpp"
 #include "core/state.hpp"
 
 namespace springbok {
 
-RunLedger::RunLedger(const Model& m, const State& st, const RunOptions& o) : model_(m), options_(o) {
-  const MassLedger masses = mass_ledger(m, st);
-  const SpringLedger springs = spring_ledger(m, st);
+RunLedger::RunLedger(const Model& m, const State& st, const RunOptions& o, StepScratch& s)
+    : model_(m), options_(o) {
+  const Pending first = sums_of(st, s);
   last_.t = st.t;
-  last_.terms = {masses.kinetic, masses.gravity, springs.energy, masses.ground};
+  last_.terms = {first.masses.kinetic, first.masses.gravity, first.springs.energy, first.masses.ground};
   e0_ = last_.terms.total();
   e_scale_ = std::max(std::abs(e0_), 1e-300);
-  drag_power_ = masses.drag_power;
-  actuation_power_ = springs.power;
-  p0_[0] = masses.px;
-  p0_[1] = masses.py;
-  p0_[2] = masses.pz;
-  momentum_scale_ = masses.momentum_scale;
+  drag_power_ = first.masses.drag_power;
+  actuation_power_ = first.springs.power;
+  p0_[0] = first.masses.px;
+  p0_[1] = first.masses.py;
+  p0_[2] = first.masses.pz;
+  momentum_scale_ = first.masses.momentum_scale;
 }
 
-void RunLedger::before_step(const State& st, const StepScratch& s) {
+RunLedger::Pending RunLedger::sums_of(const State& st, StepScratch& s) const {
+  const bool springs = s.spring_ledger_time != st.t, masses = s.mass_ledger_time != st.t;
+  if (springs || masses) s.kernels->measure(lanes_of(model_), st, s, springs, masses);
+  return {st.t, true, mass_ledger(s), spring_ledger(s)};
+}
+
+void RunLedger::before_step(const State& st, StepScratch& s) {
+  // the step's first force evaluation will measure the state it starts from,
+  // unless its springs were measured already (Verlet reusing its forces: its
+  // previous end evaluation did): then the step measures nothing of it
   start_.t = st.t;
-  start_.masses = mass_ledger(model_, st);
-  // Verlet reusing its forces: its previous end evaluation measured this state
-  start_.has_springs = s.ledger_time == st.t;
-  if (start_.has_springs) start_.springs = spring_ledger(model_, s);
+  start_.measured = s.spring_ledger_time == st.t;
+  if (start_.measured) start_ = sums_of(st, s);
 }
 
 std::string RunLedger::after_step(const State&, const StepScratch& s) {
   std::string cause;
-  // the state the step started from, unless a frame closed it already: the
-  // step's first force evaluation measured its springs, unless they were
-  // measured before the step
+  // the state the step started from, unless a frame closed it already
   if (start_.t > last_.t) {
-    assert(start_.has_springs || s.ledger_time == start_.t);
-    cause = close(start_, start_.has_springs ? start_.springs : spring_ledger(model_, s));
+    if (!start_.measured) {
+      assert(s.spring_ledger_time == start_.t && s.mass_ledger_time == start_.t);
+      start_.masses = mass_ledger(s);
+      start_.springs = spring_ledger(s);
+    }
+    cause = close(start_);
   }
-  stepped_ += OrderedSum::of(s.dissipated.data(), model_.n_masses);
+  for (std::size_t i = 0; i < model_.n_masses; ++i) stepped_ += s.dissipated[i];
   return cause;
 }
 
-const LedgerSample& RunLedger::sample_now(const State& st, const StepScratch& s) {
-  if (st.t > last_.t) {
-    const Pending now{st.t, mass_ledger(model_, st)};
-    close(now, s.ledger_time == st.t ? spring_ledger(model_, s) : spring_ledger(model_, st));
-  }
+const LedgerSample& RunLedger::sample_now(const State& st, StepScratch& s) {
+  if (st.t > last_.t) close(sums_of(st, s));
   return last_;
 }
 
-std::string RunLedger::close(const Pending& state, const SpringLedger& springs) {
+std::string RunLedger::close(const Pending& state) {
   const MassLedger& m = state.masses;
+  const SpringLedger& springs = state.springs;
   // trapezoidal rule for the power terms, from the last closed sample (one step back)
   const double half_dt = 0.5 * model_.sim.dt;
   dragged_ += half_dt * (drag_power_ + m.drag_power);
@@ -95,6 +104,7 @@ EnergyReport RunLedger::report() const {
 }
 
 double RunLedger::momentum_drift() const {
+  if (!model_.features.conserves_momentum) return std::numeric_limits<double>::quiet_NaN();
   return momentum_scale_ > 0.0 ? momentum_deviation_ / momentum_scale_ : 0.0;
 }
 

@@ -19,29 +19,33 @@ namespace springbok {
 
 class RunLedger {
  public:
-  // Samples the initial state.
-  RunLedger(const Model& model, const State& state, const RunOptions& options);
+  // Samples the initial state, measuring it with the scratch's kernels (a
+  // scratch made with the ledger on).
+  RunLedger(const Model& model, const State& state, const RunOptions& options, StepScratch& scratch);
 
   // Before a step from `state`.
-  void before_step(const State& state, const StepScratch& scratch);
+  void before_step(const State& state, StepScratch& scratch);
   // After it (`state` is where it ended): takes the springs' terms of the state
   // it started from and the energy it dissipated. Returns why the run diverged
   // when the energy left its ledger, else an empty string.
   std::string after_step(const State& state, const StepScratch& scratch);
   // The current state's sample, complete (for a frame or the end of the run).
-  const LedgerSample& sample_now(const State& state, const StepScratch& scratch);
+  const LedgerSample& sample_now(const State& state, StepScratch& scratch);
 
   EnergyReport report() const;
+  // RunResult::momentum_drift: NaN where momentum is not conserved.
   double momentum_drift() const;
 
  private:
   struct Pending {
     double t = -1.0;
+    bool measured = false;  // before the step (Verlet reusing its forces leaves no terms)
     MassLedger masses;
-    bool has_springs = false;  // the springs' terms were in the scratch before the step
     SpringLedger springs;
   };
-  std::string close(const Pending& state, const SpringLedger& springs);
+  // The sums of `state` in the scratch, measuring what it does not hold.
+  Pending sums_of(const State& state, StepScratch& scratch) const;
+  std::string close(const Pending& state);
 
   const Model& model_;
   const RunOptions& options_;

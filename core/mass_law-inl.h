@@ -107,31 +107,38 @@ inline M coulomb(V& vx, V& vy, V normal, V fx, V fy, M at_rest, V mass, M active
 }
 
 // ---------------------------------------------------------------------------
-// the energy ledger's per-mass terms (core/energy.hpp)
+// the energy ledger's per-mass terms (core/energy.hpp, core/ledger_blocks.hpp)
 
-// 1/2 m |v|^2 [J]
+// Running sums over masses of what the ledger needs of them.
 template <class V>
-inline V kinetic_energy(V mass, const Vec3Of<V>& v, const MassLaw<V>& p) {
-  return Mul(Mul(p.half, mass), squared_norm(v.x, v.y, v.z));
+struct MassTerms {
+  V kinetic, gravity, ground;  // 1/2 m |v|^2; -m g.x (m g z for g = (0, 0, -g)); 1/2 K_G z^2 below the plane [J]
+  V drag_power;                // c |v|^3 [W]
+  V px, py, pz, scale;         // m v, and m |v| [kg m/s]
+};
+
+template <class V>
+inline MassTerms<V> no_mass_terms(const MassLaw<V>& p) {
+  return {p.zero, p.zero, p.zero, p.zero, p.zero, p.zero, p.zero, p.zero};
 }
 
-// -m g.x: m g z for g = (0, 0, -g), zero at the ground plane [J]
-template <class V>
-inline V gravity_energy(V mass, V x, V y, V z, const MassLaw<V>& p) {
-  return Neg(Mul(mass, Add(Add(Mul(p.gx, x), Mul(p.gy, y)), Mul(p.gz, z))));
-}
-
-// 1/2 K_G z^2 below the plane, else 0 [J]
-template <class V>
-inline V ground_energy(V z, const MassLaw<V>& p) {
-  return IfThenElseZero(Lt(z, p.zero), Mul(Mul(Mul(p.half, p.kg), z), z));
-}
-
-// c |v|^3, the power drag removes [W]
-template <class V>
-inline V drag_power(const Vec3Of<V>& v, const MassLaw<V>& p) {
+// Adds a mass at x with velocity v to the sums; the momentum only where it is
+// conserved (Features::conserves_momentum), the only place it means something.
+template <bool Ground, bool Drag, bool Momentum, class V>
+inline void add_mass_terms(MassTerms<V>& t, V mass, const Vec3Of<V>& v, V x, V y, V z,
+                           const MassLaw<V>& p) {
   const V v2 = squared_norm(v.x, v.y, v.z);
-  return Mul(Mul(p.drag, v2), Sqrt(v2));
+  t.kinetic = Add(t.kinetic, Mul(Mul(p.half, mass), v2));
+  t.gravity = Add(t.gravity, Neg(Mul(mass, Add(Add(Mul(p.gx, x), Mul(p.gy, y)), Mul(p.gz, z)))));
+  if constexpr (Ground)
+    t.ground = Add(t.ground, IfThenElseZero(Lt(z, p.zero), Mul(Mul(Mul(p.half, p.kg), z), z)));
+  if constexpr (Drag) t.drag_power = Add(t.drag_power, Mul(Mul(p.drag, v2), Sqrt(v2)));
+  if constexpr (Momentum) {
+    t.px = Add(t.px, Mul(mass, v.x));
+    t.py = Add(t.py, Mul(mass, v.y));
+    t.pz = Add(t.pz, Mul(mass, v.z));
+    t.scale = Add(t.scale, Mul(mass, Sqrt(v2)));
+  }
 }
 
 // The kinetic energy friction and damping took from a mass whose |v|^2 went

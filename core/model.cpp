@@ -1,5 +1,6 @@
 #include "core/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -75,17 +76,16 @@ double Model::breathing_scale(double t) const {
   return t < sim.breathing_ramp ? t / sim.breathing_ramp : 1.0;
 }
 
-Model::BreathingPhase Model::breathing_phase(double t) const {
-  const double wt = sim.omega * t, ramp = breathing_scale(t);
-  return {ramp * std::sin(wt), ramp * std::cos(wt)};
-}
-
-Model::BreathingRate Model::breathing_rate(double t) const {
+std::pair<Model::BreathingPhase, Model::BreathingRate> Model::breathing_clock(double t) const {
   const double w = sim.omega, wt = w * t, ramp = breathing_scale(t);
   const double ramp_rate = t < sim.breathing_ramp ? 1.0 / sim.breathing_ramp : 0.0;
   const double s = std::sin(wt), c = std::cos(wt);
-  return {ramp_rate * s + ramp * w * c, ramp_rate * c - ramp * w * s};
+  return {{ramp * s, ramp * c}, {ramp_rate * s + ramp * w * c, ramp_rate * c - ramp * w * s}};
 }
+
+Model::BreathingPhase Model::breathing_phase(double t) const { return breathing_clock(t).first; }
+
+Model::BreathingRate Model::breathing_rate(double t) const { return breathing_clock(t).second; }
 
 Model build_model(const ModelSpec& spec) {
   if (auto problem = validate(spec); !problem.empty()) throw std::invalid_argument(problem);
@@ -190,6 +190,11 @@ Model build_model(const ModelSpec& spec) {
   f.damping = spec.sim.damping != 1.0;
   f.breathing = breathing;
   f.cables = cables;
+  const bool anchored = std::any_of(spec.masses.begin(), spec.masses.end(), [](const MassSpec& ms) {
+    return ms.fixed || ms.locked_axes[0] || ms.locked_axes[1] || ms.locked_axes[2];
+  });
+  f.conserves_momentum = !f.ground && !f.drag && !f.damping && !anchored &&
+                         spec.sim.gravity == Vec3{0.0, 0.0, 0.0};
   return m;
 }
 

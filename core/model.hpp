@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/model_spec.hpp"
@@ -21,6 +22,9 @@ struct Features {
   bool damping = false;     // velocity multiplier d != 1
   bool breathing = false;   // some spring has b != 0
   bool cables = false;      // some spring is tension-only
+  // no external force, no anchor or locked axis, no damping: linear momentum
+  // is conserved, and the ledger measures how well (RunResult::momentum_drift)
+  bool conserves_momentum = false;
 };
 
 struct Model {
@@ -83,6 +87,8 @@ struct Model {
     double a = 0.0, b = 0.0;  // [1/s]
   };
   BreathingRate breathing_rate(double t) const;
+  // Both from one sine and cosine of wt.
+  std::pair<BreathingPhase, BreathingRate> breathing_clock(double t) const;
 
   // rest length of spring s [m], the expression the step evaluates
   double rest_length(std::size_t s, const BreathingPhase& phase) const {

@@ -9,6 +9,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/ledger_blocks.hpp"
+
 namespace springbok {
 
 struct Model;
@@ -38,12 +40,14 @@ struct StepScratch {
   // per mass: kinetic energy removed by this step's friction and damping [J] (n_masses W)
   std::vector<double> dissipated;
 
-  // The energy ledger's spring terms, per slot: each spring's energy and the
-  // power its breathing injects, at the positions and time ledger_time of the
-  // last force evaluation made with the ledger on (width 1; allocated with
-  // the ledger on).
-  std::vector<double> spring_energy, spring_power;  // [J], [W] (n_springs)
-  double ledger_time = -1.0;                        // [s]; < 0: none yet
+  // The energy ledger's sums of a state, block by block (core/ledger_blocks.hpp),
+  // left by a force evaluation with the ledger on (width 1; allocated with the
+  // ledger on): the springs' terms of the state at spring_ledger_time, the
+  // masses' of the state at mass_ledger_time.
+  LedgerBlocks ledger_blocks;
+  std::vector<double> ledger_springs;  // kSpringTerms per spring block
+  std::vector<double> ledger_masses;   // kMassTerms per mass block
+  double spring_ledger_time = -1.0, mass_ledger_time = -1.0;  // [s]; < 0: none
 
   // integrator stages (n_masses W each): positions, velocities, forces, sums
   std::vector<double> px, py, pz, qx, qy, qz;

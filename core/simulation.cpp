@@ -95,7 +95,7 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
   r.com_start = center_of_mass(m, st);
 
   std::optional<RunLedger> ledger;
-  if (o.track_energy) ledger.emplace(m, st, o);
+  if (o.track_energy) ledger.emplace(m, st, o, scratch);
   const LedgerSample no_ledger;
   const auto sample = [&]() -> const LedgerSample& {
     return ledger ? ledger->sample_now(st, scratch) : no_ledger;

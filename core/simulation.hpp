@@ -40,7 +40,7 @@ struct RunOptions {
   FrameObserver* observer = nullptr;
   std::uint64_t parallel_min_springs = 10000;  // OpenMP inside the model from this size
   int threads = 0;                    // for such a model; 0: OpenMP's default
-  std::optional<SimdTarget> simd;     // the kernels' target; empty: default_simd_target()
+  std::optional<SimdTarget> simd = std::nullopt;  // the kernels' target; empty: default_simd_target()
   // divergence: a node farther than max_distance from where the model started
   // (plus its initial radius), or faster than max_speed, or total energy off by
   // more than max_energy_factor times the energy scale of the run
@@ -64,7 +64,9 @@ struct RunResult {
   Vec3 com_start{}, com_end{};        // [m]
   double displacement = 0.0;          // horizontal distance of the centre of mass [m]
   EnergyReport energy;                // zeros unless track_energy
-  double momentum_drift = 0.0;        // max_t |P(t) - P(0)| / max_t sum m|v| (0 if at rest)
+  // max_t |P(t) - P(0)| / max_t sum m|v| (0 if at rest); measured only where
+  // momentum is conserved (Features::conserves_momentum), else NaN
+  double momentum_drift = 0.0;
   int threads = 1;                    // OpenMP threads the model's loops ran on
   SimdTarget simd = SimdTarget::scalar;  // the kernels' target
   double wall_s = 0.0;

@@ -48,14 +48,16 @@ inline SpringTerms<V> spring_terms(V xa, V ya, V za, V xb, V yb, V zb, V k, V l0
   return s;
 }
 
-// 1/2 k (L - L0)^2, 0 for a slack cable [J]; `half` is 0.5.
+// The ledger's running sums over springs: twice their energy, k (L - L0)^2
+// (halving the sum is exact, so it is halved once, not per spring), and the
+// power breathing injects, dU/dt at fixed positions, -k (L - L0) dL0/dt
+// (core/ledger_blocks.hpp). A slack cable adds nothing.
 template <class V>
-inline V spring_energy(const SpringTerms<V>& s, V half) {
-  return Mul(Mul(half, s.tension), s.stretch);
+inline void add_spring_energy(V& twice_energy, const SpringTerms<V>& s) {
+  twice_energy = Add(twice_energy, Mul(s.tension, s.stretch));
 }
 
-// The power a breathing spring injects, dU/dt at fixed positions: -k (L - L0) dL0/dt [W].
 template <class V>
-inline V actuation_power(const SpringTerms<V>& s, V rate) {
-  return Neg(Mul(s.tension, rate));
+inline void add_actuation_power(V& power, const SpringTerms<V>& s, V rest_rate) {
+  power = Sub(power, Mul(s.tension, rest_rate));
 }

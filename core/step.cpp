@@ -9,6 +9,7 @@
 #include "core/impulses.hpp"
 #include "core/lane_kernel.hpp"
 #include "core/lane_view.hpp"
+#include "core/ledger_blocks.hpp"
 #include "core/model.hpp"
 #include "core/parallel_for.hpp"
 #include "core/scratch.hpp"
@@ -25,8 +26,11 @@ StepScratch make_scratch(const LaneView& v, const LaneKernels& kernels, const Sc
                   &s.px, &s.py, &s.pz, &s.qx, &s.qy, &s.qz, &s.gx, &s.gy, &s.gz, &s.sx, &s.sy, &s.sz,
                   &s.svx, &s.svy, &s.svz})
     a->assign(n, 0.0);
-  if (o.ledger)
-    for (auto* a : {&s.spring_energy, &s.spring_power}) a->assign(ns, 0.0);
+  if (o.ledger) {
+    s.ledger_blocks = ledger_blocks(*v.shape);
+    s.ledger_springs.assign(kSpringTerms * s.ledger_blocks.springs(), 0.0);
+    s.ledger_masses.assign(kMassTerms * s.ledger_blocks.masses, 0.0);
+  }
   if (v.shape->sim.integrator == Integrator::implicit_euler)
     s.implicit = make_implicit_euler_workspace(*v.shape);
   return s;
@@ -45,7 +49,7 @@ PositionsVelocities of(const State& st) {
 // The first force evaluation of a step also records the friction inputs and,
 // with the ledger on, the springs' ledger terms of the state the step starts from.
 ForceOut start_forces(StepScratch& s, bool ledger) {
-  return {s.fx.data(), s.fy.data(), s.fz.data(), s.normal.data(), s.at_rest.data(), ledger};
+  return {s.fx.data(), s.fy.data(), s.fz.data(), s.normal.data(), s.at_rest.data(), ledger, ledger};
 }
 
 ForceOut stage_forces(StepScratch& s) { return {s.gx.data(), s.gy.data(), s.gz.data()}; }
@@ -114,9 +118,10 @@ int verlet(const LaneView& v, State& st, StepScratch& s, bool track) {
     st.z[e] += dt * st.vz[e];
   });
   const double t_end = st.t + dt;
-  // forces kept for the next step are its start forces: their ledger terms too
+  // forces kept for the next step are its start forces: their springs' ledger
+  // terms too (not the masses': the velocities here are the half step's)
   ForceOut end = stage_forces(s);
-  end.ledger = reusable && track;
+  end.ledger_springs = reusable && track;
   evaluate_forces(v, t_end, of(st), end, s);
   ++evaluations;
   parallel_for(n, s.threads, [&](std::size_t e) {
