@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -10,12 +11,14 @@
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include "cli/console_log.hpp"
 #include "cli/evolve_progress.hpp"
 #include "cli/evolve_summary.hpp"
 #include "cli/run_recorder.hpp"
+#include "cli/simd_option.hpp"
 #include "core/scene_writer.hpp"
 #include "evolution/archipelago.hpp"
 #include "evolution/config_file.hpp"
@@ -73,6 +76,11 @@ struct Prepared {
 
 Prepared prepare(const EvolveOptions& o) {
   Prepared p;
+  try {
+    apply_simd_option(o.simd);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
   if (!o.resume.empty()) {
     if (!o.config.empty()) throw BadInput("give --config or --resume, not both: a run resumes with its own config");
     try {
@@ -184,9 +192,10 @@ int run_alone(const EvolveOptions& o) {
   try {
     const EvolutionConfig& c = p.record.config;
     const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
-    master::InProcessEvaluator evaluator(*p.space, c.fitness, {c.run.threads, 10000});
+    master::InProcessEvaluator evaluator(*p.space, c.fitness, {.threads = c.run.threads});
     return drive(o, p, evaluator, [&]() -> const master::DispatchStats& { return evaluator.last(); },
-                 fmt::format("in-process, {} thread{}", threads, threads == 1 ? "" : "s"));
+                 fmt::format("in-process, {} thread{}, SIMD {}", threads, threads == 1 ? "" : "s",
+                             describe_simd_target()));
   } catch (const std::exception& e) {
     spdlog::error("springbok evolve: {}", e.what());
     return 1;
@@ -211,10 +220,14 @@ int run_master(const EvolveOptions& o, const mpi::Session& session) {
   try {
     master::MpiEvaluator evaluator(endpoint, workers, p.record.config);
     int threads = 0;
-    for (const auto& w : evaluator.workers()) threads += w.threads;
+    std::vector<std::string> targets;  // the workers' SIMD targets, each once
+    for (const auto& w : evaluator.workers()) {
+      threads += w.threads;
+      if (std::find(targets.begin(), targets.end(), w.simd) == targets.end()) targets.push_back(w.simd);
+    }
     const int code = drive(o, p, evaluator, [&]() -> const master::DispatchStats& { return evaluator.last(); },
-                           fmt::format("{} worker{}, {} threads", workers.size(), workers.size() == 1 ? "" : "s",
-                                       threads));
+                           fmt::format("{} worker{}, {} threads, SIMD {}", workers.size(),
+                                       workers.size() == 1 ? "" : "s", threads, fmt::join(targets, ", ")));
     const master::DispatchStats& t = evaluator.total();
     spdlog::info("master: {:.1f}% of a core while evaluating, {:.1f} us CPU per evaluation, {:.1f} us per message "
                  "({} messages, {} requests, {} copied to idle workers at the end of a generation); "
@@ -250,6 +263,7 @@ int run_evolve(const EvolveOptions& o, const worker::BatchFunctionFactory& evalu
   worker::Options options;
   options.make_batch_function = evaluate;
   if (o.threads) options.threads = *o.threads;
+  options.simd = o.simd;
   return worker::serve(MPI_COMM_WORLD, session.rank(), session.host(), options);
 }
 
@@ -270,6 +284,7 @@ void add_evolve_command(CLI::App& app, int& exit_code, worker::BatchFunctionFact
   cmd->add_option("--champion-scene", options->champion_scene,
                   "Write the champion as a scene file, to simulate, view or render");
   cmd->add_option("--out", options->out, "Write the run file (history and checkpoint, HDF5)");
+  add_simd_option(cmd, options->simd);
   cmd->add_option("--checkpoint-every", options->checkpoint_every,
                   "Generations between checkpoints in the run file (default 1)")
       ->check(CLI::PositiveNumber);

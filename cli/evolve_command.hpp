@@ -29,6 +29,7 @@ struct EvolveOptions {
   std::string algorithm;                 // overrides algorithm.name
   std::string summary;                   // JSON summary, empty for none
   std::string champion_scene;            // the champion as a scene file, empty for none
+  std::string simd;                      // SIMD target (--simd); empty: the default
 };
 
 // Exit codes: 0 done, 1 an error while running (e.g. the summary cannot be

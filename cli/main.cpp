@@ -1,4 +1,7 @@
 // springbok: evolve soft robots made of masses and springs.
+#include <exception>
+#include <iostream>
+
 #include <CLI/CLI.hpp>
 
 #include "cli/audit_command.hpp"
@@ -7,6 +10,7 @@
 #include "cli/simulate_command.hpp"
 #include "cli/study_command.hpp"
 #include "cli/tool_commands.hpp"
+#include "core/simd_target.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"springbok: spring-mass soft-robot simulation and evolution"};
@@ -19,6 +23,12 @@ int main(int argc, char** argv) {
   springbok::add_evolve_command(app, exit_code);
   springbok::add_study_command(app, exit_code);
   springbok::add_audit_command(app, exit_code);
+  try {
+    springbok::default_simd_target();  // a bad SPRINGBOK_SIMD is bad input, whatever the command
+  } catch (const std::exception& e) {
+    std::cerr << "springbok: " << e.what() << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -45,6 +45,7 @@ nlohmann::json summary_json(const Model& m, const RunResult& r, const RunContext
   j["wall_s"] = r.wall_s;
   j["spring_evals_per_s"] = r.spring_evals_per_s;
   j["threads"] = r.threads;
+  j["simd"] = std::string(simd_target_name(r.simd));
   return j;
 }
 
@@ -67,8 +68,9 @@ std::string summary_text(const Model& m, const RunResult& r, const RunContext& c
                 "ledger drift %.3g (relative)\n",
                 r.energy.initial, r.energy.final, r.energy.dissipated, r.energy.actuation,
                 r.energy.max_rel_drift);
-  out += format("speed        %.3g s wall, %.3g M spring evaluations/s on %d thread%s\n", r.wall_s,
-                r.spring_evals_per_s / 1e6, r.threads, r.threads == 1 ? "" : "s");
+  out += format("speed        %.3g s wall, %.3g M spring evaluations/s on %d thread%s, %s\n",
+                r.wall_s, r.spring_evals_per_s / 1e6, r.threads, r.threads == 1 ? "" : "s",
+                std::string(simd_target_name(r.simd)).c_str());
   return out;
 }
 

@@ -10,6 +10,7 @@
 
 #include "builtin_scene.hpp"
 #include "cli/run_summary.hpp"
+#include "cli/simd_option.hpp"
 #include "core/model.hpp"
 #include "core/scene.hpp"
 #include "core/simulation.hpp"
@@ -62,6 +63,7 @@ int run_simulate(const SimulateOptions& o) {
   Scene scene;
   Model model;
   try {
+    apply_simd_option(o.simd);
     scene = load_scene(o);
     apply_overrides(o, scene);
     resolve_time_step(scene);
@@ -118,6 +120,7 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o, int& exit_code) {
                   "implicit_euler)");
   cmd->add_flag("--allow-unstable-dt", o.allow_unstable_dt,
                 "Run a dt above the integrator's stability limit (simulation.allow_unstable_dt)");
+  add_simd_option(cmd, o.simd);
   cmd->callback([&] { exit_code = run_simulate(o); });
 }
 

@@ -19,6 +19,7 @@ struct SimulateOptions {
   std::optional<double> dt, duration;   // override the scene's values
   std::string integrator;               // override the scene's integrator
   bool allow_unstable_dt = false;       // run a dt above the integrator's stability limit
+  std::string simd;                     // SIMD target; empty: the default
 };
 
 // Exit codes: 0 ok, 1 an error while running (e.g. the trajectory cannot be

@@ -39,7 +39,7 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
   const std::vector<char> setup = proto::encode(proto::Setup{config_hash_, config_});
   for (const int rank : workers) {
     endpoint_.send(rank, setup);
-    workers_.push_back({rank, 1, ""});
+    workers_.push_back({rank, 1, "", ""});
   }
   std::size_t ready = 0;
   while (ready < workers_.size()) {
@@ -52,7 +52,7 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
     if (r.config_hash != config_hash_)
       throw RankFailure(frame->peer, "rank " + std::to_string(frame->peer) + " set up another config");
     for (WorkerInfo& w : workers_)
-      if (w.rank == frame->peer) w.threads = std::max(1, r.threads), w.host = r.host;
+      if (w.rank == frame->peer) w.threads = std::max(1, r.threads), w.host = r.host, w.simd = r.simd;
     ++ready;
   }
   total_.workers = last_.workers = static_cast<int>(workers_.size());

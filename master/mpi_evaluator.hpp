@@ -43,6 +43,7 @@ struct WorkerInfo {
   int rank = 0;
   int threads = 1;
   std::string host;
+  std::string simd;  // the SIMD target it simulates on
 };
 
 class MpiEvaluator final : public Evaluator {

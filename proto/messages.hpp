@@ -46,6 +46,7 @@ struct Ready {
   std::uint64_t config_hash = 0;   // of the Setup it answers
   std::int32_t threads = 1;        // OpenMP threads the worker evaluates with
   std::string host;
+  std::string simd;                // the SIMD target it simulates on (core/simd_target.hpp)
 
   template <class Archive>
   void serialize(Archive& ar, std::uint32_t version);
@@ -128,7 +129,7 @@ struct Failure {
 }  // namespace springbok::proto
 
 CEREAL_CLASS_VERSION(springbok::proto::Setup, 1);
-CEREAL_CLASS_VERSION(springbok::proto::Ready, 1);
+CEREAL_CLASS_VERSION(springbok::proto::Ready, 2);
 CEREAL_CLASS_VERSION(springbok::proto::Candidate, 1);
 CEREAL_CLASS_VERSION(springbok::proto::EvaluationRequest, 1);
 CEREAL_CLASS_VERSION(springbok::proto::CandidateResult, 1);

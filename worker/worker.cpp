@@ -7,6 +7,7 @@
 #include <exception>
 #include <memory>
 
+#include "core/simd_target.hpp"
 #include "evolution/genome_space.hpp"
 #include "mpi/endpoint.hpp"
 #include "proto/codec.hpp"
@@ -77,7 +78,7 @@ BatchFunctionFactory simulate_batches() {
   return [](const EvolutionConfig& config, int) -> BatchFunction {
     auto space = std::shared_ptr<GenomeSpace>(make_genome_space(config.genome, config.body, config.physics));
     auto evaluator =
-        std::make_shared<LocalEvaluator>(*space, config.fitness, BatchOptions{config.run.threads, 10000});
+        std::make_shared<LocalEvaluator>(*space, config.fitness, BatchOptions{.threads = config.run.threads});
     return [space, evaluator](std::span<const Candidate> batch) { return evaluator->evaluate(batch); };
   };
 }
@@ -110,10 +111,13 @@ int serve(MPI_Comm comm, int rank, const std::string& host, const Options& optio
               throw proto::ProtocolError("setup message from rank 0 does not match its own config hash");
             EvolutionConfig config = setup.config;
             if (options.threads > 0) config.run.threads = options.threads;
+            if (!options.simd.empty()) set_default_simd_target(parse_simd_target(options.simd, "--simd"));
             run = std::make_unique<Run>(Run{setup.config_hash, config.genome.kind,
                                             options.make_batch_function(config, rank)});
             const int threads = config.run.threads > 0 ? config.run.threads : omp_get_max_threads();
-            endpoint.send(kMaster, proto::encode(proto::Ready{setup.config_hash, threads, host}));
+            endpoint.send(kMaster, proto::encode(proto::Ready{
+                                       setup.config_hash, threads, host,
+                                       std::string(simd_target_name(default_simd_target()))}));
             break;
           }
           case proto::MessageKind::request: {

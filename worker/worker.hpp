@@ -30,6 +30,7 @@ BatchFunctionFactory simulate_batches();
 struct Options {
   BatchFunctionFactory make_batch_function = simulate_batches();
   int threads = 0;   // OpenMP threads for the simulations; 0: run.threads, else OpenMP's default
+  std::string simd;  // SIMD target (a --simd value); empty: the default (core/simd_target.hpp)
 };
 
 // Serves the master (rank 0 of comm) until it sends Stop. Returns 0 after a

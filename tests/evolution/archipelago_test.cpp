@@ -20,7 +20,7 @@ namespace {
 
 EvolutionResult physics_run(const EvolutionConfig& c, std::span<const Genome> seeds = {}) {
   const auto space = make_genome_space(c.genome, c.body, c.physics);
-  LocalEvaluator evaluator(*space, c.fitness, {c.run.threads, 10000});
+  LocalEvaluator evaluator(*space, c.fitness, {.threads = c.run.threads});
   return evolve(c, *space, evaluator, nullptr, seeds);
 }
 

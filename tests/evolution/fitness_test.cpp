@@ -129,8 +129,8 @@ TEST(Fitness, BitIdenticalOnOneAndTwoThreads) {
     batch.push_back({i, w.space->random(rng)});
   }
   const FitnessConfig fitness{0.2, 0.5, false};
-  LocalEvaluator one(*w.space, fitness, {1, 10000});
-  LocalEvaluator two(*w.space, fitness, {2, 10000});
+  LocalEvaluator one(*w.space, fitness, {.threads = 1});
+  LocalEvaluator two(*w.space, fitness, {.threads = 2});
   const auto a = one.evaluate(batch), b = two.evaluate(batch);
   for (std::size_t i = 0; i < batch.size(); ++i) {
     EXPECT_EQ(a[i].fitness.valid, b[i].fitness.valid);
@@ -140,8 +140,8 @@ TEST(Fitness, BitIdenticalOnOneAndTwoThreads) {
   // threads synchronise every step
   const FitnessConfig brief{0.05, 0.05, false};
   const std::span<const Candidate> two_candidates(batch.data(), 2);
-  const auto serial = LocalEvaluator(*w.space, brief, {1, 10000}).evaluate(two_candidates);
-  const auto spread = LocalEvaluator(*w.space, brief, {2, 1}).evaluate(two_candidates);
+  const auto serial = LocalEvaluator(*w.space, brief, {.threads = 1}).evaluate(two_candidates);
+  const auto spread = LocalEvaluator(*w.space, brief, {.threads = 2, .parallel_min_springs = 1}).evaluate(two_candidates);
   for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(test::hex(serial[i].fitness.value), test::hex(spread[i].fitness.value));
 }
 

@@ -204,8 +204,11 @@ TEST(Messages, MigrantsAndControlMessagesRoundTrip) {
   EXPECT_EQ(genome_bits(back.individuals[0].genome), genome_bits(genomes[3]));
   EXPECT_EQ(back.individuals[0].age, 6u);
 
-  EXPECT_EQ(decode<Ready>(encode(Ready{77, 4, "node-12"}), 2).host, "node-12");
-  EXPECT_EQ(decode<Ready>(encode(Ready{77, 4, "node-12"}), 2).threads, 4);
+  const Ready ready = decode<Ready>(encode(Ready{77, 4, "node-12", "avx2"}), 2);
+  EXPECT_EQ(ready.config_hash, 77u);
+  EXPECT_EQ(ready.threads, 4);
+  EXPECT_EQ(ready.host, "node-12");
+  EXPECT_EQ(ready.simd, "avx2");
   EXPECT_EQ(decode<Stop>(encode(Stop{"done"}), 0).reason, "done");
   const Failure f = decode<Failure>(encode(Failure{3, "cannot build the body"}), 3);
   EXPECT_EQ(f.rank, 3);
