@@ -35,8 +35,10 @@ void ProgressLog::on_generation(const GenerationReport& report, const Archipelag
   std::string workers;
   if (d.workers > 0)
     workers = fmt::format("  {} worker{} {:.0f}% busy", d.workers, d.workers == 1 ? "" : "s", 100 * d.utilisation());
-  spdlog::info("gen {}/{}  {} evaluations  {:.1f} eval/s{}  eval p50 {:.1f} ms p95 {:.1f} ms  invalid {}  ETA {}",
-               report.generation, total, d.evaluations, rate, workers, 1e3 * d.evaluation_quantile(0.5),
+  const std::string lanes = fmt::format("  side by side {:.0f}% ({:.0f}% full)", 100 * d.side_by_side_share(),
+                                        100 * d.mean_lane_fill());
+  spdlog::info("gen {}/{}  {} evaluations  {:.1f} eval/s{}{}  eval p50 {:.1f} ms p95 {:.1f} ms  invalid {}  ETA {}",
+               report.generation, total, d.evaluations, rate, workers, lanes, 1e3 * d.evaluation_quantile(0.5),
                1e3 * d.evaluation_quantile(0.95), invalid, duration_text(eta));
   for (const auto& s : report.islands)
     spdlog::info("gen {}/{}  island {}  best {} ({})  mean {}  diversity {:.3f}  invalid {}/{}", report.generation,

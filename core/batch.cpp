@@ -41,6 +41,8 @@ std::vector<Evaluation> evaluate_batch(std::span<const Model> models,
     e.com_end = r.com_end;
     e.steps = r.steps;
     e.wall_s = r.wall_s;
+    e.lanes = r.lanes;
+    e.lane_fill = r.lane_fill;
   }
   return results;
 }

@@ -30,6 +30,8 @@ struct Evaluation {
   Vec3 com_start{}, com_end{};  // [m]
   std::uint64_t steps = 0;
   double wall_s = 0.0;          // wall time of this model's run [s]
+  std::size_t lanes = 1;        // robots stepped side by side with it (RunResult::lanes)
+  double lane_fill = 1.0;       // how full their lanes were
 };
 
 struct BatchOptions {
@@ -39,8 +41,9 @@ struct BatchOptions {
   std::optional<SimdTarget> simd = std::nullopt;  // empty: default_simd_target()
   std::size_t max_lanes = 0;                    // robots per register at most; 0: the target's widest
   // robots of different shapes share lanes while their union is at least this
-  // full of real springs (core/lane_schedule.hpp)
-  double min_fill = 0.5;
+  // full of real springs (core/lane_schedule.hpp): four robots side by side
+  // cost about 1.2 times one alone on AVX2, so 0.4 leaves a margin
+  double min_fill = 0.4;
 };
 
 // models[i] starts from initial[i]; returns one Evaluation per model, in order.

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <functional>
 #include <limits>
-#include <map>
 #include <queue>
 #include <tuple>
 #include <utility>
@@ -26,42 +25,68 @@ using SpringKey = std::tuple<std::int32_t, std::int32_t, std::int32_t>;
 std::vector<std::vector<SpringKey>> spring_keys(std::span<const Model* const> robots,
                                                 const std::vector<std::vector<std::int32_t>>& mass_at) {
   std::vector<std::vector<SpringKey>> keys(robots.size());
+  std::vector<std::int32_t> order;
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const Model& m = *robots[r];
-    std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> seen;
-    for (std::size_t s = 0; s < m.n_springs; ++s) {
-      const std::int32_t a = mass_at[r][m.spring_a[s]], b = mass_at[r][m.spring_b[s]];
-      keys[r].emplace_back(a, b, seen[{a, b}]++);
+    keys[r].resize(m.n_springs);
+    for (std::size_t s = 0; s < m.n_springs; ++s)
+      keys[r][s] = {mass_at[r][m.spring_a[s]], mass_at[r][m.spring_b[s]], 0};
+    // springs with the same ends, numbered in spring order
+    order.resize(m.n_springs);
+    for (std::size_t s = 0; s < m.n_springs; ++s) order[s] = static_cast<std::int32_t>(s);
+    std::stable_sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) {
+      return std::tie(std::get<0>(keys[r][x]), std::get<1>(keys[r][x])) <
+             std::tie(std::get<0>(keys[r][y]), std::get<1>(keys[r][y]));
+    });
+    for (std::size_t q = 1; q < order.size(); ++q) {
+      const SpringKey &prev = keys[r][order[q - 1]];
+      SpringKey& k = keys[r][order[q]];
+      if (std::get<0>(k) == std::get<0>(prev) && std::get<1>(k) == std::get<1>(prev))
+        std::get<2>(k) = std::get<2>(prev) + 1;
     }
   }
   return keys;
 }
 
-// One order of `nodes` that keeps the order of every chain (a topological
-// sort, smallest slot first among the free ones); empty when the chains
-// contradict each other.
+// One order of the chains' slots that keeps the order of every chain (a
+// topological sort, smallest slot first among the free ones); empty when the
+// chains contradict each other.
 std::vector<std::int32_t> merge_chains(const std::vector<std::vector<std::int32_t>>& chains) {
-  std::map<std::int32_t, std::vector<std::int32_t>> after;
-  std::map<std::int32_t, int> before;
-  for (const auto& chain : chains)
-    for (std::size_t i = 0; i < chain.size(); ++i) {
-      before.try_emplace(chain[i], 0);
-      if (i == 0) continue;
-      after[chain[i - 1]].push_back(chain[i]);
-      ++before[chain[i]];
+  // the common case: every robot that has the mass lists the same springs
+  const std::vector<std::int32_t>* longest = &chains.front();
+  for (const auto& c : chains)
+    if (c.size() > longest->size()) longest = &c;
+  const bool agree = std::all_of(chains.begin(), chains.end(), [&](const auto& c) {
+    return c.empty() || c == *longest;
+  });
+  if (agree) return *longest;
+
+  std::vector<std::int32_t> nodes;
+  for (const auto& c : chains) nodes.insert(nodes.end(), c.begin(), c.end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  const auto index = [&](std::int32_t node) {
+    return static_cast<std::size_t>(std::lower_bound(nodes.begin(), nodes.end(), node) - nodes.begin());
+  };
+  std::vector<std::vector<std::size_t>> after(nodes.size());
+  std::vector<int> before(nodes.size(), 0);
+  for (const auto& c : chains)
+    for (std::size_t i = 1; i < c.size(); ++i) {
+      after[index(c[i - 1])].push_back(index(c[i]));
+      ++before[index(c[i])];
     }
-  std::priority_queue<std::int32_t, std::vector<std::int32_t>, std::greater<>> free;
-  for (const auto& [node, count] : before)
-    if (count == 0) free.push(node);
+  std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> free;
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (before[n] == 0) free.push(n);
   std::vector<std::int32_t> out;
   while (!free.empty()) {
-    const std::int32_t node = free.top();
+    const std::size_t n = free.top();
     free.pop();
-    out.push_back(node);
-    for (const std::int32_t next : after[node])
+    out.push_back(nodes[n]);
+    for (const std::size_t next : after[n])
       if (--before[next] == 0) free.push(next);
   }
-  if (out.size() != before.size()) return {};
+  if (out.size() != nodes.size()) return {};
   return out;
 }
 
@@ -354,6 +379,8 @@ std::vector<RunResult> LaneGroup::run(std::span<State* const> states, const RunO
     results[r].com_start = center_of_mass(*robots_[r], *states[r]);
     results[r].threads = 1;
     results[r].simd = kernels.target;
+    results[r].lanes = w;
+    results[r].lane_fill = fill();
   }
 
   const std::uint64_t total_steps = run_steps(*robots_[0]);

@@ -17,6 +17,20 @@ double density(const LaneGroup& g) {
   return g.fill() * static_cast<double>(g.width()) / static_cast<double>(g.robots());
 }
 
+// The robots' masses over robots x distinct sites: how full the union's
+// masses would be, a cheap look before its springs are merged.
+double mass_density(std::span<const Model> models, const std::vector<std::size_t>& robots) {
+  std::vector<std::int64_t> sites;
+  std::size_t masses = 0;
+  for (const std::size_t i : robots) {
+    sites.insert(sites.end(), models[i].site.begin(), models[i].site.end());
+    masses += models[i].n_masses;
+  }
+  std::sort(sites.begin(), sites.end());
+  const auto distinct = static_cast<std::size_t>(std::unique(sites.begin(), sites.end()) - sites.begin());
+  return static_cast<double>(masses) / static_cast<double>(robots.size() * distinct);
+}
+
 std::optional<LaneGroup> try_group(std::span<const Model> models, const std::vector<std::size_t>& robots) {
   std::vector<const Model*> members;
   for (std::size_t i : robots) members.push_back(&models[i]);
@@ -57,7 +71,10 @@ std::vector<LaneUnit> plan_lanes(std::span<const Model> models, std::span<const 
       if (!open.robots.empty() && open.robots.size() < max_width && max_width >= 2) {
         std::vector<std::size_t> robots = open.robots;
         robots.push_back(i);
-        if (std::optional<LaneGroup> g = try_group(models, robots); g && density(*g) >= min_fill) {
+        const bool same = same_topology(models[open.robots[0]], models[i]);
+        std::optional<LaneGroup> g;
+        if (same || mass_density(models, robots) >= min_fill) g = try_group(models, robots);
+        if (g && density(*g) >= min_fill) {
           open.robots = std::move(robots);
           open.group = std::move(g);
           continue;

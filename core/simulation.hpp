@@ -69,6 +69,10 @@ struct RunResult {
   double momentum_drift = 0.0;
   int threads = 1;                    // OpenMP threads the model's loops ran on
   SimdTarget simd = SimdTarget::scalar;  // the kernels' target
+  // robots stepped side by side with this one, itself included (1: alone), and
+  // how full of real springs their lanes were (core/lane_group.hpp)
+  std::size_t lanes = 1;
+  double lane_fill = 1.0;
   double wall_s = 0.0;
   double spring_evals_per_s = 0.0;    // springs x steps / wall time
 };

@@ -85,6 +85,8 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
     const Evaluation& e = evaluations[j];
     cost[measured_which[j]].steps += e.steps;
     cost[measured_which[j]].wall_s += e.wall_s;
+    cost[measured_which[j]].lanes = static_cast<std::uint32_t>(e.lanes);
+    cost[measured_which[j]].lane_fill = e.lane_fill;
     if (e.status == RunStatus::diverged) {
       f = Fitness::invalid("diverged: " + e.cause);
       continue;

@@ -37,6 +37,10 @@ struct Fitness {
 struct EvaluationCost {
   std::uint64_t steps = 0;
   double wall_s = 0.0;
+  // of the measured phase: robots stepped side by side with it, and how full
+  // their lanes were (core/lane_group.hpp)
+  std::uint32_t lanes = 1;
+  double lane_fill = 1.0;
 };
 
 // The larger of the body's x and y extents, from its masses' initial positions [m].

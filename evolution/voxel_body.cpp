@@ -7,6 +7,13 @@
 
 namespace springbok {
 
+std::uint64_t grid_site_space(const VoxelGrid& grid) {
+  // the corner lattice's dimensions, each below 2^20, and never 0
+  std::uint64_t space = 1;
+  for (const int n : grid.dims) space = (space << 20) | static_cast<std::uint64_t>(n + 1);
+  return space;
+}
+
 std::size_t VoxelGrid::occupied() const {
   return static_cast<std::size_t>(std::count_if(cells.begin(), cells.end(), [](std::int32_t c) { return c != 0; }));
 }
@@ -103,6 +110,10 @@ Appended add_voxels(ModelSpec& spec, const VoxelGrid& grid, const MaterialTable&
 
   const double h = p.cell_size;
   const double x0 = 0.5 * (lo[0] + hi[0]) * h, y0 = 0.5 * (lo[1] + hi[1]) * h, z0 = lo[2] * h;
+  // a whole body names its nodes by their corners of the grid, so that bodies
+  // cut from one grid can share lanes (core/lane_group.hpp)
+  const bool whole_body = spec.masses.empty();
+  if (whole_body) spec.site_space = grid_site_space(grid);
   std::vector<std::int32_t> node(used.size(), -1);
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j <= ny; ++j)
@@ -112,6 +123,7 @@ Appended add_voxels(ModelSpec& spec, const VoxelGrid& grid, const MaterialTable&
         MassSpec m;
         m.mass = p.mass_per_node;
         m.position = {i * h - x0, j * h - y0, k * h - z0};
+        if (whole_body) m.site = static_cast<std::int64_t>(corner(i, j, k));
         spec.masses.push_back(m);
       }
 

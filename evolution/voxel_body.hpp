@@ -46,12 +46,18 @@ struct VoxelBodyParams {
 // and muscle breathes at half the muscle's amplitude.
 SpringMaterial shared_material(std::span<const std::int32_t> materials, const MaterialTable& table);
 
+// The site space of bodies cut from grids of these dimensions
+// (ModelSpec::site_space): their nodes are the grid's corners.
+std::uint64_t grid_site_space(const VoxelGrid& grid);
+
 // Appends the occupied cells of `grid` (all of them: take largest_component
 // first for a single body): a node at every corner of an occupied cell,
 // numbered in increasing corner order (x fastest), and one spring for each
 // distinct pair of corners of each occupied cell, in order of first appearance
 // (cell by cell, corner pairs in a fixed order). The body rests on the ground:
-// its lowest nodes at z = 0, its bounding box centred on x = y = 0.
+// its lowest nodes at z = 0, its bounding box centred on x = y = 0. Appended
+// to an empty spec, its nodes are named by their corners (MassSpec::site) in
+// the grid's site space.
 Appended add_voxels(ModelSpec& spec, const VoxelGrid& grid, const MaterialTable& table,
                     const VoxelBodyParams& params);
 

@@ -30,6 +30,24 @@ void DispatchStats::add(const DispatchStats& o) {
   worker_busy_s += o.worker_busy_s;
   master_cpu_s += o.master_cpu_s;
   workers = o.workers;
+  side_by_side += o.side_by_side;
+  lane_fill_sum += o.lane_fill_sum;
+}
+
+void DispatchStats::add_evaluation(const EvaluationCost& cost) {
+  evaluation_s.push_back(cost.wall_s);
+  if (cost.lanes > 1) {
+    ++side_by_side;
+    lane_fill_sum += cost.lane_fill;
+  }
+}
+
+double DispatchStats::side_by_side_share() const {
+  return evaluations > 0 ? static_cast<double>(side_by_side) / static_cast<double>(evaluations) : 0.0;
+}
+
+double DispatchStats::mean_lane_fill() const {
+  return side_by_side > 0 ? lane_fill_sum / static_cast<double>(side_by_side) : 0.0;
 }
 
 double process_cpu_seconds() {

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "evolution/fitness.hpp"
+
 namespace springbok::master {
 
 struct DispatchStats {
@@ -20,9 +22,19 @@ struct DispatchStats {
   double master_cpu_s = 0.0;         // the master process's CPU time over the same span
   int workers = 0;
   std::vector<double> evaluation_s;  // each evaluation's wall time on its worker
+  // evaluations stepped side by side with others (core/lane_group.hpp), and
+  // the sum of their lanes' fill
+  std::uint64_t side_by_side = 0;
+  double lane_fill_sum = 0.0;
+
+  // records one evaluation's wall time and lanes
+  void add_evaluation(const EvaluationCost& cost);
 
   // busy time over workers x wall time
   double utilisation() const;
+  // the share of evaluations stepped side by side, and their lanes' mean fill
+  double side_by_side_share() const;
+  double mean_lane_fill() const;
   // the q-quantile (0..1) of evaluation_s, nearest rank; 0 when empty
   double evaluation_quantile(double q) const;
 

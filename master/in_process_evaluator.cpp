@@ -14,7 +14,7 @@ std::vector<Result> InProcessEvaluator::evaluate(std::span<const Candidate> batc
   std::vector<Result> results = local_.evaluate(batch);
   last_ = {};
   last_.evaluations = results.size();
-  for (const Result& r : results) last_.evaluation_s.push_back(r.cost.wall_s);
+  for (const Result& r : results) last_.add_evaluation(r.cost);
   last_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   last_.master_cpu_s = process_cpu_seconds() - cpu_start;
   return results;

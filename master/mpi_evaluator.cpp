@@ -219,8 +219,8 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
         results[i] = Result{r.id, Fitness::invalid("evaluation threw on rank " + std::to_string(rank) + ": " + r.cause),
                             {}};
       } else {
-        results[i] = Result{r.id, r.fitness, {r.steps, r.wall_s}};
-        last_.evaluation_s.push_back(r.wall_s);
+        results[i] = Result{r.id, r.fitness, {r.steps, r.wall_s, r.lanes, r.lane_fill}};
+        last_.add_evaluation(results[i]->cost);
       }
       ++done;
     }

@@ -85,6 +85,8 @@ struct CandidateResult {
   std::string cause;               // why invalid, or what threw
   std::uint64_t steps = 0;
   double wall_s = 0.0;
+  std::uint32_t lanes = 1;         // robots stepped side by side with it
+  double lane_fill = 1.0;          // how full their lanes were
 
   template <class Archive>
   void serialize(Archive& ar, std::uint32_t version);
@@ -132,7 +134,7 @@ CEREAL_CLASS_VERSION(springbok::proto::Setup, 1);
 CEREAL_CLASS_VERSION(springbok::proto::Ready, 2);
 CEREAL_CLASS_VERSION(springbok::proto::Candidate, 1);
 CEREAL_CLASS_VERSION(springbok::proto::EvaluationRequest, 1);
-CEREAL_CLASS_VERSION(springbok::proto::CandidateResult, 1);
+CEREAL_CLASS_VERSION(springbok::proto::CandidateResult, 2);
 CEREAL_CLASS_VERSION(springbok::proto::EvaluationResult, 1);
 CEREAL_CLASS_VERSION(springbok::proto::Migrants, 1);
 CEREAL_CLASS_VERSION(springbok::proto::Stop, 1);

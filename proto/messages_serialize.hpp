@@ -35,8 +35,8 @@ void EvaluationRequest::serialize(Archive& ar, std::uint32_t version) {
 
 template <class Archive>
 void CandidateResult::serialize(Archive& ar, std::uint32_t version) {
-  require_version("CandidateResult", version, 1);
-  ar(id, status, fitness, cause, steps, wall_s);
+  require_version("CandidateResult", version, 2);
+  ar(id, status, fitness, cause, steps, wall_s, lanes, lane_fill);
 }
 
 template <class Archive>

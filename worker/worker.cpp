@@ -65,6 +65,8 @@ proto::EvaluationResult evaluate(const proto::EvaluationRequest& request, const 
       r.cause = r.fitness.cause;
       r.steps = results[i].cost.steps;
       r.wall_s = results[i].cost.wall_s;
+      r.lanes = results[i].cost.lanes;
+      r.lane_fill = results[i].cost.lane_fill;
     }
     answer.results.push_back(std::move(r));
   }

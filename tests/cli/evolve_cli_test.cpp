@@ -2,6 +2,7 @@
 // same config and seed write the same summary byte for byte at one and two
 // threads, the summary has the documented fields, and bad input exits 2
 // naming the key and line.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -48,6 +49,36 @@ TEST(EvolveCli, SameConfigAndSeedWriteTheSameSummaryAtAnyThreadCount) {
   EXPECT_NE(sa, read(temp("d.json")));
 }
 
+// Every SIMD target this CPU runs, chosen with --simd or SPRINGBOK_SIMD, writes
+// the scalar target's summary byte for byte; a target it cannot run is bad input.
+TEST(EvolveCli, EverySimdTargetWritesTheSameSummary) {
+  for (const char* name : {"gait.toml", "morphology_small_fast.toml"}) {
+    SCOPED_TRACE(name);
+    const std::string args = "evolve --config " + config(name) + " --generations 2 --threads 2 --summary ";
+    const Outcome scalar = springbok(args + temp("scalar.json").string() + " --simd scalar");
+    ASSERT_EQ(scalar.exit_code, 0) << scalar.err;
+    const std::string reference = read(temp("scalar.json"));
+    int ran = 0;
+    for (const std::string target : {"sse4", "avx2", "avx512", "neon"}) {
+      const Outcome o = springbok(args + temp(target + ".json").string() + " --simd " + target);
+      if (o.exit_code == 2 && o.err.find("cannot run it") != std::string::npos) continue;
+      ASSERT_EQ(o.exit_code, 0) << target << ": " << o.err;
+      EXPECT_NE(o.out.find("SIMD " + target), std::string::npos) << o.out;
+      EXPECT_EQ(read(temp(target + ".json")), reference) << target;
+      setenv("SPRINGBOK_SIMD", target.c_str(), 1);  // the command inherits it
+      const Outcome env = springbok(args + temp(target + "_env.json").string());
+      unsetenv("SPRINGBOK_SIMD");
+      ASSERT_EQ(env.exit_code, 0) << env.err;
+      EXPECT_EQ(read(temp(target + "_env.json")), reference) << "SPRINGBOK_SIMD=" << target;
+      ++ran;
+    }
+    EXPECT_GT(ran, 0) << "no SIMD target besides scalar ran";
+  }
+  const Outcome bad = springbok("evolve --config " + config("gait.toml") + " --generations 0 --simd avx1024");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--simd=avx1024: no such SIMD target"), std::string::npos) << bad.err;
+}
+
 TEST(EvolveCli, SummaryHasTheDocumentedFields) {
   const Outcome o = springbok("evolve --config " + config("gait.toml") + " --generations 2 --summary " +
                               temp("fields.json").string());
@@ -69,7 +100,8 @@ TEST(EvolveCli, SummaryHasTheDocumentedFields) {
   EXPECT_EQ(j.dump().find("wall"), std::string::npos);   // no timings
   // the log: a line per generation per island
   EXPECT_NE(o.out.find("gen 2/2  island 1  best"), std::string::npos) << o.out;
-  EXPECT_NE(o.out.find("eval/s  eval p50"), std::string::npos);
+  EXPECT_NE(o.out.find("eval/s  side by side 100% (100% full)  eval p50"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find(", SIMD "), std::string::npos) << o.out;  // the target it simulates on
   EXPECT_NE(o.out.find("ETA"), std::string::npos);
 }
 
