@@ -13,9 +13,9 @@
 // Two counters, armed only around the stepping loop:
 //  - every replaceable global operator new (plain, array, nothrow, aligned);
 //  - malloc, calloc and realloc, interposed over glibc's (__libc_malloc ...), which
-//    also sees C allocations such as libgomp's. OpenMP's thread pool is started
-//    once before anything is counted: creating it is a one-time cost of the
-//    process, not of a step.
+//    also sees C allocations such as libgomp's. The step's team of threads and
+//    OpenMP's pool are started once before anything is counted: creating them
+//    is a one-time cost of the process, not of a step.
 // operator new also keeps the live byte count (a size header per block) that the
 // memory check compares with the lists. Exit status 0 when every check passes.
 #include <omp.h>
@@ -37,6 +37,7 @@
 #include "core/scratch.hpp"
 #include "core/state.hpp"
 #include "core/step.hpp"
+#include "core/step_team.hpp"
 
 namespace {
 
@@ -148,12 +149,12 @@ ModelSpec everything(ModelSpec spec) {
 }
 
 bool check_steps() {
-  // start OpenMP's thread pool before counting (a one-time cost of the process)
-  int team = 0;
+  // start the threads of a large model's steps (core/step_team.hpp) and
+  // OpenMP's pool before counting: one-time costs of the process
+  std::atomic<int> team{0};
+  StepTeam::shared().run(2, [&](std::size_t, std::size_t) { ++team; });
 #pragma omp parallel num_threads(2)
   {
-#pragma omp atomic
-    ++team;
   }
 
   std::vector<Case> cases;
@@ -172,7 +173,7 @@ bool check_steps() {
   const Integrator integrators[] = {Integrator::explicit_euler, Integrator::symplectic_euler,
                                     Integrator::verlet, Integrator::rk4};
   bool all_zero = true;
-  std::printf("step() heap allocations after make_scratch (OpenMP team of %d)\n", team);
+  std::printf("step() heap allocations after make_scratch (team of %d threads)\n", team.load());
   std::printf("%-40s %-17s %7s %6s %6s %12s %14s\n", "model", "integrator", "threads", "ledger",
               "steps", "operator new", "malloc family");
   for (const Case& c : cases)

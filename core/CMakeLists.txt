@@ -15,6 +15,8 @@ add_library(springbok_core
   lane_kernel.cpp
   ledger.cpp
   ledger_blocks.cpp
+  thread_choice.cpp
+  step_team.cpp
   energy.cpp
   simulation.cpp
   lane_group.cpp

@@ -60,7 +60,7 @@ std::vector<RunResult> run_batch(std::span<const Model> models, std::span<State>
   run_options.track_energy = false;
   run_options.parallel_min_springs = options.parallel_min_springs;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-  run_options.threads = threads;
+  run_options.threads = options.threads;  // 0: a large model chooses as it goes
   std::vector<RunResult> results(models.size());
 
   // large models: one at a time, each spread over the threads

@@ -13,9 +13,8 @@
 #define SPRINGBOK_CORE_LANE_KERNEL_INL_H_
 #endif
 
-#include <omp.h>
-
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -29,6 +28,7 @@
 #include "core/model.hpp"
 #include "core/scratch.hpp"
 #include "core/state.hpp"
+#include "core/step_team.hpp"
 #include "hwy/highway.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -216,13 +216,9 @@ void run_spring_pass(const LaneView& v, double t, const double* x, const double*
       with_flag(ledger, [&](auto track) {
         constexpr bool Breathing = decltype(breathing)::value, Cables = decltype(cables)::value;
         constexpr bool Ledger = W == 1 && decltype(track)::value;
-        if (W == 1 && s.threads > 1) {
-#pragma omp parallel num_threads(s.threads)
-          spring_pass<W, Breathing, Cables, Ledger>(m, in, static_cast<std::size_t>(omp_get_thread_num()),
-                                                    static_cast<std::size_t>(omp_get_num_threads()));
-        } else {
-          spring_pass<W, Breathing, Cables, Ledger>(m, in, 0, 1);
-        }
+        StepTeam::shared().run(W == 1 ? s.threads : 1, [&](std::size_t me, std::size_t threads) {
+          spring_pass<W, Breathing, Cables, Ledger>(m, in, me, threads);
+        });
       });
     });
   });
@@ -296,21 +292,16 @@ inline std::pair<std::size_t, std::size_t> mass_share(std::size_t n, bool blocks
 }
 
 // Calls body(first, last) for each thread's share of the masses, on
-// scratch.threads threads (width 1), OR-ing what the bodies return.
+// scratch.threads threads (width 1; core/step_team.hpp), OR-ing what the
+// bodies return.
 template <class Body>
 HWY_INLINE unsigned for_mass_shares(std::size_t n, bool blocks, const StepScratch& s, Body&& body) {
-  unsigned out = 0;
-  if (s.threads > 1) {
-#pragma omp parallel num_threads(s.threads) reduction(| : out)
-    {
-      const auto [first, last] = mass_share(n, blocks, static_cast<std::size_t>(omp_get_thread_num()),
-                                            static_cast<std::size_t>(omp_get_num_threads()));
-      out |= body(first, last);
-    }
-  } else {
-    out = body(0, n);
-  }
-  return out;
+  std::atomic<unsigned> out{0};
+  StepTeam::shared().run(s.threads, [&](std::size_t me, std::size_t threads) {
+    const auto [first, last] = mass_share(n, blocks, me, threads);
+    out.fetch_or(body(first, last), std::memory_order_relaxed);
+  });
+  return out.load(std::memory_order_relaxed);
 }
 
 // Symplectic Euler on masses [first, last): gather, external forces,

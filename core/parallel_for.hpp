@@ -1,21 +1,23 @@
-// Loops over masses or springs that run under OpenMP only when asked. Entering
-// an OpenMP region costs about a microsecond even with one thread, which is more
-// than a whole step of a small robot, so serial runs never enter one.
+// Loops over the masses of one large model on the threads of its step
+// (core/step_team.hpp). Serial runs never wake a thread.
 #pragma once
 
 #include <cstddef>
 
+#include "core/step_team.hpp"
+
 namespace springbok {
 
-// threads <= 1: a plain loop.
+// body(i) for i in [0, n), each thread a contiguous share; threads <= 1: a plain loop.
 template <class Body>
 inline void parallel_for(std::size_t n, int threads, Body&& body) {
-  if (threads > 1) {
-#pragma omp parallel for schedule(static) num_threads(threads)
+  if (threads <= 1) {
     for (std::size_t i = 0; i < n; ++i) body(i);
-  } else {
-    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
   }
+  StepTeam::shared().run(threads, [&](std::size_t me, std::size_t count) {
+    for (std::size_t i = n * me / count; i < n * (me + 1) / count; ++i) body(i);
+  });
 }
 
 }  // namespace springbok

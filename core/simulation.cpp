@@ -15,6 +15,7 @@
 #include "core/scratch.hpp"
 #include "core/state.hpp"
 #include "core/step.hpp"
+#include "core/thread_choice.hpp"
 
 namespace springbok {
 
@@ -83,9 +84,12 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
   const LaneView view = lanes_of(m);
   const LaneKernels& kernels = lane_kernels(o.simd ? *o.simd : default_simd_target());
   StepScratch scratch = make_scratch(view, kernels, {.ledger = o.track_energy});
-  if (m.n_springs >= o.parallel_min_springs)
-    scratch.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-  r.threads = scratch.threads;
+  // a large model's threads: as many as asked, or by default whichever of one
+  // and all is stepping faster (core/thread_choice.hpp); a small model's: one
+  const bool large = m.n_springs >= o.parallel_min_springs, adaptive = large && o.threads <= 0;
+  ThreadChoice choice(adaptive ? omp_get_max_threads() : 1);
+  const int fixed_threads = large && o.threads > 0 ? o.threads : 1;
+  std::uint64_t steps_on_more = 0;  // steps on more than one thread
   r.simd = kernels.target;
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -103,10 +107,18 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
   if (o.observer) o.observer->on_frame(m, st, sample());
 
   std::uint64_t steps = 0;
+  auto step_start = std::chrono::steady_clock::now();
   for (std::uint64_t k = 1; k <= total_steps; ++k) {
     if (ledger) ledger->before_step(st, scratch);
+    scratch.threads = adaptive ? choice.threads() : fixed_threads;
     r.force_evaluations += step(view, st, scratch, o.track_energy);
     ++steps;
+    if (scratch.threads > 1) ++steps_on_more;
+    if (adaptive) {
+      const auto now = std::chrono::steady_clock::now();
+      choice.stepped(std::chrono::duration<double>(now - step_start).count());
+      step_start = now;
+    }
 
     // a step that checked its own bounds is only looked at closely when it failed
     std::string cause;
@@ -120,6 +132,7 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
     if (o.observer && o.frame_every > 0 && k % o.frame_every == 0) o.observer->on_frame(m, st, sample());
   }
 
+  r.threads = !adaptive ? fixed_threads : 2 * steps_on_more > steps ? omp_get_max_threads() : 1;
   if (ledger) {
     ledger->sample_now(st, scratch);
     r.energy = ledger->report();

@@ -39,7 +39,9 @@ struct RunOptions {
   std::uint64_t frame_every = 0;      // 0: no frames
   FrameObserver* observer = nullptr;
   std::uint64_t parallel_min_springs = 10000;  // OpenMP inside the model from this size
-  int threads = 0;                    // for such a model; 0: OpenMP's default
+  // for such a model; 0: one or OpenMP's default, whichever steps faster as the
+  // run goes (core/thread_choice.hpp)
+  int threads = 0;
   std::optional<SimdTarget> simd = std::nullopt;  // the kernels' target; empty: default_simd_target()
   // divergence: a node farther than max_distance from where the model started
   // (plus its initial radius), or faster than max_speed, or total energy off by
@@ -67,7 +69,7 @@ struct RunResult {
   // max_t |P(t) - P(0)| / max_t sum m|v| (0 if at rest); measured only where
   // momentum is conserved (Features::conserves_momentum), else NaN
   double momentum_drift = 0.0;
-  int threads = 1;                    // OpenMP threads the model's loops ran on
+  int threads = 1;                    // OpenMP threads most of the model's steps ran on
   SimdTarget simd = SimdTarget::scalar;  // the kernels' target
   // robots stepped side by side with this one, itself included (1: alone), and
   // how full of real springs their lanes were (core/lane_group.hpp)

@@ -13,3 +13,4 @@ springbok_add_test(spring_order_test SOURCES spring_order_test.cpp LIBS springbo
 springbok_add_test(lane_group_test SOURCES lane_group_test.cpp LIBS springbok_core)
 springbok_add_test(pinned_hash_test SOURCES pinned_hash_test.cpp LIBS springbok_core)
 springbok_add_test(ledger_test SOURCES ledger_test.cpp LIBS springbok_core)
+springbok_add_test(threads_test SOURCES threads_test.cpp LIBS springbok_core)
