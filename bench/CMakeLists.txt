@@ -25,6 +25,8 @@ add_library(springbok_bench STATIC
   bench_scenes.cpp
   naive_baseline.cpp
   throughput.cpp
+  standard_report.cpp
+  busy_core.cpp
   memory.cpp
   machine.cpp
   report.cpp
@@ -32,7 +34,7 @@ add_library(springbok_bench STATIC
 target_include_directories(springbok_bench PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(springbok_bench PUBLIC springbok_core nlohmann_json::nlohmann_json
-  PRIVATE OpenMP::OpenMP_CXX)
+  PRIVATE springbok_evolution OpenMP::OpenMP_CXX)
 
 add_executable(springbok_benchmarks springbok_benchmarks.cpp ceiling_benchmarks.cpp)
 target_link_libraries(springbok_benchmarks PRIVATE springbok_bench benchmark::benchmark)

@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "core/primitives.hpp"
+#include "evolution/material_table.hpp"
+#include "evolution/voxel_body.hpp"
 
 namespace springbok::bench {
 
@@ -90,6 +92,32 @@ std::vector<ModelSpec> batch_3(std::size_t robots) {
     ModelSpec spec = resting_lattice(3, 0);
     vary_springs(spec, 0, spec.springs.size(), v, 1000 + r);
     relax_springs(spec);
+    out.push_back(std::move(spec));
+  }
+  return out;
+}
+
+std::vector<ModelSpec> morphologies_3(std::size_t robots) {
+  SplitMix64 rng(27);
+  VoxelGrid parent;
+  parent.dims = {3, 3, 3};
+  parent.cells.assign(27, 0);
+  for (std::size_t c = 0; c < 27; ++c) parent.cells[c] = 1 + static_cast<std::int32_t>(rng.next() % 4);
+  for (int empty = 0; empty < 5;) {
+    const std::size_t c = rng.next() % 27;
+    if (parent.cells[c] != 0) parent.cells[c] = 0, ++empty;
+  }
+  const MaterialTable table = notes_materials();
+  std::vector<ModelSpec> out;
+  for (std::size_t r = 0; r < robots; ++r) {
+    VoxelGrid body = parent;
+    for (std::uint64_t flips = rng.next() % 3; flips > 0; --flips) {
+      const std::size_t c = rng.next() % 27;
+      body.cells[c] = body.cells[c] != 0 ? 0 : 1 + static_cast<std::int32_t>(rng.next() % 4);
+    }
+    ModelSpec spec = notes_physics();
+    add_voxels(spec, largest_component(body), table, VoxelBodyParams{});
+    for (MassSpec& m : spec.masses) m.position[2] -= kPressDepth;
     out.push_back(std::move(spec));
   }
   return out;

@@ -66,6 +66,13 @@ ModelSpec lattice_20();                    // 9,261 masses, 108,860 springs
 // c in [0, 2 pi), each robot its own seed.
 std::vector<ModelSpec> batch_3(std::size_t robots = 64);
 
+// 64 bodies cut from one 3x3x3 grid, as a morphology population has them some
+// generations in: a parent with 22 of the 27 cells filled, each body the
+// parent with up to two cells flipped, each cell one of the notes' four
+// materials (the largest face-connected piece is the body, as the decoder
+// keeps it; evolution/voxel_body.hpp).
+std::vector<ModelSpec> morphologies_3(std::size_t robots = 64);
+
 // The cube of scenes/bouncing_cube.toml: dropped from 0.3 m, no breathing, no
 // damping, default friction (used by the baseline's trajectory check).
 ModelSpec bouncing_cube();

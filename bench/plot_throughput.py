@@ -5,10 +5,11 @@
     /usr/bin/python3 bench/plot_throughput.py bench.json            # -> docs/img/throughput.png
     build/springbok bench --json | /usr/bin/python3 bench/plot_throughput.py - --out chart.png
 
-Spring evaluations per second against scene size (springs per step, log x), on
-1 and 2 threads, the batch of 64 robots, the naive baseline, and reference lines
-for the figures the course notes quote (1.5 M springs/s per C++ core, 600 M/s on
-a GPU), the CUDA library's claimed 400 M/s and the project's 300 M/s target.
+Spring evaluations per second against scene size (springs per step, log x), one
+line per SIMD target on 1 thread (the default target on 2 threads too), the
+batches of 64 robots, the naive baseline, and reference lines for the figures
+the course notes quote (1.5 M springs/s per C++ core, 600 M/s on a GPU), the
+CUDA library's claimed 400 M/s and the AVX-512 batch goal.
 Needs Debian's python3-matplotlib (apt-get install python3-matplotlib).
 """
 import argparse
@@ -23,9 +24,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import FuncFormatter  # noqa: E402
 
 REFERENCES = [  # (springs/s, label, colour, style)
+    (800e6, "goal on AVX-512: batch 800 M/s", "0.45", (0, (1, 3))),
     (600e6, "notes: GPU, 600 M/s", "tab:purple", (0, (6, 3))),
     (400e6, "CUDA library's claim, 400 M/s", "tab:brown", (0, (2, 2))),
-    (300e6, "target: 300 M/s on 1 thread", "0.45", (0, (1, 3))),
     (1.5e6, "notes: C++, 1.5 M/s per core", "tab:red", (0, (6, 3))),
 ]
 
@@ -52,51 +53,49 @@ def main():
     args = parser.parse_args()
 
     report = json.load(sys.stdin if args.json == "-" else open(args.json))
-    rows = report["rows"]
-    single = [r for r in rows if r.get("models", 1) == 1]
-    batches = [r for r in rows if r.get("models", 1) > 1]
-
     fig, ax = plt.subplots(figsize=(8.2, 5.6), dpi=100)
     ax.set_xscale("log")
     ax.set_yscale("log")
 
-    xs = [r["springs"] for r in single]
-    ax.plot(xs, [r["one_thread"]["median"] for r in single], "o-", color="tab:blue",
-            lw=2, ms=7, label="springbok, 1 thread", zorder=5)
-    two = [r for r in single if "two_threads" in r]
-    if two:
-        ax.plot([r["springs"] for r in two], [r["two_threads"]["median"] for r in two], "s-",
-                color="tab:orange", lw=2, ms=7, label="springbok, 2 threads", zorder=5)
-    # min-max of the trials as error bars
-    for r in single:
-        for key, colour in (("one_thread", "tab:blue"), ("two_threads", "tab:orange")):
-            if key in r:
-                m = r[key]
-                ax.vlines(r["springs"], m["min"], m["max"], color=colour, lw=1, alpha=0.6)
-    for b in batches:
-        n = b["models"]
-        ax.plot(b["springs"], b["one_thread"]["median"], "*", color="tab:blue", ms=15,
-                mec="k", mew=0.6, zorder=6,
-                label=f"batch of {n} robots ({b['springs'] // n} springs each), 1 thread")
-        if "two_threads" in b:
-            ax.plot(b["springs"], b["two_threads"]["median"], "*", color="tab:orange", ms=15,
-                    mec="k", mew=0.6, zorder=6, label=f"batch of {n} robots, 2 threads")
+    colours = {"avx512": "tab:green", "avx2": "tab:blue", "sse4": "tab:cyan", "neon": "tab:cyan",
+               "scalar": "tab:gray"}
+    values = []
+    for table in report["tables"]:
+        colour = colours.get(table["simd"], "tab:blue")
+        rows = table["rows"]
+        single = [r for r in rows if r.get("models", 1) == 1]
+        batches = [r for r in rows if r.get("models", 1) > 1]
+        ax.plot([r["springs"] for r in single], [r["one_thread"]["median"] for r in single], "o-",
+                color=colour, lw=2, ms=6, label=f"{table['simd']}, 1 thread", zorder=5)
+        two = [r for r in single if "two_threads" in r]
+        if two and table["simd"] == report["simd"]:
+            ax.plot([r["springs"] for r in two], [r["two_threads"]["median"] for r in two], "s--",
+                    color=colour, lw=1.5, ms=6, label=f"{table['simd']}, 2 threads", zorder=5)
+        for r in single:
+            m = r["one_thread"]
+            ax.vlines(r["springs"], m["min"], m["max"], color=colour, lw=1, alpha=0.6)
+            values.append(m["min"])
+        for b in batches:
+            marker = "*" if "same-shape" in b["scene"] else "P"
+            ax.plot(b["springs"], b["one_thread"]["median"], marker, color=colour, ms=13, mec="k",
+                    mew=0.6, zorder=6)
+            values.append(b["one_thread"]["min"])
+    ax.plot([], [], "*", color="w", mec="k", ms=13, label="batch of 64 same-shape 3x3x3 robots, 1 thread")
+    ax.plot([], [], "P", color="w", mec="k", ms=13, label="batch of 64 morphologies of one grid, 1 thread")
 
-    base = report.get("baseline", [])
+    naive = report.get("naive", [])
+    sizes = {"single cube": 28, "3x3x3 lattice": 468, "10x10x10 lattice": 14230}
+    base = [(sizes[n["name"]], n["median"]) for n in naive if n["name"] in sizes]
     if base:
-        ax.plot([b["springs"] for b in base], [b["naive"]["median"] for b in base], "D--",
-                color="tab:gray", lw=1.5, ms=6, label="naive object-oriented baseline, 1 thread")
-        for b in base:
-            ax.annotate(f"springbok {b['ratio']:.1f}x", (b["springs"], b["naive"]["median"]),
-                        textcoords="offset points", xytext=(6, -12), fontsize=8, color="0.3")
+        ax.plot([b[0] for b in base], [b[1] for b in base], "D--", color="tab:red", lw=1.5, ms=6,
+                label="naive object-oriented baseline, 1 thread")
+        values += [b[1] for b in base]
 
     for value, label, colour, style in REFERENCES:
         ax.axhline(value, color=colour, ls=style, lw=1.2, zorder=1)
         ax.text(1.02, value, label, transform=ax.get_yaxis_transform(), va="center",
                 fontsize=8, color=colour)
 
-    values = [m["min"] for r in rows for m in (r["one_thread"], r.get("two_threads")) if m]
-    values += [b["naive"]["min"] for b in base]
     low = min([1e6] + [v for v in values if v > 0])
     ax.set_xlim(15, 2.5e5)
     ax.set_ylim(low / 1.5, 2e9)

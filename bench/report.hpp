@@ -1,12 +1,13 @@
-// The standard report as text (the table `springbok bench` prints) and as one
-// JSON object (`springbok bench --json`, read by bench/plot_throughput.py).
+// The standard report as text (what `springbok bench` prints) and as one JSON
+// object (`springbok bench --json`, read by bench/plot_throughput.py and
+// bench/report_markdown.py).
 #pragma once
 
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "bench/throughput.hpp"
+#include "bench/standard_report.hpp"
 
 namespace springbok::bench {
 

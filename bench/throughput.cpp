@@ -1,5 +1,7 @@
 #include "bench/throughput.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -49,23 +51,20 @@ double median(std::vector<double> v) {
 // ---------------------------------------------------------------------------
 // contenders
 
-Contender springbok_run(std::string name, const ModelSpec& spec, int threads) {
+Contender springbok_run(std::string name, const ModelSpec& spec, const RunSetup& setup) {
   struct Data {
     Model model;
     State initial;
     RunOptions options;
   };
   auto d = std::make_shared<Data>(Data{build_model(spec), initial_state(spec), {}});
-  d->options.track_energy = false;
-  if (threads <= 1) {
-    d->options.threads = 1;
-  } else {
-    d->options.threads = threads;
-    d->options.parallel_min_springs = 0;
-  }
+  d->options.track_energy = setup.ledger;
+  d->options.simd = setup.simd;
+  d->options.threads = setup.threads;
+  if (setup.threads > 1) d->options.parallel_min_springs = 0;
   Contender c;
   c.name = std::move(name);
-  c.threads = std::max(1, threads);
+  c.threads = setup.threads > 0 ? setup.threads : omp_get_max_threads();
   c.springs = d->model.n_springs;
   c.dt = d->model.sim.dt;
   c.trial = [d](double sim_seconds) {
@@ -85,7 +84,7 @@ Contender springbok_run(std::string name, const ModelSpec& spec, int threads) {
   return c;
 }
 
-Contender springbok_batch(std::string name, const std::vector<ModelSpec>& specs, int threads) {
+Contender springbok_batch(std::string name, const std::vector<ModelSpec>& specs, const BatchSetup& setup) {
   struct Data {
     std::vector<Model> models;
     std::vector<State> initial;
@@ -99,7 +98,10 @@ Contender springbok_batch(std::string name, const std::vector<ModelSpec>& specs,
     c.springs += d->models.back().n_springs;
   }
   if (d->models.empty()) throw std::invalid_argument("springbok_batch: no models");
-  d->options.threads = std::max(1, threads);
+  d->options.threads = std::max(1, setup.threads);
+  d->options.simd = setup.simd;
+  d->options.max_lanes = setup.lanes;
+  d->options.share_lanes = setup.lanes != 1;
   c.threads = d->options.threads;
   c.name = std::move(name);
   c.dt = d->models.front().sim.dt;
@@ -114,11 +116,17 @@ Contender springbok_batch(std::string name, const std::vector<ModelSpec>& specs,
     for (std::size_t i = 0; i < e.size(); ++i) {
       out.spring_evals +=
           static_cast<double>(e[i].steps) * static_cast<double>(d->models[i].n_springs);
+      if (e[i].lanes > 1) {
+        out.side_by_side += 1.0;
+        out.lane_fill += e[i].lane_fill;
+      }
       if (e[i].status != RunStatus::ok && out.ok) {
         out.ok = false;
         out.cause = "robot " + std::to_string(i) + ": " + e[i].cause;
       }
     }
+    if (out.side_by_side > 0) out.lane_fill /= out.side_by_side;
+    out.side_by_side /= static_cast<double>(e.size());
     return out;
   };
   return c;
@@ -210,6 +218,8 @@ std::vector<Measurement> measure_interleaved(const std::vector<Contender>& conte
         t = contenders[i].trial(out[i].sim_seconds);
       }
       out[i].rates.push_back(t.wall_s > 0.0 ? t.spring_evals / t.wall_s : 0.0);
+      out[i].side_by_side = t.side_by_side;
+      out[i].lane_fill = t.lane_fill;
       out[i].wall_s.push_back(t.wall_s);
       out[i].cpu_share.push_back(
           t.wall_s > 0.0 ? t.cpu_s / (t.wall_s * contenders[i].threads) : 0.0);
@@ -226,154 +236,6 @@ std::vector<Measurement> measure_interleaved(const std::vector<Contender>& conte
     m.max = *std::max_element(m.rates.begin(), m.rates.end());
   }
   return out;
-}
-
-// ---------------------------------------------------------------------------
-// the standard table
-
-bool Report::all_pass() const {
-  for (const auto& r : rows)
-    if (!r.pass()) return false;
-  for (const auto& b : baseline)
-    if (!b.pass) return false;
-  return true;
-}
-
-namespace {
-
-TableRow make_row(std::string scene, std::size_t springs, std::size_t masses, std::size_t models,
-                  const Measurement& one, const Measurement* two, Target target) {
-  TableRow r;
-  r.scene = std::move(scene);
-  r.springs = springs;
-  r.masses = masses;
-  r.models = models;
-  r.one_thread = one;
-  r.target = target;
-  r.pass_rate = one.ok && one.median >= target.min_rate_1t;
-  if (two) {
-    r.has_two_threads = true;
-    r.two_threads = *two;
-    r.speedup = one.median > 0.0 ? two->median / one.median : 0.0;
-    r.pass_speedup = two->ok && r.speedup >= target.min_speedup;
-  }
-  return r;
-}
-
-BaselineRow make_baseline(std::string scene, const Measurement& sb, const Measurement& nv) {
-  BaselineRow b;
-  b.scene = std::move(scene);
-  b.springs = sb.springs;
-  b.springbok = sb;
-  b.naive = nv;
-  b.ratio = nv.median > 0.0 ? sb.median / nv.median : 0.0;
-  b.pass = sb.ok && nv.ok && b.ratio >= b.target_ratio;
-  return b;
-}
-
-std::size_t masses_of(const ModelSpec& s) { return s.masses.size(); }
-
-MemoryRow memory_row(std::string scene, const ModelSpec& spec) {
-  const Model m = build_model(spec);
-  const State s = initial_state(spec);
-  return {std::move(scene), footprint(m, s)};
-}
-
-}  // namespace
-
-Report standard_report(const StandardOptions& so) {
-  const auto wall_start = Clock::now();
-  Report rep;
-  rep.date = utc_now();
-  rep.machine = this_machine();
-  rep.load_before = load_average_1min();
-  MeasureOptions o;
-  o.trials = so.trials > 0 ? so.trials : (so.quick ? 3 : 5);
-  o.target_trial_s = so.quick ? 0.1 : 0.2;
-  o.progress = so.progress;
-  rep.options = o;
-  const auto say = [&](const std::string& s) {
-    if (so.progress) so.progress(s);
-  };
-  constexpr double M = 1e6;
-
-  // single cube and 3x3x3 lattice on 1 thread, side by side with the naive baseline
-  const ModelSpec cube = single_cube(), l3 = lattice_3();
-  say("single cube: springbok vs naive baseline");
-  {
-    const auto m = measure_interleaved(
-        {springbok_run("single cube, 1 thread", cube, 1), naive_run("single cube, naive", cube)}, o);
-    rep.rows.push_back(make_row("single cube", m[0].springs, masses_of(cube), 1, m[0], nullptr,
-                                {150 * M, 0.0}));
-    rep.baseline.push_back(make_baseline("single cube", m[0], m[1]));
-  }
-  say("3x3x3 lattice: springbok vs naive baseline");
-  {
-    const auto m = measure_interleaved(
-        {springbok_run("3x3x3 lattice, 1 thread", l3, 1), naive_run("3x3x3 lattice, naive", l3)}, o);
-    rep.rows.push_back(make_row("3x3x3 lattice", m[0].springs, masses_of(l3), 1, m[0], nullptr,
-                                {300 * M, 0.0}));
-    rep.baseline.push_back(make_baseline("3x3x3 lattice", m[0], m[1]));
-  }
-
-  // 10x10x10 lattice: 1 and 2 threads and the feature variants on 1 thread
-  say("10x10x10 lattice: 1 and 2 threads, feature variants");
-  const ModelSpec l10 = lattice_10();
-  {
-    std::vector<Contender> c;
-    c.push_back(springbok_run("10x10x10 lattice, 1 thread", l10, 1));
-    c.push_back(springbok_run("10x10x10 lattice, 2 threads", l10, 2));
-    for (Variant v : kVariants)
-      if (v != Variant::all_on)
-        c.push_back(springbok_run("10x10x10 " + variant_name(v) + ", 1 thread",
-                                  apply_variant(l10, v), 1));
-    const auto m = measure_interleaved(c, o);
-    rep.rows.push_back(make_row("10x10x10 lattice", m[0].springs, masses_of(l10), 1, m[0], &m[1],
-                                {300 * M, 1.5}));
-    std::size_t k = 2;
-    for (Variant v : kVariants) {
-      const Measurement& meas = v == Variant::all_on ? m[0] : m[k++];
-      FeatureCost f;
-      f.variant = variant_name(v);
-      f.description = variant_description(v);
-      f.springs = meas.springs;
-      f.measurement = meas;
-      f.rate_vs_all_on = m[0].median > 0.0 ? meas.median / m[0].median : 0.0;
-      f.time_vs_all_on = meas.median > 0.0 ? m[0].median / meas.median : 0.0;
-      rep.features.push_back(f);
-    }
-  }
-
-  say("20x20x20 lattice: 1 and 2 threads");
-  const ModelSpec l20 = lattice_20();
-  {
-    const auto m = measure_interleaved({springbok_run("20x20x20 lattice, 1 thread", l20, 1),
-                                        springbok_run("20x20x20 lattice, 2 threads", l20, 2)},
-                                       o);
-    rep.rows.push_back(make_row("20x20x20 lattice", m[0].springs, masses_of(l20), 1, m[0], &m[1],
-                                {300 * M, 1.5}));
-  }
-
-  say("batch of 64 different 3x3x3 robots: 1 and 2 threads");
-  const std::vector<ModelSpec> batch = batch_3(64);
-  {
-    const auto m = measure_interleaved({springbok_batch("batch of 64, 1 thread", batch, 1),
-                                        springbok_batch("batch of 64, 2 threads", batch, 2)},
-                                       o);
-    std::size_t masses = 0;
-    for (const auto& s : batch) masses += s.masses.size();
-    rep.rows.push_back(make_row("batch of 64 different 3x3x3 robots", m[0].springs, masses,
-                                batch.size(), m[0], &m[1], {300 * M, 1.6}));
-  }
-
-  rep.memory.push_back(memory_row("single cube", cube));
-  rep.memory.push_back(memory_row("3x3x3 lattice", l3));
-  rep.memory.push_back(memory_row("10x10x10 lattice", l10));
-  rep.memory.push_back(memory_row("20x20x20 lattice", l20));
-
-  rep.load_after = load_average_1min();
-  rep.total_wall_s = seconds_since(wall_start);
-  return rep;
 }
 
 }  // namespace springbok::bench

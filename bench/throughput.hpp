@@ -20,6 +20,7 @@
 #include "bench/machine.hpp"
 #include "bench/memory.hpp"
 #include "core/model_spec.hpp"
+#include "core/simd_target.hpp"
 
 namespace springbok::bench {
 
@@ -29,6 +30,8 @@ struct TrialOutcome {
   double cpu_s = 0.0;         // process CPU time over the same call (all threads)
   bool ok = true;             // false: some model diverged (the trial counts what ran)
   std::string cause;
+  double side_by_side = 0.0;  // batches: the share of robots stepped side by side
+  double lane_fill = 0.0;     // ... and how full their lanes were
 };
 
 struct Contender {
@@ -39,14 +42,24 @@ struct Contender {
   std::function<TrialOutcome(double sim_seconds)> trial;
 };
 
-// springbok's run() on one model, energy ledger off. threads = 1: RunOptions
-// threads = 1 (plain loops); threads > 1: parallel_min_springs = 0 and that many
-// OpenMP threads.
-Contender springbok_run(std::string name, const ModelSpec& spec, int threads);
+struct RunSetup {
+  SimdTarget simd = SimdTarget::scalar;
+  int threads = 1;      // > 1: that many, parallel_min_springs = 0; 0: the default choice of one or all
+  bool ledger = false;  // the energy ledger, as `springbok simulate` keeps it
+};
 
-// evaluate_batch() on all specs with BatchOptions::threads = threads (default
-// parallel_min_springs: robots below 10,000 springs run one per thread).
-Contender springbok_batch(std::string name, const std::vector<ModelSpec>& specs, int threads);
+// springbok's run() on one model.
+Contender springbok_run(std::string name, const ModelSpec& spec, const RunSetup& setup);
+
+struct BatchSetup {
+  SimdTarget simd = SimdTarget::scalar;
+  int threads = 1;
+  std::size_t lanes = 0;  // robots per register at most; 0: the target's widest; 1: none side by side
+};
+
+// evaluate_batch() on all specs (default parallel_min_springs: robots below
+// 10,000 springs run one unit per thread).
+Contender springbok_batch(std::string name, const std::vector<ModelSpec>& specs, const BatchSetup& setup);
 
 // The naive object-oriented baseline (naive_baseline.hpp) on the same spec.
 Contender naive_run(std::string name, const ModelSpec& spec);
@@ -72,6 +85,7 @@ struct Measurement {
   double cpu_share_median = 0.0;
   int threads = 1;
   int resized = 0;                  // trials re-run because they were under 1/4 of the target length
+  double side_by_side = 0.0, lane_fill = 0.0;  // batches, of the last trial (the same every trial)
   bool ok = true;
   std::string cause;                // of the first trial that diverged
 };
@@ -81,71 +95,5 @@ std::vector<Measurement> measure_interleaved(const std::vector<Contender>& conte
                                              const MeasureOptions& options);
 
 double median(std::vector<double> values);
-
-// ---------------------------------------------------------------------------
-// the standard table (docs/PERFORMANCE.md, `springbok bench`)
-
-struct Target {
-  double min_rate_1t = 0.0;       // spring evaluations / s on 1 thread
-  double min_speedup = 0.0;       // 2 threads / 1 thread; 0: no 2-thread column
-};
-
-struct TableRow {
-  std::string scene;
-  std::size_t springs = 0, masses = 0;  // per step, all models of the row together
-  std::size_t models = 1;
-  Measurement one_thread;
-  bool has_two_threads = false;
-  Measurement two_threads;
-  double speedup = 0.0;                 // median(2 threads) / median(1 thread)
-  Target target;
-  bool pass_rate = false, pass_speedup = true;
-  bool pass() const { return pass_rate && pass_speedup; }
-};
-
-struct FeatureCost {
-  std::string variant, description;
-  std::size_t springs = 0;
-  Measurement measurement;
-  double rate_vs_all_on = 0.0;  // median / median(all on)
-  double time_vs_all_on = 0.0;  // median(all on) / median: > 1 costs more than all on
-};
-
-struct BaselineRow {
-  std::string scene;
-  std::size_t springs = 0;
-  Measurement springbok, naive;
-  double ratio = 0.0;           // median(springbok) / median(naive)
-  double target_ratio = 3.5;
-  bool pass = false;
-};
-
-struct MemoryRow {
-  std::string scene;
-  Footprint footprint;
-};
-
-struct Report {
-  std::string date;              // UTC, when the run started
-  Machine machine;
-  MeasureOptions options;
-  double load_before = -1.0, load_after = -1.0;  // 1-minute load average
-  double total_wall_s = 0.0;
-  std::vector<TableRow> rows;
-  std::vector<FeatureCost> features;   // the 10x10x10 lattice on 1 thread
-  std::vector<BaselineRow> baseline;
-  std::vector<MemoryRow> memory;
-  bool all_pass() const;
-};
-
-// The whole standard set. quick: 3 trials of ~0.1 s (a smoke test, not a figure
-// to quote). trials > 0 overrides the number of trials.
-struct StandardOptions {
-  bool quick = false;
-  int trials = 0;
-  std::function<void(const std::string&)> progress;
-};
-
-Report standard_report(const StandardOptions& options);
 
 }  // namespace springbok::bench

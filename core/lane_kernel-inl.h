@@ -35,10 +35,16 @@ HWY_BEFORE_NAMESPACE();
 namespace springbok {
 namespace HWY_NAMESPACE {
 
+namespace hn = hwy::HWY_NAMESPACE;
+
+// Whether the mask holds in some lane of a register like `like` (core/lane_ops.hpp).
+template <class V, class M>
+HWY_INLINE bool AnyTrue(V /*like*/, M mask) {
+  return !hn::AllFalse(hn::DFromV<V>(), mask);
+}
+
 #include "core/mass_law-inl.h"
 #include "core/spring_law-inl.h"
-
-namespace hn = hwy::HWY_NAMESPACE;
 
 // The widest register of doubles this target steps with: 1 on the scalar
 // target (the reference), at most 8.
@@ -92,7 +98,7 @@ struct SpringPass {
 // breathing injects (core/spring_law.hpp).
 template <class D>
 struct SpringSums {
-  V<D> energy, power;
+  V<D> energy, tension_rs, tension_rc;  // (core/spring_law.hpp)
 };
 
 // L springs whose ends a sit at positions [ea, ea + L) and ends b at
@@ -118,9 +124,7 @@ HWY_INLINE void spring_lanes(D d, const SpringPass& in, std::size_t ea, std::siz
   hn::StoreU(Mul(s.per_length, s.dz), d, in.fz + p);
   if constexpr (Ledger) {
     add_spring_energy(sums.energy, s);
-    if constexpr (Breathing)
-      add_actuation_power(sums.power, s,
-                          rest_length_rate(rs, rc, hn::Set(d, in.rate_a), hn::Set(d, in.rate_b)));
+    if constexpr (Breathing) add_actuation_terms(sums.tension_rs, sums.tension_rc, s, rs, rc);
   }
 }
 
@@ -157,17 +161,18 @@ HWY_INLINE void spring_runs(const SpringPass& pass, std::size_t begin, std::size
     constexpr std::size_t kRunsPerBlock = kLedgerBlock / R;
     const std::size_t blocks = blocks_of(runs, kRunsPerBlock);
     for (std::size_t block = blocks * me / threads; block < blocks * (me + 1) / threads; ++block) {
-      for (auto& s : sums) s = {hn::Zero(d), hn::Zero(d)};
+      for (auto& s : sums) s = {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
       const std::size_t last = std::min(runs, (block + 1) * kRunsPerBlock);
       for (std::size_t q = block * kRunsPerBlock; q < last; ++q) run(q, sums);
-      double energy[R], power[R];
+      double energy[R], rs[R], rc[R];
       for (std::size_t c = 0; c < kRegisters; ++c) {
         hn::StoreU(sums[c].energy, d, energy + L * c);
-        hn::StoreU(sums[c].power, d, power + L * c);
+        hn::StoreU(sums[c].tension_rs, d, rs + L * c);
+        hn::StoreU(sums[c].tension_rc, d, rc + L * c);
       }
       double* out = in.ledger + kSpringTerms * (first_block + block);
       out[0] = 0.5 * pairwise_sum(energy);
-      out[1] = pairwise_sum(power);
+      out[1] = -(in.rate_a * pairwise_sum(rs) + in.rate_b * pairwise_sum(rc));
     }
   }
 }
@@ -268,16 +273,18 @@ HWY_INLINE Vec3Of<V<D>> gather(D d, const MassPass& in, std::size_t i) {
 // the block's sums (started at zero, added mass by mass) stored after its last
 // mass. [first, last) starts at a block's first mass.
 template <class D, class Body>
-HWY_INLINE void mass_blocks(D, std::size_t first, std::size_t last, double* out,
+HWY_INLINE void mass_blocks(D, const Model& m, std::size_t first, std::size_t last, double* out,
                             const MassLaw<V<D>>& law, Body&& body) {
   for (std::size_t begin = first; begin < last; begin += kLedgerBlock) {
-    MassTerms<V<D>> t = no_mass_terms(law);
+    MassSums<V<D>> t = no_mass_sums(law);
     const std::size_t end = std::min(last, begin + kLedgerBlock);
     for (std::size_t i = begin; i < end; ++i) body(i, t);
-    double* block = out + kMassTerms * (begin / kLedgerBlock);
-    const V<D> terms[kMassTerms] = {t.kinetic, t.gravity, t.ground, t.drag_power,
-                                    t.px,      t.py,      t.pz,     t.scale};
-    for (std::size_t k = 0; k < kMassTerms; ++k) block[k] = hn::GetLane(terms[k]);
+    const double sums[10] = {hn::GetLane(t.m_v2), hn::GetLane(t.m_x),      hn::GetLane(t.m_y),
+                             hn::GetLane(t.m_z),  hn::GetLane(t.z2_below), hn::GetLane(t.v3),
+                             hn::GetLane(t.px),   hn::GetLane(t.py),       hn::GetLane(t.pz),
+                             hn::GetLane(t.m_speed)};
+    mass_terms_of(sums, m.sim.gravity[0], m.sim.gravity[1], m.sim.gravity[2], m.ground.stiffness, m.sim.drag,
+                  out + kMassTerms * (begin / kLedgerBlock));
   }
 }
 
@@ -325,7 +332,7 @@ unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::si
                   speed2 = hn::LoadU(d, s.bound_speed2.data());
   M<Tag<W>> sane = hn::FirstN(d, W);
 
-  const auto one_mass = [&](std::size_t i, MassTerms<V<Tag<W>>>& terms) HWY_INLINE_LAMBDA {
+  const auto one_mass = [&](std::size_t i, MassSums<V<Tag<W>>>& terms) HWY_INLINE_LAMBDA {
     const std::size_t at = W * i;
     Vec3Of<V<Tag<W>>> f = gather<W>(d, in, i);
     const V<Tag<W>> mass = hn::LoadU(d, in.mass + at);
@@ -364,9 +371,9 @@ unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::si
     sane = hn::And(sane, hn::And(inside, hn::Le(squared_norm(u.x, u.y, u.z), speed2)));
   };
   if constexpr (Track) {
-    mass_blocks(d, first, last, s.ledger_masses.data(), law, one_mass);
+    mass_blocks(d, *v.shape, first, last, s.ledger_masses.data(), law, one_mass);
   } else {
-    MassTerms<V<Tag<W>>> unused;
+    MassSums<V<Tag<W>>> unused;
     for (std::size_t i = first; i < last; ++i) one_mass(i, unused);
   }
   if (hn::AllTrue(d, sane)) return 0;
@@ -418,7 +425,7 @@ void node_masses(const LaneView& v, const PositionsVelocities& pv, const ForceOu
   const MassPass in = mass_pass_of(v, s);
   const PositionsVelocities p = pv;
   const ForceOut out = out_ref;
-  const auto one_mass = [&](std::size_t i, MassTerms<V<Tag<W>>>& terms) HWY_INLINE_LAMBDA {
+  const auto one_mass = [&](std::size_t i, MassSums<V<Tag<W>>>& terms) HWY_INLINE_LAMBDA {
     const std::size_t at = W * i;
     Vec3Of<V<Tag<W>>> f = gather<W>(d, in, i);
     const V<Tag<W>> mass = hn::LoadU(d, in.mass + at);
@@ -438,9 +445,9 @@ void node_masses(const LaneView& v, const PositionsVelocities& pv, const ForceOu
     hn::StoreU(f.z, d, out.fz + at);
   };
   if constexpr (Ledger) {
-    mass_blocks(d, first, last, s.ledger_masses.data(), law, one_mass);
+    mass_blocks(d, *v.shape, first, last, s.ledger_masses.data(), law, one_mass);
   } else {
-    MassTerms<V<Tag<W>>> unused;
+    MassSums<V<Tag<W>>> unused;
     for (std::size_t i = first; i < last; ++i) one_mass(i, unused);
   }
 }
@@ -484,8 +491,8 @@ void measure(const LaneView& v, const State& st, StepScratch& s, bool springs, b
     with_flag(f.ground, [&](auto ground) {
       with_flag(f.drag, [&](auto drag) {
         with_flag(f.conserves_momentum, [&](auto momentum) {
-          mass_blocks(d, 0, v.shape->n_masses, s.ledger_masses.data(), law,
-                      [&](std::size_t i, MassTerms<V<Tag<1>>>& t) {
+          mass_blocks(d, *v.shape, 0, v.shape->n_masses, s.ledger_masses.data(), law,
+                      [&](std::size_t i, MassSums<V<Tag<1>>>& t) {
                         const Vec3Of<V<Tag<1>>> u{hn::LoadU(d, st.vx.data() + i), hn::LoadU(d, st.vy.data() + i),
                                                   hn::LoadU(d, st.vz.data() + i)};
                         add_mass_terms<decltype(ground)::value, decltype(drag)::value, decltype(momentum)::value>(

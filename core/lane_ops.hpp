@@ -29,6 +29,10 @@ inline bool Or(bool a, bool b) { return a || b; }
 inline bool AndNot(bool not_a, bool b) { return !not_a && b; }
 
 inline double IfThenElse(bool mask, double yes, double no) { return mask ? yes : no; }
+
+// Whether the mask holds anywhere; `like` names the lane type (core/lane_kernel-inl.h
+// has the overload for registers).
+inline bool AnyTrue(double /*like*/, bool mask) { return mask; }
 inline double IfThenZeroElse(bool mask, double no) { return mask ? 0.0 : no; }
 inline double IfThenElseZero(bool mask, double yes) { return mask ? yes : 0.0; }
 

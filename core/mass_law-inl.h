@@ -64,13 +64,16 @@ inline V add_external_forces(Vec3Of<V>& f, V mass, const Vec3Of<V>& v, V z, cons
   }
   V normal = p.zero;
   if constexpr (Ground) {
-    const V depth_force = Mul(Neg(z), p.kg);
-    if constexpr (Friction) {
-      const V pressed =
-          p.reaction_normal ? depth_force : IfThenElseZero(Lt(f.z, p.zero), Neg(f.z));
-      normal = IfThenElseZero(Le(z, p.zero), pressed);
+    const auto touching = Le(z, p.zero);
+    if (AnyTrue(p.zero, touching)) {  // most masses are above the ground most of the time
+      const V depth_force = Mul(Neg(z), p.kg);
+      if constexpr (Friction) {
+        const V pressed =
+            p.reaction_normal ? depth_force : IfThenElseZero(Lt(f.z, p.zero), Neg(f.z));
+        normal = IfThenElseZero(touching, pressed);
+      }
+      f.z = IfThenElse(Lt(z, p.zero), Add(f.z, depth_force), f.z);
     }
-    f.z = IfThenElse(Lt(z, p.zero), Add(f.z, depth_force), f.z);
   }
   return normal;
 }
@@ -109,36 +112,54 @@ inline M coulomb(V& vx, V& vy, V normal, V fx, V fy, M at_rest, V mass, M active
 // ---------------------------------------------------------------------------
 // the energy ledger's per-mass terms (core/energy.hpp, core/ledger_blocks.hpp)
 
-// Running sums over masses of what the ledger needs of them.
+// Running sums over masses of what the ledger needs of them, without their
+// constant factors (applied once to a block's sums: mass_terms_of).
 template <class V>
-struct MassTerms {
-  V kinetic, gravity, ground;  // 1/2 m |v|^2; -m g.x (m g z for g = (0, 0, -g)); 1/2 K_G z^2 below the plane [J]
-  V drag_power;                // c |v|^3 [W]
-  V px, py, pz, scale;         // m v, and m |v| [kg m/s]
+struct MassSums {
+  V m_v2;                 // sum m |v|^2
+  V m_x, m_y, m_z;        // sum m x
+  V z2_below;             // sum z^2 over masses below the plane
+  V v3;                   // sum |v|^3
+  V px, py, pz, m_speed;  // sum m v, sum m |v|
 };
 
 template <class V>
-inline MassTerms<V> no_mass_terms(const MassLaw<V>& p) {
-  return {p.zero, p.zero, p.zero, p.zero, p.zero, p.zero, p.zero, p.zero};
+inline MassSums<V> no_mass_sums(const MassLaw<V>& p) {
+  return {p.zero, p.zero, p.zero, p.zero, p.zero, p.zero, p.zero, p.zero, p.zero, p.zero};
 }
 
 // Adds a mass at x with velocity v to the sums; the momentum only where it is
 // conserved (Features::conserves_momentum), the only place it means something.
 template <bool Ground, bool Drag, bool Momentum, class V>
-inline void add_mass_terms(MassTerms<V>& t, V mass, const Vec3Of<V>& v, V x, V y, V z,
+inline void add_mass_terms(MassSums<V>& t, V mass, const Vec3Of<V>& v, V x, V y, V z,
                            const MassLaw<V>& p) {
   const V v2 = squared_norm(v.x, v.y, v.z);
-  t.kinetic = Add(t.kinetic, Mul(Mul(p.half, mass), v2));
-  t.gravity = Add(t.gravity, Neg(Mul(mass, Add(Add(Mul(p.gx, x), Mul(p.gy, y)), Mul(p.gz, z)))));
-  if constexpr (Ground)
-    t.ground = Add(t.ground, IfThenElseZero(Lt(z, p.zero), Mul(Mul(Mul(p.half, p.kg), z), z)));
-  if constexpr (Drag) t.drag_power = Add(t.drag_power, Mul(Mul(p.drag, v2), Sqrt(v2)));
+  t.m_v2 = Add(t.m_v2, Mul(mass, v2));
+  t.m_x = Add(t.m_x, Mul(mass, x));
+  t.m_y = Add(t.m_y, Mul(mass, y));
+  t.m_z = Add(t.m_z, Mul(mass, z));
+  if constexpr (Ground) t.z2_below = Add(t.z2_below, IfThenElseZero(Lt(z, p.zero), Mul(z, z)));
+  if constexpr (Drag) t.v3 = Add(t.v3, Mul(v2, Sqrt(v2)));
   if constexpr (Momentum) {
     t.px = Add(t.px, Mul(mass, v.x));
     t.py = Add(t.py, Mul(mass, v.y));
     t.pz = Add(t.pz, Mul(mass, v.z));
-    t.scale = Add(t.scale, Mul(mass, Sqrt(v2)));
+    t.m_speed = Add(t.m_speed, Mul(mass, Sqrt(v2)));
   }
+}
+
+// A block's sums (in MassSums' order) as the ledger's terms (kMassTerms of
+// them, core/ledger_blocks.hpp): kinetic 1/2 sum m|v|^2, gravity -g.(sum m x)
+// (m g z for g = (0, 0, -g): zero at the ground plane), ground 1/2 K_G sum z^2
+// below the plane [J], drag power c sum |v|^3 [W], momentum sum m v and its
+// scale sum m |v| [kg m/s].
+inline void mass_terms_of(const double (&sums)[10], double gx, double gy, double gz, double kg,
+                          double drag, double* terms) {
+  terms[0] = 0.5 * sums[0];
+  terms[1] = -((gx * sums[1] + gy * sums[2]) + gz * sums[3]);
+  terms[2] = 0.5 * kg * sums[4];
+  terms[3] = drag * sums[5];
+  for (int k = 0; k < 4; ++k) terms[4 + k] = sums[6 + k];
 }
 
 // The kinetic energy friction and damping took from a mass whose |v|^2 went

@@ -12,12 +12,6 @@ inline V rest_length(V rest, V rs, V rc, V sin_wt, V cos_wt) {
   return Add(Add(rest, Mul(rs, sin_wt)), Mul(rc, cos_wt));
 }
 
-// dL0/dt = rs a + rc b, with a and b from Model::breathing_rate [m/s].
-template <class V>
-inline V rest_length_rate(V rs, V rc, V rate_a, V rate_b) {
-  return Add(Mul(rs, rate_a), Mul(rc, rate_b));
-}
-
 template <class V>
 struct SpringTerms {
   V dx, dy, dz;     // end b - end a [m]
@@ -57,7 +51,12 @@ inline void add_spring_energy(V& twice_energy, const SpringTerms<V>& s) {
   twice_energy = Add(twice_energy, Mul(s.tension, s.stretch));
 }
 
+// The power needs dL0/dt = rs a + rc b, with a and b from Model::breathing_rate:
+// summing k (L - L0) rs and k (L - L0) rc apart, the power of a set of springs
+// is -(a sum_1 + b sum_2), one multiplication per spring fewer than summing
+// -k (L - L0) dL0/dt spring by spring.
 template <class V>
-inline void add_actuation_power(V& power, const SpringTerms<V>& s, V rest_rate) {
-  power = Sub(power, Mul(s.tension, rest_rate));
+inline void add_actuation_terms(V& tension_rs, V& tension_rc, const SpringTerms<V>& s, V rs, V rc) {
+  tension_rs = Add(tension_rs, Mul(s.tension, rs));
+  tension_rc = Add(tension_rc, Mul(s.tension, rc));
 }

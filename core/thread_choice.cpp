@@ -1,6 +1,7 @@
 #include "core/thread_choice.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace springbok {
 
@@ -13,14 +14,21 @@ constexpr std::uint64_t kMaxInterval = 4096;   // ... at most, after trials that
 constexpr double kAbandon = 2.0;               // a trial step this many times slower ends the trial
 constexpr double kWin = 0.95;                  // a trial wins below this fraction of the chosen time
 
+// the count the last choice of the process ended on: 1, or 0 for all
+std::atomic<int> last_choice{0};
+
 }  // namespace
 
 ThreadChoice::ThreadChoice(int most)
     : most_(std::max(1, most)),
-      chosen_(most_),
-      current_(most_),
+      chosen_(last_choice.load(std::memory_order_relaxed) == 1 ? 1 : most_),
+      current_(chosen_),
       steps_until_trial_(most_ > 1 ? kFirstTrial : ~std::uint64_t{0}),
       interval_(kBaseInterval) {}
+
+ThreadChoice::~ThreadChoice() {
+  if (most_ > 1) last_choice.store(chosen_ == 1 ? 1 : 0, std::memory_order_relaxed);
+}
 
 void ThreadChoice::stepped(double seconds) {
   if (most_ <= 1) return;

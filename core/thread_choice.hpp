@@ -6,8 +6,10 @@
 // choice times every step, tries the other count now and then for a few steps,
 // and keeps whichever was faster; each trial that loses makes the next one
 // come later, so a loaded machine costs a few percent and a freed one is
-// noticed within a second or so. Results do not depend on it: every thread
-// count gives the same bits.
+// noticed within a second or so. A run starts from the count the previous run
+// ended on, so that a process running many large models does not learn the
+// machine anew each time. Results do not depend on it: every thread count
+// gives the same bits.
 #pragma once
 
 #include <cstdint>
@@ -16,8 +18,10 @@ namespace springbok {
 
 class ThreadChoice {
  public:
-  // Chooses between 1 and `most` threads (most <= 1: always 1).
+  // Chooses between 1 and `most` threads (most <= 1: always 1), starting from
+  // the count the process's last choice ended on (all, at first).
   explicit ThreadChoice(int most);
+  ~ThreadChoice();  // remembers its count for the next choice
 
   // Threads for the next step.
   int threads() const { return current_; }

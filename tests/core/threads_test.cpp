@@ -68,6 +68,18 @@ TEST(ThreadChoice, KeepsWhicheverIsFasterAndBacksOffFromTrialsThatLose) {
   EXPECT_EQ(choice.threads(), 2);
 }
 
+TEST(ThreadChoice, StartsWhereTheLastChoiceEnded) {
+  {
+    ThreadChoice busy(2);
+    steps_on_all(busy, 2000, 100e-6, 1e-3);  // a busy core: it ends on one thread
+    ASSERT_EQ(busy.threads(), 1);
+  }
+  ThreadChoice next(2);
+  EXPECT_EQ(next.threads(), 1);
+  steps_on_all(next, 5000, 100e-6, 50e-6);  // free again
+  EXPECT_EQ(next.threads(), 2);
+}
+
 TEST(ThreadChoice, OneThreadAllowedMeansOneThread) {
   ThreadChoice choice(1);
   EXPECT_EQ(steps_on_all(choice, 1000, 1e-3, 1e-6), 0);
