@@ -25,9 +25,9 @@ struct ForceOut {
   double* normal = nullptr;
   double* at_rest = nullptr;
   // With the ledger on, the first evaluation of a step also leaves the
-  // ledger's sums of (t, positions) for the springs and of (positions,
-  // velocities) for the masses in the scratch (a scratch made with the ledger).
-  bool ledger_springs = false, ledger_masses = false;
+  // ledger's sums of its springs at (t, positions) in the scratch (a scratch
+  // made with the ledger).
+  bool ledger_springs = false;
 };
 
 // Forces of a view's robots, on the kernels of scratch.kernels.

@@ -93,7 +93,7 @@ int implicit_euler_step(const Model& m, State& st, StepScratch& s, bool track) {
     }
     evaluate_forces(lanes_of(m), st.t,
                     {st.x.data(), st.y.data(), st.z.data(), st.vx.data(), st.vy.data(), st.vz.data()},
-                    {s.fx.data(), s.fy.data(), s.fz.data(), s.normal.data(), s.at_rest.data(), track, track}, s);
+                    {s.fx.data(), s.fy.data(), s.fz.data(), s.normal.data(), s.at_rest.data(), track}, s);
     if (m.features.friction) ++evaluations;  // one made for the ledger alone is not the integrator's
   }
 

@@ -269,44 +269,60 @@ HWY_INLINE Vec3Of<V<D>> gather(D d, const MassPass& in, std::size_t i) {
   return f;
 }
 
-// Masses [first, last) in the ledger's blocks: body(i, terms) for each mass,
-// the block's sums (started at zero, added mass by mass) stored after its last
-// mass. [first, last) starts at a block's first mass.
-template <class D, class Body>
-HWY_INLINE void mass_blocks(D, const Model& m, std::size_t first, std::size_t last, double* out,
-                            const MassLaw<V<D>>& law, Body&& body) {
-  for (std::size_t begin = first; begin < last; begin += kLedgerBlock) {
-    MassSums<V<D>> t = no_mass_sums(law);
-    const std::size_t end = std::min(last, begin + kLedgerBlock);
-    for (std::size_t i = begin; i < end; ++i) body(i, t);
-    const double sums[10] = {hn::GetLane(t.m_v2), hn::GetLane(t.m_x),      hn::GetLane(t.m_y),
-                             hn::GetLane(t.m_z),  hn::GetLane(t.z2_below), hn::GetLane(t.v3),
-                             hn::GetLane(t.px),   hn::GetLane(t.py),       hn::GetLane(t.pz),
-                             hn::GetLane(t.m_speed)};
-    mass_terms_of(sums, m.sim.gravity[0], m.sim.gravity[1], m.sim.gravity[2], m.ground.stiffness, m.sim.drag,
-                  out + kMassTerms * (begin / kLedgerBlock));
+// The ledger's sums of the masses of one model's state (width 1), block by
+// block: a block keeps eight partial sums of each term, mass i in sum i mod 8,
+// added pairwise at the block's end, so that every register width (1 to 8
+// masses at once) computes the same bits; a last register past the end of the
+// masses reads zeros, which add nothing.
+template <bool Ground, bool Drag, bool Momentum>
+void measure_masses(const LaneView& v, const State& st, StepScratch& s) {
+  constexpr std::size_t L = std::min<std::size_t>(8, kMaxWidth), kRegisters = 8 / L;
+  using VL = V<Tag<L>>;
+  const Tag<L> d;
+  const Model& m = *v.shape;
+  const MassLaw<VL> law = mass_law(d, m);
+  const std::size_t n = m.n_masses;
+  const double* const arrays[7] = {v.mass, st.x.data(), st.y.data(), st.z.data(),
+                                   st.vx.data(), st.vy.data(), st.vz.data()};
+  for (std::size_t begin = 0; begin < n; begin += kLedgerBlock) {
+    MassSums<VL> sums[kRegisters];
+    for (auto& t : sums) t = no_mass_sums(law);
+    const std::size_t end = std::min(n, begin + kLedgerBlock);
+    for (std::size_t i = begin, r = 0; i < end; i += L, r = (r + 1) % kRegisters) {
+      VL a[7];
+      if (i + L <= end) {
+        for (int k = 0; k < 7; ++k) a[k] = hn::LoadU(d, arrays[k] + i);
+      } else {
+        double tail[7][L] = {};
+        for (int k = 0; k < 7; ++k)
+          for (std::size_t j = 0; i + j < end; ++j) tail[k][j] = arrays[k][i + j];
+        for (int k = 0; k < 7; ++k) a[k] = hn::LoadU(d, tail[k]);
+      }
+      add_mass_terms<Ground, Drag, Momentum>(sums[r], a[0], Vec3Of<VL>{a[4], a[5], a[6]}, a[1], a[2], a[3], law);
+    }
+    const auto total = [&](VL MassSums<VL>::*term) {
+      double lanes[8];
+      for (std::size_t r = 0; r < kRegisters; ++r) hn::StoreU(sums[r].*term, d, lanes + L * r);
+      return pairwise_sum(lanes);
+    };
+    const double block[10] = {total(&MassSums<VL>::m_v2), total(&MassSums<VL>::m_x),
+                              total(&MassSums<VL>::m_y),  total(&MassSums<VL>::m_z),
+                              total(&MassSums<VL>::z2_below), total(&MassSums<VL>::v3),
+                              total(&MassSums<VL>::px),   total(&MassSums<VL>::py),
+                              total(&MassSums<VL>::pz),   total(&MassSums<VL>::m_speed)};
+    mass_terms_of(block, m.sim.gravity[0], m.sim.gravity[1], m.sim.gravity[2], m.ground.stiffness, m.sim.drag,
+                  s.ledger_masses.data() + kMassTerms * (begin / kLedgerBlock));
   }
-}
-
-// The masses of thread `me` of `threads`: whole ledger blocks when the ledger
-// sums them.
-inline std::pair<std::size_t, std::size_t> mass_share(std::size_t n, bool blocks, std::size_t me,
-                                                      std::size_t threads) {
-  if (!blocks) return {n * me / threads, n * (me + 1) / threads};
-  const std::size_t count = blocks_of(n, kLedgerBlock);
-  return {std::min(n, kLedgerBlock * (count * me / threads)),
-          std::min(n, kLedgerBlock * (count * (me + 1) / threads))};
 }
 
 // Calls body(first, last) for each thread's share of the masses, on
 // scratch.threads threads (width 1; core/step_team.hpp), OR-ing what the
 // bodies return.
 template <class Body>
-HWY_INLINE unsigned for_mass_shares(std::size_t n, bool blocks, const StepScratch& s, Body&& body) {
+HWY_INLINE unsigned for_mass_shares(std::size_t n, const StepScratch& s, Body&& body) {
   std::atomic<unsigned> out{0};
   StepTeam::shared().run(s.threads, [&](std::size_t me, std::size_t threads) {
-    const auto [first, last] = mass_share(n, blocks, me, threads);
-    out.fetch_or(body(first, last), std::memory_order_relaxed);
+    out.fetch_or(body(n * me / threads, n * (me + 1) / threads), std::memory_order_relaxed);
   });
   return out.load(std::memory_order_relaxed);
 }
@@ -314,10 +330,9 @@ HWY_INLINE unsigned for_mass_shares(std::size_t n, bool blocks, const StepScratc
 // Symplectic Euler on masses [first, last): gather, external forces,
 // v += dt F/m, friction, damping, x += dt v, bounds. Returns the lanes that
 // left their bounds (or went NaN, which fails every comparison), bit r for
-// robot r. Track (width 1): the energy each mass lost to friction and damping
-// into scratch.dissipated, and the ledger's sums of the state it started from.
-template <std::size_t W, bool Ground, bool Friction, bool Drag, bool Damping, bool Track,
-          bool Momentum>
+// robot r. Track: the energy each mass lost to friction and damping, into
+// scratch.dissipated.
+template <std::size_t W, bool Ground, bool Friction, bool Drag, bool Damping, bool Track>
 unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::size_t first,
                            std::size_t last) {
   const Tag<W> d;
@@ -332,13 +347,12 @@ unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::si
                   speed2 = hn::LoadU(d, s.bound_speed2.data());
   M<Tag<W>> sane = hn::FirstN(d, W);
 
-  const auto one_mass = [&](std::size_t i, MassSums<V<Tag<W>>>& terms) HWY_INLINE_LAMBDA {
+  for (std::size_t i = first; i < last; ++i) {
     const std::size_t at = W * i;
     Vec3Of<V<Tag<W>>> f = gather<W>(d, in, i);
     const V<Tag<W>> mass = hn::LoadU(d, in.mass + at);
     Vec3Of<V<Tag<W>>> u{hn::LoadU(d, vx + at), hn::LoadU(d, vy + at), hn::LoadU(d, vz + at)};
-    const V<Tag<W>> xi = hn::LoadU(d, x + at), yi = hn::LoadU(d, y + at), zi = hn::LoadU(d, z + at);
-    if constexpr (Track) add_mass_terms<Ground, Drag, Momentum>(terms, mass, u, xi, yi, zi, law);
+    const V<Tag<W>> zi = hn::LoadU(d, z + at);
     const V<Tag<W>> normal = add_external_forces<Ground, Friction, Drag>(f, mass, u, zi, law);
     const M<Tag<W>> at_rest = hn::And(hn::Eq(u.x, law.zero), hn::Eq(u.y, law.zero));
     const V<Tag<W>> im = hn::LoadU(d, in.inv_mass + at);
@@ -361,20 +375,14 @@ unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::si
     hn::StoreU(u.x, d, vx + at);
     hn::StoreU(u.y, d, vy + at);
     hn::StoreU(u.z, d, vz + at);
-    const V<Tag<W>> px = Add(xi, Mul(law.dt, u.x));
-    const V<Tag<W>> py = Add(yi, Mul(law.dt, u.y));
+    const V<Tag<W>> px = Add(hn::LoadU(d, x + at), Mul(law.dt, u.x));
+    const V<Tag<W>> py = Add(hn::LoadU(d, y + at), Mul(law.dt, u.y));
     const V<Tag<W>> pz = Add(zi, Mul(law.dt, u.z));
     hn::StoreU(px, d, x + at);
     hn::StoreU(py, d, y + at);
     hn::StoreU(pz, d, z + at);
     const M<Tag<W>> inside = hn::Le(squared_norm(Sub(px, cx), Sub(py, cy), Sub(pz, cz)), radius2);
     sane = hn::And(sane, hn::And(inside, hn::Le(squared_norm(u.x, u.y, u.z), speed2)));
-  };
-  if constexpr (Track) {
-    mass_blocks(d, *v.shape, first, last, s.ledger_masses.data(), law, one_mass);
-  } else {
-    MassSums<V<Tag<W>>> unused;
-    for (std::size_t i = first; i < last; ++i) one_mass(i, unused);
   }
   if (hn::AllTrue(d, sane)) return 0;
   std::uint8_t bits[8] = {};
@@ -384,7 +392,7 @@ unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::si
 
 template <std::size_t W>
 void symplectic_euler(const LaneView& v, State& st, StepScratch& s, bool ledger) {
-  ledger = W == 1 && ledger && !s.ledger_masses.empty();
+  ledger = W == 1 && ledger && !s.ledger_springs.empty();
   run_spring_pass<W>(v, st.t, st.x.data(), st.y.data(), st.z.data(), s, ledger);
   const Features& f = v.shape->features;
   unsigned insane = 0;
@@ -395,21 +403,15 @@ void symplectic_euler(const LaneView& v, State& st, StepScratch& s, bool ledger)
           with_flag(ledger, [&](auto track) {
             constexpr bool G = decltype(ground)::value, Fr = G && decltype(friction)::value;
             constexpr bool Track = W == 1 && decltype(track)::value;
-            // momentum is conserved only with no ground, drag or damping
-            constexpr bool Momentum = Track && !G && !decltype(drag)::value && !decltype(damping)::value;
-            insane = for_mass_shares(v.shape->n_masses, Track, s, [&](std::size_t first, std::size_t last) {
-              if (Momentum && !f.conserves_momentum)
-                return symplectic_masses<W, G, Fr, decltype(drag)::value, decltype(damping)::value, Track,
-                                         false>(v, st, s, first, last);
-              return symplectic_masses<W, G, Fr, decltype(drag)::value, decltype(damping)::value, Track,
-                                       Momentum>(v, st, s, first, last);
+            insane = for_mass_shares(v.shape->n_masses, s, [&](std::size_t first, std::size_t last) {
+              return symplectic_masses<W, G, Fr, decltype(drag)::value, decltype(damping)::value, Track>(
+                  v, st, s, first, last);
             });
           });
         });
       });
     });
   });
-  if (ledger) s.mass_ledger_time = st.t;
   s.checked = true;
   s.insane_lanes = insane;
 }
@@ -417,7 +419,7 @@ void symplectic_euler(const LaneView& v, State& st, StepScratch& s, bool ledger)
 // ---------------------------------------------------------------------------
 // the force pass of the other integrators: gather and external forces
 
-template <std::size_t W, bool Ground, bool Drag, bool Normal, bool Ledger, bool Momentum>
+template <std::size_t W, bool Ground, bool Drag, bool Normal>
 void node_masses(const LaneView& v, const PositionsVelocities& pv, const ForceOut& out_ref,
                  StepScratch& s, std::size_t first, std::size_t last) {
   const Tag<W> d;
@@ -425,16 +427,12 @@ void node_masses(const LaneView& v, const PositionsVelocities& pv, const ForceOu
   const MassPass in = mass_pass_of(v, s);
   const PositionsVelocities p = pv;
   const ForceOut out = out_ref;
-  const auto one_mass = [&](std::size_t i, MassSums<V<Tag<W>>>& terms) HWY_INLINE_LAMBDA {
+  for (std::size_t i = first; i < last; ++i) {
     const std::size_t at = W * i;
     Vec3Of<V<Tag<W>>> f = gather<W>(d, in, i);
     const V<Tag<W>> mass = hn::LoadU(d, in.mass + at);
     const Vec3Of<V<Tag<W>>> u{hn::LoadU(d, p.vx + at), hn::LoadU(d, p.vy + at), hn::LoadU(d, p.vz + at)};
-    const V<Tag<W>> zi = hn::LoadU(d, p.z + at);
-    if constexpr (Ledger)
-      add_mass_terms<Ground, Drag, Momentum>(terms, mass, u, hn::LoadU(d, p.x + at), hn::LoadU(d, p.y + at),
-                                              zi, law);
-    const V<Tag<W>> normal = add_external_forces<Ground, Normal, Drag>(f, mass, u, zi, law);
+    const V<Tag<W>> normal = add_external_forces<Ground, Normal, Drag>(f, mass, u, hn::LoadU(d, p.z + at), law);
     if constexpr (Normal) {
       hn::StoreU(normal, d, out.normal + at);
       hn::StoreU(hn::IfThenElseZero(hn::And(hn::Eq(u.x, law.zero), hn::Eq(u.y, law.zero)), law.one),
@@ -443,12 +441,6 @@ void node_masses(const LaneView& v, const PositionsVelocities& pv, const ForceOu
     hn::StoreU(f.x, d, out.fx + at);
     hn::StoreU(f.y, d, out.fy + at);
     hn::StoreU(f.z, d, out.fz + at);
-  };
-  if constexpr (Ledger) {
-    mass_blocks(d, *v.shape, first, last, s.ledger_masses.data(), law, one_mass);
-  } else {
-    MassSums<V<Tag<W>>> unused;
-    for (std::size_t i = first; i < last; ++i) one_mass(i, unused);
   }
 }
 
@@ -456,27 +448,18 @@ template <std::size_t W>
 void force_pass(const LaneView& v, double t, const PositionsVelocities& in, const ForceOut& out,
                 StepScratch& s) {
   run_spring_pass<W>(v, t, in.x, in.y, in.z, s, out.ledger_springs);
-  const bool ledger = W == 1 && out.ledger_masses && !s.ledger_masses.empty();
   const Features& f = v.shape->features;
   with_flag(f.ground, [&](auto ground) {
     with_flag(f.drag, [&](auto drag) {
       with_flag(f.friction && out.normal != nullptr, [&](auto normal) {
-        with_flag(ledger, [&](auto track) {
-          constexpr bool G = decltype(ground)::value, Ledger = W == 1 && decltype(track)::value;
-          constexpr bool Momentum = Ledger && !G && !decltype(drag)::value;
-          for_mass_shares(v.shape->n_masses, Ledger, s, [&](std::size_t first, std::size_t last) {
-            constexpr bool D = decltype(drag)::value, N = G && decltype(normal)::value;
-            if (Momentum && !f.conserves_momentum)
-              node_masses<W, G, D, N, Ledger, false>(v, in, out, s, first, last);
-            else
-              node_masses<W, G, D, N, Ledger, Momentum>(v, in, out, s, first, last);
-            return 0u;
-          });
+        constexpr bool G = decltype(ground)::value;
+        for_mass_shares(v.shape->n_masses, s, [&](std::size_t first, std::size_t last) {
+          node_masses<W, G, decltype(drag)::value, G && decltype(normal)::value>(v, in, out, s, first, last);
+          return 0u;
         });
       });
     });
   });
-  if (ledger) s.mass_ledger_time = t;
 }
 
 // The ledger's sums of a state on its own (width 1): its springs' and/or its masses'.
@@ -485,20 +468,12 @@ void measure(const LaneView& v, const State& st, StepScratch& s, bool springs, b
   if constexpr (W == 1) {
     if (springs) run_spring_pass<W>(v, st.t, st.x.data(), st.y.data(), st.z.data(), s, true);
     if (!masses || s.ledger_masses.empty()) return;
-    const Tag<1> d;
-    const MassLaw<V<Tag<1>>> law = mass_law(d, *v.shape);
     const Features& f = v.shape->features;
     with_flag(f.ground, [&](auto ground) {
       with_flag(f.drag, [&](auto drag) {
         with_flag(f.conserves_momentum, [&](auto momentum) {
-          mass_blocks(d, *v.shape, 0, v.shape->n_masses, s.ledger_masses.data(), law,
-                      [&](std::size_t i, MassSums<V<Tag<1>>>& t) {
-                        const Vec3Of<V<Tag<1>>> u{hn::LoadU(d, st.vx.data() + i), hn::LoadU(d, st.vy.data() + i),
-                                                  hn::LoadU(d, st.vz.data() + i)};
-                        add_mass_terms<decltype(ground)::value, decltype(drag)::value, decltype(momentum)::value>(
-                            t, hn::LoadU(d, v.mass + i), u, hn::LoadU(d, st.x.data() + i),
-                            hn::LoadU(d, st.y.data() + i), hn::LoadU(d, st.z.data() + i), law);
-                      });
+          constexpr bool G = decltype(ground)::value, D = decltype(drag)::value;
+          measure_masses<G, D, !G && !D && decltype(momentum)::value>(v, st, s);
         });
       });
     });

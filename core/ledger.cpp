@@ -36,12 +36,14 @@ RunLedger::Pending RunLedger::sums_of(const State& st, StepScratch& s) const {
 }
 
 void RunLedger::before_step(const State& st, StepScratch& s) {
-  // the step's first force evaluation will measure the state it starts from,
-  // unless its springs were measured already (Verlet reusing its forces: its
-  // previous end evaluation did): then the step measures nothing of it
+  // the masses now; the springs are measured by the step's first force
+  // evaluation, which has their lengths at hand, unless they were measured
+  // already (Verlet reusing its forces: its previous end evaluation did)
   start_.t = st.t;
   start_.measured = s.spring_ledger_time == st.t;
-  if (start_.measured) start_ = sums_of(st, s);
+  s.kernels->measure(lanes_of(model_), st, s, false, true);
+  start_.masses = mass_ledger(s);
+  if (start_.measured) start_.springs = spring_ledger(s);
 }
 
 std::string RunLedger::after_step(const State&, const StepScratch& s) {
@@ -49,8 +51,7 @@ std::string RunLedger::after_step(const State&, const StepScratch& s) {
   // the state the step started from, unless a frame closed it already
   if (start_.t > last_.t) {
     if (!start_.measured) {
-      assert(s.spring_ledger_time == start_.t && s.mass_ledger_time == start_.t);
-      start_.masses = mass_ledger(s);
+      assert(s.spring_ledger_time == start_.t);
       start_.springs = spring_ledger(s);
     }
     cause = close(start_);

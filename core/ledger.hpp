@@ -1,9 +1,9 @@
 // The energy ledger of one run: E(t) + dissipated(t) - actuation(t) stays E(0).
 // Each state's sample is put together from its masses' terms (measured before
-// the step that leaves it, cheap), the springs' terms that the step's first
-// force evaluation leaves in the scratch (core/lane_kernel.hpp: the spring pass
-// has every length at hand), and the energy friction and damping removed
-// during the steps. Drag and actuation powers are integrated by the
+// the step that leaves it, several masses per register), the springs' terms
+// that the step's first force evaluation leaves in the scratch
+// (core/lane_kernel.hpp: the spring pass has every length at hand), and the
+// energy friction and damping removed during the steps. Drag and actuation powers are integrated by the
 // trapezoidal rule. A state's sample is thus complete one step after it; a
 // frame, the end of the run or an integrator that leaves no terms has its
 // springs measured on the spot, with the same formulas and sums, so the

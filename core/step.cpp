@@ -49,7 +49,7 @@ PositionsVelocities of(const State& st) {
 // The first force evaluation of a step also records the friction inputs and,
 // with the ledger on, the springs' ledger terms of the state the step starts from.
 ForceOut start_forces(StepScratch& s, bool ledger) {
-  return {s.fx.data(), s.fy.data(), s.fz.data(), s.normal.data(), s.at_rest.data(), ledger, ledger};
+  return {s.fx.data(), s.fy.data(), s.fz.data(), s.normal.data(), s.at_rest.data(), ledger};
 }
 
 ForceOut stage_forces(StepScratch& s) { return {s.gx.data(), s.gy.data(), s.gz.data()}; }
@@ -119,7 +119,7 @@ int verlet(const LaneView& v, State& st, StepScratch& s, bool track) {
   });
   const double t_end = st.t + dt;
   // forces kept for the next step are its start forces: their springs' ledger
-  // terms too (not the masses': the velocities here are the half step's)
+  // terms too
   ForceOut end = stage_forces(s);
   end.ledger_springs = reusable && track;
   evaluate_forces(v, t_end, of(st), end, s);
