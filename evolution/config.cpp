@@ -114,7 +114,7 @@ Problem check_body(const BodyConfig& b, GenomeKind kind) {
     if (b.scene_body.springs.empty()) return bad("body.scene", "the scene has no springs to animate");
     return {};
   }
-  const int limit = kind == GenomeKind::materials ? kMaxGridCells : 20;
+  const int limit = kMaxBlockCells;
   for (int a = 0; a < 3; ++a)
     if (auto p = check_int("body.cells", b.cells[a], 1, limit)) return p;
   return {};

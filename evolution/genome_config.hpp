@@ -61,7 +61,8 @@ struct GenomeConfig {
   Range radius{0.9, 2.5};          // [cells]
 };
 
-constexpr int kMaxGridCells = 6;          // per axis: a 6 x 6 x 6 grid at most
+constexpr int kMaxGridCells = 6;          // per axis: a morphology grid of 6 x 6 x 6 at most
+constexpr int kMaxBlockCells = 20;        // per axis: a gait or materials block of 20 x 20 x 20 at most
 constexpr int kMaxMaterials = 16;
 
 }  // namespace springbok
