@@ -12,6 +12,9 @@ endif()
 
 option(SPRINGBOK_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 option(SPRINGBOK_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The simulator and its tests alone (no MPI, HDF5, logging or CLI): what a
+# cross build for another architecture needs (launch/test_aarch64.sh).
+option(SPRINGBOK_CORE_ONLY "Build only core/ and tests/core/" OFF)
 
 # -fno-math-errno lets GCC vectorise sqrt; -ffp-contract=off keeps results
 # identical between builds (no fused multiply-add chosen by the optimiser).
@@ -24,17 +27,27 @@ endif()
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(HDF5 REQUIRED COMPONENTS C CXX)
-find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(spdlog REQUIRED)
 find_package(hwy REQUIRED)
 
 if(SPRINGBOK_BUILD_TESTS)
   enable_testing()  # before the folders: bench/ registers correctness checks too
+  find_package(GTest REQUIRED)
 endif()
 
 add_subdirectory(core)
+if(SPRINGBOK_CORE_ONLY)
+  if(SPRINGBOK_BUILD_TESTS)
+    include(${PROJECT_SOURCE_DIR}/tests/add_test.cmake)
+    add_subdirectory(tests/core)
+  endif()
+  return()
+endif()
+
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+
 add_subdirectory(evolution)
 add_subdirectory(proto)
 add_subdirectory(mpi)
@@ -46,6 +59,5 @@ add_subdirectory(study)
 add_subdirectory(cli)
 
 if(SPRINGBOK_BUILD_TESTS)
-  find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

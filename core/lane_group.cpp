@@ -5,11 +5,14 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 #include <utility>
 
 #include "core/lane_kernel.hpp"
 #include "core/scratch.hpp"
+#include "core/simd_target.hpp"
 #include "core/state.hpp"
 #include "core/step.hpp"
 
@@ -337,6 +340,10 @@ std::vector<RunResult> LaneGroup::run(std::span<State* const> states, const RunO
                                       const LaneKernels& kernels) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::size_t w = width_, n_robots = robots_.size();
+  if (w > kernels.max_width)
+    throw std::invalid_argument("a group of " + std::to_string(w) + " lanes cannot step on SIMD target " +
+                                std::string(simd_target_name(kernels.target)) + " (at most " +
+                                std::to_string(kernels.max_width) + " doubles per register)");
   std::vector<RunResult> results(n_robots);
   std::vector<RunBounds> bounds(w);
   for (std::size_t lane = 0; lane < w; ++lane) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian packages springbok builds with; a quick no-op when they
-# are all present. Runs apt-get as root, through sudo when not root.
+# Installs the Debian packages springbok builds with (or the packages named as
+# arguments); a quick no-op when they are all present. Runs apt-get as root,
+# through sudo when not root.
 set -euo pipefail
 
 packages=(
@@ -8,6 +9,7 @@ packages=(
   libopenmpi-dev openmpi-bin libeigen3-dev libcereal-dev libspdlog-dev libhdf5-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev libhwy-dev
 )
+[ $# -gt 0 ] && packages=("$@")
 
 missing=()
 for p in "${packages[@]}"; do

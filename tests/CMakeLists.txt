@@ -1,16 +1,4 @@
-include(GoogleTest)
-
-# springbok_add_test(NAME source... LIBS lib...): one GoogleTest binary, its
-# cases registered with ctest one by one.
-function(springbok_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    SPRINGBOK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SPRINGBOK_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
-endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/add_test.cmake)
 
 add_subdirectory(core)
 add_subdirectory(io)

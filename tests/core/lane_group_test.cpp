@@ -5,6 +5,8 @@
 // results do not depend on who shares lanes, the order, the threads or the target.
 #include <algorithm>
 #include <cstdint>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -275,12 +277,27 @@ ModelSpec diverging(std::uint64_t seed) {
   return spec;
 }
 
+TEST(LaneGroup, MoreLanesThanTheTargetsRegistersHoldAreRefused) {
+  const Model a = build_model(testing::robot(1, 0.2)), b = build_model(testing::robot(2, 0.2));
+  const Model* robots[] = {&a, &b};
+  std::optional<LaneGroup> group = LaneGroup::make(robots, 2);
+  ASSERT_TRUE(group.has_value());
+  State sa = initial_state(testing::robot(1, 0.2)), sb = initial_state(testing::robot(2, 0.2));
+  State* states[] = {&sa, &sb};
+  EXPECT_THROW(group->run(states, RunOptions{}, lane_kernels(SimdTarget::scalar)), std::invalid_argument);
+}
+
 TEST(LaneGroup, ADivergingRobotIsReportedAsAloneAndTheOthersGoOn) {
   for (const Integrator integrator : {Integrator::symplectic_euler, Integrator::rk4}) {
     SCOPED_TRACE(std::string(integrator_name(integrator)));
+    // as many robots as the widest target's registers hold, up to three
+    const SimdTarget target = available_simd_targets().front();
+    const std::size_t width = std::min<std::size_t>(4, lane_kernels(target).max_width);
+    if (width < 2) GTEST_SKIP() << "no SIMD target wider than one double on this CPU";
     std::vector<ModelSpec> specs = {testing::robot(1, 0.2), diverging(2), testing::robot(3, 0.2)};
+    specs.resize(std::min<std::size_t>(3, width));
     for (ModelSpec& s : specs) s.sim.integrator = integrator;
-    expect_group_matches_alone(specs, 4, available_simd_targets().front());
+    expect_group_matches_alone(specs, width, target);
     EXPECT_EQ(run_alone(specs[1]).result.status, RunStatus::diverged);
   }
 }
