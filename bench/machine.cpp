@@ -52,8 +52,12 @@ std::string utc_now() {
 
 Machine this_machine() {
   Machine m;
+  // the model name alone can be as vague as "AMD EPYC" under a hypervisor:
+  // family and model tell the generations apart (AMD 23/1 Zen 1, 23/49 Zen 2)
   m.cpu = cpuinfo("model name");
   if (m.cpu.empty()) m.cpu = "unknown";
+  const std::string family = cpuinfo("cpu family"), model = cpuinfo("model");
+  if (!family.empty() && !model.empty()) m.cpu += " (family " + family + " model " + model + ")";
   m.logical_cpus = static_cast<int>(std::thread::hardware_concurrency());
   m.omp_max_threads = omp_get_max_threads();
   {

@@ -222,7 +222,7 @@ void add_goals(Report& r) {
   if (r.under_load.size() == 3) {
     const double dflt = r.under_load[0].measurement.median, one = r.under_load[1].measurement.median;
     r.goals.push_back({"10x10x10 lattice beside a busy core, default threads",
-                       rate(dflt) + " against " + rate(one) + " on 1 thread", "not slower than 1 thread",
+                       rate(dflt) + " against " + rate(one) + " on 1 thread", "not slower than 1 thread (within 5%, the trials' spread)",
                        dflt >= 0.95 * one ? "met" : "missed"});
   }
 }

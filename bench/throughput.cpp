@@ -201,7 +201,11 @@ std::vector<Measurement> measure_interleaved(const std::vector<Contender>& conte
   }
   for (int round = 0; round < trials; ++round) {
     if (o.progress) o.progress("trial " + std::to_string(round + 1) + "/" + std::to_string(trials));
-    for (std::size_t i = 0; i < contenders.size(); ++i) {
+    // the order rotates each round, so that no contender always runs just
+    // after the same one (a 2-thread trial beside a busy core leaves the next
+    // trial's thread on that core until the scheduler moves it)
+    for (std::size_t k = 0; k < contenders.size(); ++k) {
+      const std::size_t i = (k + static_cast<std::size_t>(round)) % contenders.size();
       // A trial far from the target length (the calibration ran while another
       // process held a core, say) is re-sized; one shorter than a quarter of the
       // target does not count, because a trial of a few steps times thread

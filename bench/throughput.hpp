@@ -5,7 +5,7 @@
 // say how many spring evaluations it made: springbok's run() on one model,
 // evaluate_batch() on many, or the naive baseline. measure_interleaved()
 // calibrates each contender so that one trial takes about target_trial_s of wall
-// time, then runs the trials round-robin (A B C A B C ...) so that whatever else
+// time, then runs the trials in rounds (A B C, B C A, C A B ...) so that whatever else
 // the machine does hits all of them alike, and reports the median of each.
 // Every trial starts from the same initial state, so every trial of a contender
 // simulates exactly the same physics.
