@@ -35,14 +35,10 @@ struct Scenes {
   std::vector<ModelSpec> same_shape = batch_3(64), morphologies = morphologies_3(64);
 };
 
-const Measurement* naive_of(const Report& r, const std::string& scene) {
-  for (const Measurement& m : r.naive)
-    if (m.name == scene) return &m;
-  return nullptr;
-}
-
+// A row's ratio to the naive baseline comes from naive trials run in turn with
+// its own (the machine's speed drifts between a report's sections).
 TableRow row(std::string scene, std::size_t springs, std::size_t masses, std::size_t models,
-             const Measurement& one, const Measurement* two, const Report& r, std::string naive_scene) {
+             const Measurement& one, const Measurement* two, const Measurement* naive) {
   TableRow t;
   t.scene = std::move(scene);
   t.springs = springs;
@@ -53,14 +49,14 @@ TableRow row(std::string scene, std::size_t springs, std::size_t masses, std::si
     t.two_threads = *two;
     t.speedup = one.median > 0.0 ? two->median / one.median : 0.0;
   }
-  if (const Measurement* n = naive_of(r, naive_scene); n && n->median > 0.0) {
-    t.naive_scene = naive_scene;
-    t.vs_naive = one.median / n->median;
+  if (naive && naive->median > 0.0) {
+    t.naive_scene = naive->name;
+    t.vs_naive = one.median / naive->median;
   }
   return t;
 }
 
-TargetTable measure_target(SimdTarget t, const Scenes& s, const Report& r, const MeasureOptions& o) {
+TargetTable measure_target(SimdTarget t, const Scenes& s, const MeasureOptions& o) {
   const RunSetup one{t, 1}, two{t, 2};
   const BatchSetup batch_one{t, 1}, batch_two{t, 2};
   const auto m = measure_interleaved(
@@ -72,21 +68,22 @@ TargetTable measure_target(SimdTarget t, const Scenes& s, const Report& r, const
        springbok_batch("same shape, 1 thread", s.same_shape, batch_one),
        springbok_batch("same shape, 2 threads", s.same_shape, batch_two),
        springbok_batch("morphologies, 1 thread", s.morphologies, batch_one),
-       springbok_batch("morphologies, 2 threads", s.morphologies, batch_two)},
+       springbok_batch("morphologies, 2 threads", s.morphologies, batch_two),
+       naive_run("single cube", s.cube), naive_run("3x3x3 lattice", s.l3),
+       naive_run("10x10x10 lattice", s.l10)},
       o);
+  const Measurement *naive_cube = &m[10], *naive_l3 = &m[11], *naive_l10 = &m[12];
   TargetTable table;
   table.simd = t;
   table.lanes = simd_target_lanes(t);
-  table.rows.push_back(row("single cube", m[0].springs, s.cube.masses.size(), 1, m[0], nullptr, r, "single cube"));
-  table.rows.push_back(row("3x3x3 lattice", m[1].springs, s.l3.masses.size(), 1, m[1], nullptr, r, "3x3x3 lattice"));
-  table.rows.push_back(
-      row("10x10x10 lattice", m[2].springs, s.l10.masses.size(), 1, m[2], &m[3], r, "10x10x10 lattice"));
-  table.rows.push_back(row("20x20x20 lattice", m[4].springs, s.l20.masses.size(), 1, m[4], &m[5], r, ""));
+  table.rows.push_back(row("single cube", m[0].springs, s.cube.masses.size(), 1, m[0], nullptr, naive_cube));
+  table.rows.push_back(row("3x3x3 lattice", m[1].springs, s.l3.masses.size(), 1, m[1], nullptr, naive_l3));
+  table.rows.push_back(row("10x10x10 lattice", m[2].springs, s.l10.masses.size(), 1, m[2], &m[3], naive_l10));
+  table.rows.push_back(row("20x20x20 lattice", m[4].springs, s.l20.masses.size(), 1, m[4], &m[5], nullptr));
   table.rows.push_back(row("batch of 64 same-shape 3x3x3 robots", m[6].springs, masses_of(s.same_shape),
-                           s.same_shape.size(), m[6], &m[7], r, "3x3x3 lattice"));
+                           s.same_shape.size(), m[6], &m[7], naive_l3));
   table.rows.push_back(row("batch of 64 morphologies of one 3x3x3 grid", m[8].springs,
-                           masses_of(s.morphologies), s.morphologies.size(), m[8], &m[9], r,
-                           "3x3x3 lattice"));
+                           masses_of(s.morphologies), s.morphologies.size(), m[8], &m[9], naive_l3));
   return table;
 }
 
@@ -106,21 +103,21 @@ std::vector<LaneRow> measure_lanes(SimdTarget t, const Scenes& s, const MeasureO
   return rows;
 }
 
-std::vector<LedgerRow> measure_ledger(SimdTarget t, const Scenes& s, const Report& r, const MeasureOptions& o) {
+std::vector<LedgerRow> measure_ledger(SimdTarget t, const Scenes& s, const MeasureOptions& o) {
   const auto m = measure_interleaved(
       {springbok_run("3x3x3 lattice, ledger", s.l3, {t, 1, true}), springbok_run("3x3x3 lattice", s.l3, {t, 1}),
-       springbok_run("10x10x10 lattice, ledger", s.l10, {t, 1, true}),
-       springbok_run("10x10x10 lattice", s.l10, {t, 1})},
+       naive_run("3x3x3 lattice", s.l3), springbok_run("10x10x10 lattice, ledger", s.l10, {t, 1, true}),
+       springbok_run("10x10x10 lattice", s.l10, {t, 1}), naive_run("10x10x10 lattice", s.l10)},
       o);
   std::vector<LedgerRow> rows;
   const std::string scenes[2] = {"3x3x3 lattice", "10x10x10 lattice"};
   for (std::size_t k = 0; k < 2; ++k) {
     LedgerRow l;
     l.scene = scenes[k];
-    l.with_ledger = m[2 * k];
-    l.without = m[2 * k + 1];
+    l.with_ledger = m[3 * k];
+    l.without = m[3 * k + 1];
     l.cost = l.with_ledger.median > 0.0 ? l.without.median / l.with_ledger.median - 1.0 : 0.0;
-    if (const Measurement* n = naive_of(r, scenes[k])) l.vs_naive = l.with_ledger.median / n->median;
+    if (m[3 * k + 2].median > 0.0) l.vs_naive = l.with_ledger.median / m[3 * k + 2].median;
     rows.push_back(l);
   }
   return rows;
@@ -253,7 +250,7 @@ Report standard_report(const StandardOptions& so) {
   const std::vector<SimdTarget> targets = so.only ? std::vector<SimdTarget>{*so.only} : available_simd_targets();
   for (const SimdTarget t : targets) {
     say(name_of(t) + ": every scene, 1 and 2 threads");
-    r.tables.push_back(measure_target(t, s, r, o));
+    r.tables.push_back(measure_target(t, s, o));
     if (simd_target_lanes(t) > 1) {
       say(name_of(t) + ": the same-shape batch with fewer robots per register");
       const std::vector<LaneRow> lanes = measure_lanes(t, s, o);
@@ -261,7 +258,7 @@ Report standard_report(const StandardOptions& so) {
     }
   }
   say(name_of(r.simd) + ": the energy ledger's cost");
-  r.ledger = measure_ledger(r.simd, s, r, o);
+  r.ledger = measure_ledger(r.simd, s, o);
   say(name_of(r.simd) + ": feature costs, 10x10x10 lattice");
   r.features = measure_features(r.simd, s, o);
   say(name_of(r.simd) + ": 10x10x10 lattice beside a process spinning on core 0");
