@@ -12,6 +12,8 @@
 #                        byte of Model, StepScratch and State (memory_field_list).
 #  naive_check           prints how far the naive baseline's trajectory is from
 #                        springbok's on the bouncing cube (not a test).
+#  batch_run             the same-shape batch once, on a given target and width,
+#                        for instruction counts under callgrind (not a test).
 find_package(benchmark REQUIRED)
 
 # how this library is compiled, for the report's "machine" section
@@ -48,6 +50,10 @@ set_tests_properties(step_allocations memory_field_list PROPERTIES LABELS bench 
 
 add_executable(naive_check naive_check.cpp)
 target_link_libraries(naive_check PRIVATE springbok_bench)
+
+# the same-shape batch once, for counting instructions under callgrind
+add_executable(batch_run batch_run.cpp)
+target_link_libraries(batch_run PRIVATE springbok_bench)
 
 # the master's dispatch cost with synthetic evaluations, under mpirun (docs/SCALING.md)
 add_executable(springbok_dispatch_bench dispatch_bench.cpp)
