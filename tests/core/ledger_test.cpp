@@ -16,6 +16,7 @@
 #include "core/state.hpp"
 #include "core/step.hpp"
 #include "tests/core/integrators.hpp"
+#include "tests/core/test_models.hpp"
 
 namespace springbok {
 namespace {
@@ -23,22 +24,11 @@ namespace {
 // A breathing, dragged lattice of 2,176 springs pressed into the ground, with a
 // cable in every five springs: every spring region and several ledger blocks.
 ModelSpec lattice(Integrator integrator) {
-  ModelSpec spec;
-  spec.sim.duration = integrator == Integrator::implicit_euler ? 0.002 : 0.01;
+  ModelSpec spec = testing::pressed_lattice({6, 5, 4}, 0.1999, {0.2, 0.1, 0.0},
+                                            integrator == Integrator::implicit_euler ? 0.002 : 0.01);
   spec.sim.integrator = integrator;
-  spec.sim.damping = 0.999;
   spec.sim.drag = 0.1;
-  spec.ground.enabled = true;
-  LatticeParams l;
-  l.cells = {6, 5, 4};
-  l.center = {0.0, 0.0, 0.1999};
-  l.velocity = {0.2, 0.1, 0.0};
-  l.material.amplitude = 0.1;
-  add_lattice(spec, l);
-  for (std::size_t s = 0; s < spec.springs.size(); ++s) {
-    spec.springs[s].phase = 0.01 * static_cast<double>(s);
-    spec.springs[s].cable = s % 5 == 0;
-  }
+  for (std::size_t s = 0; s < spec.springs.size(); s += 5) spec.springs[s].cable = true;
   return spec;
 }
 

@@ -18,6 +18,7 @@
 #include "core/step.hpp"
 #include "tests/core/feature_sets.hpp"
 #include "tests/core/integrators.hpp"
+#include "tests/core/test_models.hpp"
 
 namespace springbok {
 namespace {
@@ -67,18 +68,7 @@ std::vector<Scene> scenes(Integrator integrator) {
   add_cube(cube, c);
   out.push_back({"notes_cube", cube});
   if (integrator != Integrator::implicit_euler) {
-    ModelSpec lattice;
-    lattice.sim.duration = 0.003;
-    lattice.sim.damping = 0.999;
-    lattice.ground.enabled = true;
-    LatticeParams l;
-    l.cells = {10, 10, 10};
-    l.center = {0.0, 0.0, 0.4999};
-    l.velocity = {0.2, 0.0, 0.0};
-    l.material.amplitude = 0.1;
-    add_lattice(lattice, l);
-    for (std::size_t s = 0; s < lattice.springs.size(); ++s) lattice.springs[s].phase = 0.01 * s;
-    out.push_back({"lattice_10_two_threads", lattice, 2});
+    out.push_back({"lattice_10_two_threads", testing::pressed_lattice({10, 10, 10}, 0.4999, {0.2, 0.0, 0.0}, 0.003), 2});
   }
   for (Scene& s : out) s.spec.sim.integrator = integrator;
   return out;

@@ -1,6 +1,9 @@
 // Small models the physics tests share.
 #pragma once
 
+#include <array>
+#include <cstddef>
+
 #include "core/model.hpp"
 #include "core/model_spec.hpp"
 #include "core/primitives.hpp"
@@ -38,6 +41,24 @@ inline ModelSpec notes_cube(double bottom, double duration, double dt = 1e-4) {
   CubeParams cube;
   cube.center = {0.0, 0.0, bottom + 0.05};
   add_cube(spec, cube);
+  return spec;
+}
+
+// A lattice whose bottom face sits 0.1 mm into the ground (`height`: its
+// centre), moving at `velocity`, damped, breathing (b = 0.1, spring s at phase
+// 0.01 s): contact, friction and every spring region from the first step.
+inline ModelSpec pressed_lattice(std::array<int, 3> cells, double height, Vec3 velocity, double duration) {
+  ModelSpec spec;
+  spec.sim.duration = duration;
+  spec.sim.damping = 0.999;
+  spec.ground.enabled = true;
+  LatticeParams l;
+  l.cells = cells;
+  l.center = {0.0, 0.0, height};
+  l.velocity = velocity;
+  l.material.amplitude = 0.1;
+  add_lattice(spec, l);
+  for (std::size_t s = 0; s < spec.springs.size(); ++s) spec.springs[s].phase = 0.01 * static_cast<double>(s);
   return spec;
 }
 
