@@ -12,8 +12,11 @@
 #                        byte of Model, StepScratch and State (memory_field_list).
 #  naive_check           prints how far the naive baseline's trajectory is from
 #                        springbok's on the bouncing cube (not a test).
-#  batch_run             the same-shape batch once, on a given target and width,
-#                        for instruction counts under callgrind (not a test).
+#  fixed_run             a fixed amount of stepping (the same-shape batch on a given
+#                        target and width; the 3x3x3 lattice with or without the
+#                        ledger), for instruction counts under callgrind (not a test).
+#  materials_batch       robot-seconds per second of 64 materials genomes on a solid
+#                        N^3 block, with what earlier builds have too (not a test).
 find_package(benchmark REQUIRED)
 
 # how this library is compiled, for the report's "machine" section
@@ -51,9 +54,13 @@ set_tests_properties(step_allocations memory_field_list PROPERTIES LABELS bench 
 add_executable(naive_check naive_check.cpp)
 target_link_libraries(naive_check PRIVATE springbok_bench)
 
-# the same-shape batch once, for counting instructions under callgrind
-add_executable(batch_run batch_run.cpp)
-target_link_libraries(batch_run PRIVATE springbok_bench)
+# a fixed amount of stepping, for counting instructions under callgrind
+add_executable(fixed_run fixed_run.cpp)
+target_link_libraries(fixed_run PRIVATE springbok_bench)
+
+# a materials population on a solid block through the evolution path, timed
+add_executable(materials_batch materials_batch.cpp)
+target_link_libraries(materials_batch PRIVATE springbok_evolution)
 
 # the master's dispatch cost with synthetic evaluations, under mpirun (docs/SCALING.md)
 add_executable(springbok_dispatch_bench dispatch_bench.cpp)

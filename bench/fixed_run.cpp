@@ -1,0 +1,77 @@
+// A fixed amount of stepping, to count instructions of under
+// valgrind --tool=callgrind where wall times are too noisy
+// (docs/PERFORMANCE.md). Two spans of simulated time and the difference of
+// their counts cancel the start-up:
+//   fixed_run batch TARGET LANES SECONDS   the same-shape batch of `springbok bench`
+//                                          (64 3x3x3 robots), 1 thread, LANES robots per register
+//   fixed_run ledger TARGET SECONDS on|off the bench's 3x3x3 lattice through run(), with
+//                                          the energy ledger on or off
+// e.g. valgrind --tool=callgrind build/bench/fixed_run batch avx2 4 0.01
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "bench/bench_scenes.hpp"
+#include "core/batch.hpp"
+#include "core/model.hpp"
+#include "core/simd_target.hpp"
+#include "core/simulation.hpp"
+#include "core/state.hpp"
+
+namespace {
+
+using namespace springbok;
+
+double batch(SimdTarget target, std::size_t lanes, double seconds) {
+  BatchOptions o;
+  o.threads = 1;
+  o.simd = target;
+  o.max_lanes = lanes;
+  o.share_lanes = lanes != 1;
+  std::vector<Model> models;
+  std::vector<State> states;
+  for (ModelSpec& spec : bench::batch_3(64)) {
+    spec.sim.duration = seconds;
+    models.push_back(build_model(spec));
+    states.push_back(initial_state(spec));
+  }
+  return evaluate_batch(models, states, o)[0].displacement;
+}
+
+double ledger(SimdTarget target, double seconds, bool on) {
+  ModelSpec spec = bench::lattice_3();
+  spec.sim.duration = seconds;
+  const Model model = build_model(spec);
+  State state = initial_state(spec);
+  RunOptions o;
+  o.threads = 1;
+  o.simd = target;
+  o.track_energy = on;
+  return run(model, state, o).displacement;
+}
+
+int usage() {
+  std::fprintf(stderr, "usage: fixed_run batch TARGET LANES SECONDS | fixed_run ledger TARGET SECONDS on|off\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 5) return usage();
+  try {
+    const std::string what = argv[1];
+    const SimdTarget target = parse_simd_target(argv[2], "TARGET");
+    double moved = 0.0;
+    if (what == "batch") moved = batch(target, std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]));
+    else if (what == "ledger" && (std::string(argv[4]) == "on" || std::string(argv[4]) == "off"))
+      moved = ledger(target, std::atof(argv[3]), std::string(argv[4]) == "on");
+    else return usage();
+    std::printf("%s: robot 0 moved %.17g m\n", what.c_str(), moved);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fixed_run: %s\n", e.what());
+    return 2;
+  }
+}
