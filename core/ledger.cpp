@@ -11,8 +11,24 @@
 #include "core/model.hpp"
 #include "core/scratch.hpp"
 #include "core/state.hpp"
+#include "core/step.hpp"
 
 namespace springbok {
+
+namespace {
+
+// v[0 .. n) added in eight interleaved partial sums, which need not wait for
+// each other, then pairwise: one fixed order, compiled once for every target.
+double sum_of(const double* v, std::size_t n) {
+  double part[8] = {};
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (std::size_t j = 0; j < 8; ++j) part[j] += v[i + j];
+  for (std::size_t j = 0; i + j < n; ++j) part[j] += v[i + j];
+  return ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
+}
+
+}  // namespace
 
 RunLedger::RunLedger(const Model& m, const State& st, const RunOptions& o, StepScratch& s)
     : model_(m), options_(o) {
@@ -32,31 +48,39 @@ RunLedger::RunLedger(const Model& m, const State& st, const RunOptions& o, StepS
 RunLedger::Pending RunLedger::sums_of(const State& st, StepScratch& s) const {
   const bool springs = s.spring_ledger_time != st.t, masses = s.mass_ledger_time != st.t;
   if (springs || masses) s.kernels->measure(lanes_of(model_), st, s, springs, masses);
-  return {st.t, true, mass_ledger(s), spring_ledger(s)};
+  return {st.t, true, true, mass_ledger(s), spring_ledger(s)};
 }
 
 void RunLedger::before_step(const State& st, StepScratch& s) {
-  // the masses now; the springs are measured by the step's first force
-  // evaluation, which has their lengths at hand, unless they were measured
-  // already (Verlet reusing its forces: its previous end evaluation did)
+  // the springs are measured by the step's first force evaluation, which has
+  // their lengths at hand, unless they were measured already (Verlet reusing
+  // its forces: its previous end evaluation did); the masses by the step where
+  // its mass pass reads them, else now
   start_.t = st.t;
-  start_.measured = s.spring_ledger_time == st.t;
-  s.kernels->measure(lanes_of(model_), st, s, false, true);
-  start_.masses = mass_ledger(s);
-  if (start_.measured) start_.springs = spring_ledger(s);
+  start_.springs_measured = s.spring_ledger_time == st.t;
+  start_.masses_measured = !step_measures_masses(model_.sim.integrator);
+  if (start_.springs_measured) start_.springs = spring_ledger(s);
+  if (start_.masses_measured) {
+    s.kernels->measure(lanes_of(model_), st, s, false, true);
+    start_.masses = mass_ledger(s);
+  }
 }
 
 std::string RunLedger::after_step(const State&, const StepScratch& s) {
   std::string cause;
   // the state the step started from, unless a frame closed it already
   if (start_.t > last_.t) {
-    if (!start_.measured) {
+    if (!start_.springs_measured) {
       assert(s.spring_ledger_time == start_.t);
       start_.springs = spring_ledger(s);
     }
+    if (!start_.masses_measured) {
+      assert(s.mass_ledger_time == start_.t);
+      start_.masses = mass_ledger(s);
+    }
     cause = close(start_);
   }
-  for (std::size_t i = 0; i < model_.n_masses; ++i) stepped_ += s.dissipated[i];
+  stepped_ += sum_of(s.dissipated.data(), model_.n_masses);
   return cause;
 }
 

@@ -1,8 +1,9 @@
 // The energy ledger of one run: E(t) + dissipated(t) - actuation(t) stays E(0).
-// Each state's sample is put together from its masses' terms (measured before
-// the step that leaves it, several masses per register), the springs' terms
-// that the step's first force evaluation leaves in the scratch
-// (core/lane_kernel.hpp: the spring pass has every length at hand), and the
+// Each state's sample is put together from the springs' terms that the step's
+// first force evaluation leaves in the scratch (core/lane_kernel.hpp: the
+// spring pass has every length at hand), its masses' terms (left by the mass
+// pass of symplectic Euler, which reads every mass of the state, or measured
+// before the step, several masses per register: step_measures_masses), and the
 // energy friction and damping removed during the steps. Drag and actuation powers are integrated by the
 // trapezoidal rule. A state's sample is thus complete one step after it; a
 // frame, the end of the run or an integrator that leaves no terms has its
@@ -39,7 +40,8 @@ class RunLedger {
  private:
   struct Pending {
     double t = -1.0;
-    bool measured = false;  // before the step (Verlet reusing its forces leaves no terms)
+    bool springs_measured = false;  // before the step (Verlet reusing its forces leaves no terms)
+    bool masses_measured = false;   // before the step (the step does not measure them)
     MassLedger masses;
     SpringLedger springs;
   };

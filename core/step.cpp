@@ -234,6 +234,8 @@ int step(const LaneView& v, State& st, StepScratch& s, bool track_energy) {
   return evaluations;
 }
 
+bool step_measures_masses(Integrator integrator) { return integrator == Integrator::symplectic_euler; }
+
 int step(const Model& m, State& st, StepScratch& s, bool track_energy) {
   return step(lanes_of(m), st, s, track_energy);
 }

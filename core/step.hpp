@@ -19,13 +19,19 @@ struct StepScratch;
 // removed by friction and damping is left per node in scratch.dissipated and,
 // when the scratch was made with the ledger on, the springs' ledger terms of
 // the state the step started from (or, for Verlet reusing its forces, of the
-// state it ends at) in scratch (StepScratch::ledger_time). Returns the number
-// of force evaluations the step made.
+// state it ends at) in scratch (StepScratch::spring_ledger_time); where
+// step_measures_masses, the masses' terms of that state too. Returns the
+// number of force evaluations the step made.
 int step(const Model& model, State& state, StepScratch& scratch, bool track_energy);
 
 // The same for W robots side by side (core/lane_view.hpp); the state holds
 // them side by side too. Implicit Euler steps one model only (width 1).
 int step(const LaneView& view, State& state, StepScratch& scratch, bool track_energy);
+
+// Whether a step with the ledger on leaves the masses' ledger terms of the
+// state it starts from in the scratch (symplectic Euler: its mass pass reads
+// every mass of that state), so that nobody needs to measure them before.
+bool step_measures_masses(Integrator integrator);
 
 // Whether robots of this integrator can be stepped side by side.
 bool steps_side_by_side(Integrator integrator);
