@@ -6,6 +6,8 @@
 //                                          (64 3x3x3 robots), 1 thread, LANES robots per register
 //   fixed_run ledger TARGET SECONDS on|off the bench's 3x3x3 lattice through run(), with
 //                                          the energy ledger on or off
+//   fixed_run lattice TARGET THREADS SECONDS the bench's 10x10x10 lattice through run(), without
+//                                          the ledger, on THREADS threads
 // e.g. valgrind --tool=callgrind build/bench/fixed_run batch avx2 4 0.01
 #include <cstdio>
 #include <cstdlib>
@@ -52,8 +54,22 @@ double ledger(SimdTarget target, double seconds, bool on) {
   return run(model, state, o).displacement;
 }
 
+double lattice(SimdTarget target, int threads, double seconds) {
+  ModelSpec spec = bench::lattice_10();
+  spec.sim.duration = seconds;
+  const Model model = build_model(spec);
+  State state = initial_state(spec);
+  RunOptions o;
+  o.threads = threads;
+  o.simd = target;
+  o.track_energy = false;
+  return run(model, state, o).displacement;
+}
+
 int usage() {
-  std::fprintf(stderr, "usage: fixed_run batch TARGET LANES SECONDS | fixed_run ledger TARGET SECONDS on|off\n");
+  std::fprintf(stderr,
+               "usage: fixed_run batch TARGET LANES SECONDS | fixed_run ledger TARGET SECONDS on|off |"
+               " fixed_run lattice TARGET THREADS SECONDS\n");
   return 2;
 }
 
@@ -68,6 +84,8 @@ int main(int argc, char** argv) {
     if (what == "batch") moved = batch(target, std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]));
     else if (what == "ledger" && (std::string(argv[4]) == "on" || std::string(argv[4]) == "off"))
       moved = ledger(target, std::atof(argv[3]), std::string(argv[4]) == "on");
+    else if (what == "lattice")
+      moved = lattice(target, std::atoi(argv[3]), std::atof(argv[4]));
     else return usage();
     std::printf("%s: robot 0 moved %.17g m\n", what.c_str(), moved);
   } catch (const std::exception& e) {

@@ -284,10 +284,16 @@ unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::si
   for (std::size_t begin = first; begin < last; begin += kLedgerBlock) {
     MassBlockSums<L> block(law);
     const std::size_t end = std::min(last, begin + kLedgerBlock);
-    std::size_t i = begin, r = 0;
-    for (; i + L <= end; i += L, r = (r + 1) % block.kRegisters)
+    const auto full = [&](std::size_t i, std::size_t r) HWY_INLINE_LAMBDA {
       sane = hn::And(sane, symplectic_lanes<Ground, Friction, Drag, Damping, Track, Momentum>(
                                d, pull(i, L), a, i, law, bounds, block.sums[r]));
+    };
+    // eight masses at a time, register r into sums r (indices the compiler
+    // knows keep the sums in registers), then what is left
+    std::size_t i = begin, r = 0;
+    for (; i + 8 <= end; i += 8)
+      for (std::size_t k = 0; k < block.kRegisters; ++k) full(i + L * k, k);
+    for (; r < block.kRegisters && i + L <= end; ++r, i += L) full(i, r);
     if (i < end) {
       PaddedMasses<L> tail(a, i, end - i);
       const M<Tag<L>> stayed = symplectic_lanes<Ground, Friction, Drag, Damping, Track, Momentum>(

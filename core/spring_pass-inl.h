@@ -26,12 +26,53 @@ struct SpringSums {
   V<D> energy, tension_rs, tension_rc;  // (core/spring_law.hpp)
 };
 
-// L springs whose ends a sit at positions [ea, ea + L) and ends b at
-// [eb, eb + L), their parameters and outputs at [p, p + L); with the ledger,
-// their energy and power added to `sums`.
+// The positions of the ends a and b of L springs.
+template <class D>
+struct SpringEnds {
+  V<D> xa, ya, za, xb, yb, zb;
+};
+
+// Ends a at positions [ea, ea + L), ends b at [eb, eb + L): one load per coordinate.
+template <class D>
+HWY_INLINE SpringEnds<D> ends_at(D d, const SpringPass& in, std::size_t ea, std::size_t eb) {
+  return {hn::LoadU(d, in.x + ea), hn::LoadU(d, in.y + ea), hn::LoadU(d, in.z + ea),
+          hn::LoadU(d, in.x + eb), hn::LoadU(d, in.y + eb), hn::LoadU(d, in.z + eb)};
+}
+
+// Width 1: the ends of slots [p, p + L), one run of consecutive ends.
+template <class D>
+HWY_INLINE SpringEnds<D> run_ends(D d, const SpringPass& in, std::size_t p) {
+  return ends_at(d, in, static_cast<std::size_t>(in.a[p]), static_cast<std::size_t>(in.b[p]));
+}
+
+// One coordinate of N slots whose ends come in runs of R consecutive masses
+// (R < N: several runs), ends[0], ends[R], ... the first end of each: each
+// run's R lanes loaded at once, the halves put together (a gather costs more
+// on some CPUs than these loads). Combine is found by argument-dependent
+// lookup: the scalar target, which has none, never gets here.
+template <std::size_t R, std::size_t N>
+HWY_INLINE V<Tag<N>> run_pieces(const double* coord, const std::int32_t* ends) {
+  if constexpr (N == R) {
+    return hn::LoadU(Tag<N>(), coord + ends[0]);
+  } else {
+    return Combine(Tag<N>(), run_pieces<R, N / 2>(coord, ends + N / 2), run_pieces<R, N / 2>(coord, ends));
+  }
+}
+
+// Width 1: the ends of slots [p, p + L) of L / R runs of R.
+template <std::size_t R, class D>
+HWY_INLINE SpringEnds<D> pieced_ends(D, const SpringPass& in, std::size_t p) {
+  constexpr std::size_t L = hn::MaxLanes(D());
+  const std::int32_t *a = in.a + p, *b = in.b + p;
+  return {run_pieces<R, L>(in.x, a), run_pieces<R, L>(in.y, a), run_pieces<R, L>(in.z, a),
+          run_pieces<R, L>(in.x, b), run_pieces<R, L>(in.y, b), run_pieces<R, L>(in.z, b)};
+}
+
+// L springs with those ends, their parameters and outputs at [p, p + L); with
+// the ledger, their energy and power added to `sums`.
 template <bool Breathing, bool Cables, bool Ledger, class D>
-HWY_INLINE void spring_lanes(D d, const SpringPass& in, std::size_t ea, std::size_t eb,
-                             std::size_t p, SpringSums<D>& sums) {
+HWY_INLINE void spring_lanes(D d, const SpringPass& in, const SpringEnds<D>& e, std::size_t p,
+                             SpringSums<D>& sums) {
   V<D> l0 = hn::LoadU(d, in.rest + p), rs = l0, rc = l0;
   if constexpr (Breathing) {
     rs = hn::LoadU(d, in.rest_sin + p);
@@ -40,10 +81,8 @@ HWY_INLINE void spring_lanes(D d, const SpringPass& in, std::size_t ea, std::siz
   }
   M<D> cable = hn::FirstN(d, 0);
   if constexpr (Cables) cable = hn::Ne(hn::LoadU(d, in.cable + p), hn::Zero(d));
-  const SpringTerms<V<D>> s = spring_terms<Cables>(
-      hn::LoadU(d, in.x + ea), hn::LoadU(d, in.y + ea), hn::LoadU(d, in.z + ea),
-      hn::LoadU(d, in.x + eb), hn::LoadU(d, in.y + eb), hn::LoadU(d, in.z + eb),
-      hn::LoadU(d, in.k + p), l0, cable);
+  const SpringTerms<V<D>> s =
+      spring_terms<Cables>(e.xa, e.ya, e.za, e.xb, e.yb, e.zb, hn::LoadU(d, in.k + p), l0, cable);
   hn::StoreU(Mul(s.per_length, s.dx), d, in.fx + p);
   hn::StoreU(Mul(s.per_length, s.dy), d, in.fy + p);
   hn::StoreU(Mul(s.per_length, s.dz), d, in.fz + p);
@@ -51,6 +90,11 @@ HWY_INLINE void spring_lanes(D d, const SpringPass& in, std::size_t ea, std::siz
     add_spring_energy(sums.energy, s);
     if constexpr (Breathing) add_actuation_terms(sums.tension_rs, sums.tension_rc, s, rs, rc);
   }
+}
+
+template <class D>
+HWY_INLINE SpringSums<D> no_spring_sums(D d) {
+  return {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
 }
 
 // v[0 .. n) added pairwise, neighbours first (n a power of two).
@@ -61,39 +105,71 @@ HWY_INLINE double pairwise_sum(double (&v)[N]) {
   return v[0];
 }
 
-// Width 1: the runs of R springs from slot `begin`, each as R / L registers of
-// L springs. Without the ledger, thread `me` of `threads` takes its share of
-// the runs; with it, its share of the region's blocks, whose sums (one partial
-// sum per position in the run, added pairwise: the same on every width) go to
-// in.ledger from block `first_block` on.
+// Width 1: the region of `runs` runs of R springs from slot `begin`, in
+// registers of L = kMaxWidth consecutive slots: a register inside one run
+// loads its ends with one load per coordinate, one that spans several runs
+// (R < L) puts them together run by run, and slots after the last full register go one at a
+// time. Without the ledger, thread `me` of `threads` takes its share of the
+// registers; with it, its share of the region's blocks of kLedgerBlock slots,
+// whose sums go to in.ledger from block `first_block` on: eight partial sums
+// per block, slot s in sum (s - begin) mod 8, added pairwise, which every
+// width computes alike.
 template <std::size_t R, bool Breathing, bool Cables, bool Ledger>
 HWY_INLINE void spring_runs(const SpringPass& pass, std::size_t begin, std::size_t runs,
                             std::size_t first_block, std::size_t me, std::size_t threads) {
-  constexpr std::size_t L = std::min(R, kMaxWidth), kRegisters = R / L;
+  constexpr std::size_t L = kMaxWidth, kRegisters = 8 / L;
   const Tag<L> d;
   const SpringPass in = pass;
-  const auto run = [&](std::size_t q, SpringSums<Tag<L>> (&sums)[kRegisters]) HWY_INLINE_LAMBDA {
-    for (std::size_t c = 0; c < kRegisters; ++c) {
-      const std::size_t p = begin + R * q + L * c;
-      spring_lanes<Breathing, Cables, Ledger>(d, in, static_cast<std::size_t>(in.a[p]),
-                                              static_cast<std::size_t>(in.b[p]), p, sums[c]);
-    }
+  const std::size_t slots = R * runs, full = slots / L * L;
+  const auto lanes = [&](std::size_t p, SpringSums<Tag<L>>& sums) HWY_INLINE_LAMBDA {
+    if constexpr (R >= L) spring_lanes<Breathing, Cables, Ledger>(d, in, run_ends(d, in, p), p, sums);
+    else spring_lanes<Breathing, Cables, Ledger>(d, in, pieced_ends<R>(d, in, p), p, sums);
   };
-  SpringSums<Tag<L>> sums[kRegisters];
+  const auto one = [&](std::size_t p) HWY_INLINE_LAMBDA {
+    const Tag<1> d1;
+    SpringSums<Tag<1>> sums = no_spring_sums(d1);
+    spring_lanes<Breathing, Cables, Ledger>(d1, in, run_ends(d1, in, p), p, sums);
+    return sums;
+  };
   if constexpr (!Ledger) {
-    for (std::size_t q = runs * me / threads; q < runs * (me + 1) / threads; ++q) run(q, sums);
+    SpringSums<Tag<L>> unused;
+    const std::size_t registers = full / L;
+    for (std::size_t q = registers * me / threads; q < registers * (me + 1) / threads; ++q)
+      lanes(begin + L * q, unused);
+    if (me + 1 == threads)
+      for (std::size_t p = begin + full; p < begin + slots; ++p) one(p);
   } else {
-    constexpr std::size_t kRunsPerBlock = kLedgerBlock / R;
-    const std::size_t blocks = blocks_of(runs, kRunsPerBlock);
+    const std::size_t blocks = blocks_of(slots, kLedgerBlock);
     for (std::size_t block = blocks * me / threads; block < blocks * (me + 1) / threads; ++block) {
-      for (auto& s : sums) s = {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
-      const std::size_t last = std::min(runs, (block + 1) * kRunsPerBlock);
-      for (std::size_t q = block * kRunsPerBlock; q < last; ++q) run(q, sums);
-      double energy[R], rs[R], rc[R];
-      for (std::size_t c = 0; c < kRegisters; ++c) {
-        hn::StoreU(sums[c].energy, d, energy + L * c);
-        hn::StoreU(sums[c].tension_rs, d, rs + L * c);
-        hn::StoreU(sums[c].tension_rc, d, rc + L * c);
+      SpringSums<Tag<L>> sums[kRegisters];
+      for (auto& t : sums) t = no_spring_sums(d);
+      const std::size_t first = begin + kLedgerBlock * block;
+      const std::size_t last = std::min(begin + slots, first + kLedgerBlock);
+      // eight slots at a time, register r into sums[r] (indices the compiler
+      // knows keep the sums in registers)
+      const std::size_t full_end = std::min(last, begin + full);
+      std::size_t p = first;
+      for (; p + 8 <= full_end; p += 8)
+        for (std::size_t r = 0; r < kRegisters; ++r) lanes(p + L * r, sums[r]);
+      for (std::size_t r = 0; r < kRegisters; ++r)
+        if (p < full_end) {
+          lanes(p, sums[r]);
+          p += L;
+        }
+      double energy[8], rs[8], rc[8];
+      for (std::size_t r = 0; r < kRegisters; ++r) {
+        hn::StoreU(sums[r].energy, d, energy + L * r);
+        hn::StoreU(sums[r].tension_rs, d, rs + L * r);
+        hn::StoreU(sums[r].tension_rc, d, rc + L * r);
+      }
+      // the slots one at a time (a partial sum is never -0, so 0 + x then
+      // adding it gives the bits of adding x)
+      for (; p < last; ++p) {
+        const SpringSums<Tag<1>> t = one(p);
+        const std::size_t k = (p - begin) % 8;
+        energy[k] += hn::GetLane(t.energy);
+        rs[k] += hn::GetLane(t.tension_rs);
+        rc[k] += hn::GetLane(t.tension_rc);
       }
       double* out = in.ledger + kSpringTerms * (first_block + block);
       out[0] = 0.5 * pairwise_sum(energy);
@@ -119,8 +195,9 @@ void spring_pass(const Model& m, const SpringPass& pass, std::size_t me, std::si
     SpringSums<Tag<W>> unused;
     const std::size_t ns = m.n_springs;
     for (std::size_t s = ns * me / threads; s < ns * (me + 1) / threads; ++s)
-      spring_lanes<Breathing, Cables, false>(d, in, W * static_cast<std::size_t>(in.a[s]),
-                                             W * static_cast<std::size_t>(in.b[s]), W * s, unused);
+      spring_lanes<Breathing, Cables, false>(
+          d, in, ends_at(d, in, W * static_cast<std::size_t>(in.a[s]), W * static_cast<std::size_t>(in.b[s])),
+          W * s, unused);
   }
 }
 

@@ -82,15 +82,29 @@ TEST_P(Ledger, SameBitsOnEveryTargetThreadCountAndWithFrames) {
   expect_same_ledger_everywhere(lattice(GetParam()));
 }
 
-// Verlet keeps its end-of-step forces when nothing changes them afterwards:
-// the state a step starts from was then measured by the step before.
-TEST(Ledger, VerletReusingItsForcesKeepsTheSameBits) {
-  ModelSpec spec = lattice(Integrator::verlet);
+// The lattice in free flight: nothing dissipates and momentum is conserved.
+ModelSpec free_lattice(Integrator integrator) {
+  ModelSpec spec = lattice(integrator);
   spec.ground.enabled = false;
   spec.sim.gravity = {0.0, 0.0, 0.0};
   spec.sim.damping = 1.0;
   spec.sim.drag = 0.0;
+  return spec;
+}
+
+// Verlet keeps its end-of-step forces when nothing changes them afterwards:
+// the state a step starts from was then measured by the step before.
+TEST(Ledger, VerletReusingItsForcesKeepsTheSameBits) { expect_same_ledger_everywhere(free_lattice(Integrator::verlet)); }
+
+// Symplectic Euler's mass pass sums the momentum too where it is conserved.
+TEST(Ledger, SymplecticEulerInFreeFlightKeepsTheSameBits) {
+  const ModelSpec spec = free_lattice(Integrator::symplectic_euler);
   expect_same_ledger_everywhere(spec);
+  State state = initial_state(spec);
+  RunOptions o;
+  const RunResult r = run(build_model(spec), state, o);
+  EXPECT_TRUE(std::isfinite(r.momentum_drift));
+  EXPECT_LT(r.momentum_drift, 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Ledger, ::testing::ValuesIn(testing::kAllIntegrators),
