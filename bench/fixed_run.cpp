@@ -42,27 +42,15 @@ double batch(SimdTarget target, std::size_t lanes, double seconds) {
   return evaluate_batch(models, states, o)[0].displacement;
 }
 
-double ledger(SimdTarget target, double seconds, bool on) {
-  ModelSpec spec = bench::lattice_3();
-  spec.sim.duration = seconds;
-  const Model model = build_model(spec);
-  State state = initial_state(spec);
-  RunOptions o;
-  o.threads = 1;
-  o.simd = target;
-  o.track_energy = on;
-  return run(model, state, o).displacement;
-}
-
-double lattice(SimdTarget target, int threads, double seconds) {
-  ModelSpec spec = bench::lattice_10();
+// A lattice through run(), for `seconds` of simulated time.
+double lattice(ModelSpec spec, SimdTarget target, int threads, double seconds, bool ledger) {
   spec.sim.duration = seconds;
   const Model model = build_model(spec);
   State state = initial_state(spec);
   RunOptions o;
   o.threads = threads;
   o.simd = target;
-  o.track_energy = false;
+  o.track_energy = ledger;
   return run(model, state, o).displacement;
 }
 
@@ -83,9 +71,9 @@ int main(int argc, char** argv) {
     double moved = 0.0;
     if (what == "batch") moved = batch(target, std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]));
     else if (what == "ledger" && (std::string(argv[4]) == "on" || std::string(argv[4]) == "off"))
-      moved = ledger(target, std::atof(argv[3]), std::string(argv[4]) == "on");
+      moved = lattice(bench::lattice_3(), target, 1, std::atof(argv[3]), std::string(argv[4]) == "on");
     else if (what == "lattice")
-      moved = lattice(target, std::atoi(argv[3]), std::atof(argv[4]));
+      moved = lattice(bench::lattice_10(), target, std::atoi(argv[3]), std::atof(argv[4]), false);
     else return usage();
     std::printf("%s: robot 0 moved %.17g m\n", what.c_str(), moved);
   } catch (const std::exception& e) {
