@@ -19,12 +19,6 @@
 #                        N^3 block, with what earlier builds have too (not a test).
 find_package(benchmark REQUIRED)
 
-# how this library is compiled, for the report's "machine" section
-string(TOUPPER "${CMAKE_BUILD_TYPE}" _springbok_bt)
-get_property(_springbok_opts DIRECTORY PROPERTY COMPILE_OPTIONS)
-list(JOIN _springbok_opts " " _springbok_opts)
-set(SPRINGBOK_BENCH_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_springbok_bt}} ${_springbok_opts}")
-configure_file(bench_build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bench_build_info.hpp @ONLY)
 
 add_library(springbok_bench STATIC
   bench_scenes.cpp
@@ -36,8 +30,7 @@ add_library(springbok_bench STATIC
   machine.cpp
   report.cpp
 )
-target_include_directories(springbok_bench PUBLIC ${PROJECT_SOURCE_DIR}
-  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(springbok_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(springbok_bench PUBLIC springbok_core nlohmann_json::nlohmann_json
   PRIVATE springbok_evolution OpenMP::OpenMP_CXX)
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <thread>
 
-#include "bench_build_info.hpp"
+#include "core/build_info.hpp"
 
 namespace springbok::bench {
 
@@ -68,14 +68,9 @@ Machine this_machine() {
         simd += (simd.empty() ? "" : " ") + f;
     m.cpu_flags = simd;
   }
-#ifdef __VERSION__
-  m.compiler = __VERSION__;
-#if defined(__GNUC__) && !defined(__clang__)
-  m.compiler = "g++ " + m.compiler;
-#endif
-#endif
-  m.build_type = SPRINGBOK_BENCH_BUILD_TYPE;
-  m.build_flags = trim(SPRINGBOK_BENCH_BUILD_FLAGS);
+  m.compiler = build_info().compiler;
+  m.build_type = build_info().build_type;
+  m.build_flags = build_info().flags;
   {
     std::ifstream in("/etc/os-release");
     std::string line;

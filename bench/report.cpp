@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/build_info.hpp"
+
 namespace springbok::bench {
 
 namespace {
@@ -66,6 +68,7 @@ json to_json(const Report& r) {
       "symplectic Euler, dt 1e-4, double; ground (K_G 1e5) with friction (mu_s 1, mu_k 0.8), "
       "breathing (b in [0.05, 0.15], varied phases), damping 0.999, gravity";
   j["simd"] = name_of(r.simd);
+  for (const BuildField& f : build_fields(r.simd)) j["build"][std::string(f.name)] = f.value;
   j["options"] = {{"trials", r.options.trials},
                   {"target_trial_s", r.options.target_trial_s},
                   {"statistic", "median of interleaved trials"}};
@@ -229,7 +232,7 @@ std::string to_text(const Report& r) {
     << "simd      " << available_simd_target_names() << " (default " << name_of(r.simd) << ")\n"
     << "os        " << m.os << "\n"
     << "compiler  " << m.compiler << "\n"
-    << "build     " << m.build_type << ": " << m.build_flags << "\n"
+    << "build     " << version_line(r.simd) << ": " << m.build_flags << "\n"
     << "load      " << fmt("%.2f", r.load_before) << " before, " << fmt("%.2f", r.load_after)
     << " after (1-minute load average)\n"
     << "date      " << r.date << ", " << fmt("%.1f", r.total_wall_s) << " s\n";

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/build_info.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/step.hpp"
@@ -46,6 +47,7 @@ nlohmann::json summary_json(const Model& m, const RunResult& r, const RunContext
   j["spring_evals_per_s"] = r.spring_evals_per_s;
   j["threads"] = r.threads;
   j["simd"] = std::string(simd_target_name(r.simd));
+  for (const BuildField& f : build_fields(r.simd)) j["build"][std::string(f.name)] = f.value;
   return j;
 }
 

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/build_info.hpp"
+
 namespace springbok::h5 {
 
 // Owns one HDF5 id and closes it with the matching H5?close.
@@ -102,6 +104,14 @@ inline void write_string(hid_t owner, const char* name, const std::string& value
   check(H5Tset_cset(type.get(), H5T_CSET_UTF8), path, "cannot make a string type");
   const char* text = value.c_str();
   write_attribute(owner, name, type.get(), type.get(), {}, &text, path);
+}
+
+// The build that writes the file (core/build_info.hpp), as text attributes
+// springbok_version, springbok_commit, springbok_build_type, springbok_compiler
+// and springbok_simd (the target the process steps on).
+inline void write_build_attributes(hid_t owner, const std::string& path) {
+  for (const BuildField& f : build_fields(default_simd_target()))
+    write_string(owner, ("springbok_" + std::string(f.name)).c_str(), f.value, path);
 }
 
 inline void write_double(hid_t owner, const char* name, double value, const std::string& path) {

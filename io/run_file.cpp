@@ -1,7 +1,8 @@
 // On-disk layout (G generations, I islands, M migrations):
 //   root attributes: format = "springbok-run", format_version = 1,
 //     protocol_version, config_hash, config_source, config_text, genome_kind,
-//     seed, generation (the last one done), evaluations, complete (0/1)
+//     seed, generation (the last one done), evaluations, complete (0/1), and the
+//     build that wrote it: springbok_version, _commit, _build_type, _compiler, _simd
 //   /history/generation (G) int32, evaluations_total (G) uint64, invalid_total (G) uint64,
 //     champion_id (G) uint64, champion_fitness (G)
 //   /history/best, mean, diversity (G, I); evaluations, invalid, best_id (G, I) uint64;
@@ -164,6 +165,7 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   write_u64(root, "generation", r.checkpoint.archipelago.generation, path);
   write_u64(root, "evaluations", r.checkpoint.archipelago.evaluations, path);
   write_int(root, "complete", r.complete ? 1 : 0, path);
+  write_build_attributes(root, path);
   write_history(root, r, path);
   write_migrations(root, r, path);
   write_champion(root, r, path);

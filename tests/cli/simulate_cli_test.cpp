@@ -3,14 +3,17 @@
 // and the trajectory file.
 #include <hdf5.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
+#include "../root_attribute.hpp"
 
 namespace {
 
@@ -52,6 +55,23 @@ TEST(SimulateCli, JsonHasTheDocumentedFields) {
   EXPECT_EQ(j["steps"], 5000);
   EXPECT_NEAR(j["t_end"].get<double>(), 0.5, 1e-9);
   EXPECT_EQ(j["com_start"].size(), 3u);
+  for (const char* key : {"version", "commit", "build_type", "compiler", "simd"})
+    EXPECT_TRUE(j["build"].contains(key)) << key;
+  EXPECT_EQ(j["build"]["simd"], j["simd"]);
+  EXPECT_NE(springbok("--version").out.find("commit " + j["build"]["commit"].get<std::string>() + ","),
+            std::string::npos);
+}
+
+TEST(SimulateCli, VersionNamesTheBuildAndTheSimdTarget) {
+  const Outcome o = springbok("--version");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_TRUE(std::regex_match(
+      o.out, std::regex(R"(springbok \d+\.\d+\.\d+ \(commit ([0-9a-f]{12}(-dirty)?|unknown), \w+, .+, SIMD \w+\)\n)")))
+      << o.out;
+  setenv("SPRINGBOK_SIMD", "scalar", 1);  // the command inherits it
+  const Outcome scalar = springbok("--version");
+  unsetenv("SPRINGBOK_SIMD");
+  EXPECT_NE(scalar.out.find(", SIMD scalar)"), std::string::npos) << scalar.out;
 }
 
 TEST(SimulateCli, BuiltinDefaultIsTheWalkingCubeAndItWalks) {
@@ -132,6 +152,12 @@ TEST(SimulateCli, WritesTrajectoryWithFrameZeroAndEveryNthStep) {
   H5Sclose(space);
   H5Dclose(positions);
   H5Fclose(file);
+  // the build that wrote it
+  const auto j = nlohmann::json::parse(o.out);
+  for (const char* key : {"version", "commit", "build_type", "compiler", "simd"})
+    EXPECT_EQ(test_files::root_text_attribute(out.string(), ("springbok_" + std::string(key)).c_str()),
+              j["build"][key].get<std::string>())
+        << key;
 }
 
 }  // namespace

@@ -10,7 +10,9 @@
 
 #include "../evolution/fixtures.hpp"
 #include "evolution/genome_space.hpp"
+#include "core/build_info.hpp"
 #include "io/run_file.hpp"
+#include "../root_attribute.hpp"
 
 namespace springbok {
 namespace {
@@ -71,6 +73,8 @@ TEST(RunFile, ACheckpointReadBackContinuesTheRunExactly) {
   EXPECT_EQ(back.config_text, "# toy\n");
   EXPECT_EQ(back.checkpoint.archipelago.generation, 2u);
   EXPECT_EQ(back.checkpoint.history.size(), 3u);
+  EXPECT_EQ(test_files::root_text_attribute(path.string(), "springbok_commit"), build_info().commit);
+  EXPECT_EQ(test_files::root_text_attribute(path.string(), "springbok_version"), build_info().version);
 
   auto space = make_genome_space(back.config.genome, back.config.body, back.config.physics);
   test::ToyEvaluator evaluator(back.config.genome);
