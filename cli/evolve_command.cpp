@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -127,6 +128,18 @@ void write_champion_scene(const std::string& path, const EvolutionConfig& config
   if (!out) throw std::runtime_error("cannot write the champion scene " + path);
 }
 
+// Where the champion's scene goes: --champion-scene, else, for a resumed run,
+// where the run put it before. The run file keeps the place relative to its own
+// folder, so that a run moved with its folder (from a cluster, say) finds it.
+std::string champion_scene_path(const EvolveOptions& o, RunRecord& record, const std::string& run_file) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::absolute(run_file.empty() ? fs::path(".") : fs::path(run_file)).parent_path();
+  std::string path = o.champion_scene;
+  if (path.empty() && !record.champion_scene.empty()) path = (folder / record.champion_scene).lexically_normal().string();
+  if (!run_file.empty()) record.champion_scene = path.empty() ? "" : fs::absolute(path).lexically_relative(folder).string();
+  return path;
+}
+
 // Rank 0's part, whatever evaluates: the GA, the log, the run file, the outputs.
 int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
           std::function<const master::DispatchStats&()> dispatch, const std::string& where) {
@@ -139,6 +152,7 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   ProgressLog log(config, std::move(dispatch));
   std::unique_ptr<RunRecorder> recorder;
   const std::string out = !o.out.empty() ? o.out : o.resume;   // a resumed run goes on writing its file
+  const std::string champion_scene = champion_scene_path(o, p.record, out);
   if (!out.empty()) recorder = std::make_unique<RunRecorder>(out, p.record, o.checkpoint_every);
 
   // both observers see every generation: the log first, then the file
@@ -168,9 +182,9 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
     line += " (" + format("%.4f", result.champion.fitness.distance) + " m)";
   spdlog::info("{} after {} evaluations ({} invalid) in {:.1f} s", line, result.evaluations, result.invalid, wall);
 
-  if (!o.champion_scene.empty()) {
-    write_champion_scene(o.champion_scene, config, *p.space, result.champion);
-    spdlog::info("champion scene {}", o.champion_scene);
+  if (!champion_scene.empty()) {
+    write_champion_scene(champion_scene, config, *p.space, result.champion);
+    spdlog::info("champion scene {}", champion_scene);
   }
   if (!o.summary.empty()) {
     std::ofstream summary(o.summary, std::ios::binary);
@@ -282,7 +296,8 @@ void add_evolve_command(CLI::App& app, int& exit_code, worker::BatchFunctionFact
   cmd->add_option("--algorithm", options->algorithm, "Override algorithm.name (ga, hill_climber, random_search)");
   cmd->add_option("--summary", options->summary, "Write a JSON summary of the run (no timings)");
   cmd->add_option("--champion-scene", options->champion_scene,
-                  "Write the champion as a scene file, to simulate, view or render");
+                  "Write the champion as a scene file, to simulate, view or render (a resumed run "
+                  "rewrites the one it wrote before)");
   cmd->add_option("--out", options->out, "Write the run file (history and checkpoint, HDF5)");
   add_simd_option(cmd, options->simd);
   cmd->add_option("--checkpoint-every", options->checkpoint_every,

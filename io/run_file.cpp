@@ -1,7 +1,9 @@
 // On-disk layout (G generations, I islands, M migrations):
 //   root attributes: format = "springbok-run", format_version = 1,
 //     protocol_version, config_hash, config_source, config_text, genome_kind,
-//     seed, generation (the last one done), evaluations, complete (0/1), and the
+//     seed, generation (the last one done), evaluations, complete (0/1),
+//     champion_scene (where the run writes its champion's scene, relative to the
+//     file's folder; "" for none), and the
 //     build that wrote it: springbok_version, _commit, _build_type, _compiler, _simd
 //   /history/generation (G) int32, evaluations_total (G) uint64, invalid_total (G) uint64,
 //     champion_id (G) uint64, champion_fitness (G)
@@ -165,6 +167,7 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   write_u64(root, "generation", r.checkpoint.archipelago.generation, path);
   write_u64(root, "evaluations", r.checkpoint.archipelago.evaluations, path);
   write_int(root, "complete", r.complete ? 1 : 0, path);
+  write_string(root, "champion_scene", r.champion_scene, path);
   write_build_attributes(root, path);
   write_history(root, r, path);
   write_migrations(root, r, path);
@@ -262,6 +265,7 @@ RunRecord read_run_file(const std::string& path) {
   r.config_source = read_string(file.get(), "config_source", path);
   r.config_text = read_string(file.get(), "config_text", path);
   r.complete = read_number<std::int32_t>(file.get(), "complete", H5T_NATIVE_INT32, path) != 0;
+  if (has_attribute(file.get(), "champion_scene")) r.champion_scene = read_string(file.get(), "champion_scene", path);
 
   Hid dataset(H5Dopen2(file.get(), "checkpoint/state", H5P_DEFAULT), H5Dclose);
   if (dataset.get() < 0) refuse(path, "has no checkpoint (/checkpoint/state)");

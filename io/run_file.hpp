@@ -19,6 +19,8 @@ struct RunRecord {
   std::string config_source;    // the config file it came from
   std::string config_text;      // that file's text
   std::string champion_genome;  // the champion's genome as JSON, for readers
+  std::string champion_scene;   // where the run writes its champion's scene, relative to
+                                // the run file's folder; "" for none
   Checkpoint checkpoint;
   bool complete = false;        // the run reached its last generation
 };

@@ -1,7 +1,7 @@
 // `springbok evolve` as a user runs it: every example config starts, the
 // same config and seed write the same summary byte for byte at one and two
 // threads, the summary has the documented fields, and bad input exits 2
-// naming the key and line.
+// naming the key and line; a resumed run rewrites its champion's scene.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +103,43 @@ TEST(EvolveCli, SummaryHasTheDocumentedFields) {
   EXPECT_NE(o.out.find("eval/s  side by side 100% (100% full)  eval p50"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find(", SIMD "), std::string::npos) << o.out;  // the target it simulates on
   EXPECT_NE(o.out.find("ETA"), std::string::npos);
+}
+
+// The id in the description of a champion scene ("champion i0.g3.n1 of seed 1: ...").
+std::string champion_in_scene(const fs::path& scene) {
+  const std::string text = read(scene);
+  const auto at = text.find("champion ");
+  return at == std::string::npos ? "" : text.substr(at + 9, text.find(' ', at + 9) - at - 9);
+}
+
+TEST(EvolveCli, AResumedRunRewritesTheChampionSceneItWroteBefore) {
+  const fs::path dir = temp("resume"), moved = temp("resume_moved");
+  fs::remove_all(dir);
+  fs::remove_all(moved);
+  fs::create_directories(dir);
+  const std::string start = "evolve --config " + config("gait.toml") + " --threads 2 --generations 1 --out " +
+                            (dir / "run.h5").string() + " --champion-scene " + (dir / "champion.toml").string();
+  const Outcome first = springbok(start);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_FALSE(champion_in_scene(dir / "champion.toml").empty());
+  fs::remove(dir / "champion.toml");
+
+  const Outcome resumed = springbok("evolve --resume " + (dir / "run.h5").string() + " --threads 2 --generations 3");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const std::string champion = champion_in_scene(dir / "champion.toml");
+  ASSERT_FALSE(champion.empty()) << "no champion scene after the resumed run";
+  EXPECT_NE((resumed.out + resumed.err).find("champion " + champion + ":"), std::string::npos)
+      << "the scene is not the resumed run's champion " << champion;
+
+  // the run moved with its folder writes the scene in the folder's new place
+  fs::rename(dir, moved);
+  const Outcome again = springbok("evolve --resume " + (moved / "run.h5").string() + " --threads 2 --generations 4");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_FALSE(champion_in_scene(moved / "champion.toml").empty());
+  EXPECT_NE((again.out + again.err).find("champion scene " + (moved / "champion.toml").string()), std::string::npos)
+      << again.out << again.err;
+  fs::remove_all(moved);
 }
 
 TEST(EvolveCli, EveryExampleConfigStarts) {
