@@ -8,6 +8,7 @@ configure_file(builtin_scene.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builti
 
 add_library(springbok_cli STATIC
   run_summary.cpp
+  stop_signal.cpp
   simd_option.cpp
   simulate_command.cpp
   bench_command.cpp

@@ -24,8 +24,8 @@ std::string format(const char* fmt, auto... args) {
 
 nlohmann::json summary_json(const Model& m, const RunResult& r, const RunContext& c) {
   nlohmann::json j;
-  j["status"] = r.status == RunStatus::ok ? "ok" : "diverged";
-  if (r.status == RunStatus::diverged) j["cause"] = r.cause;
+  j["status"] = std::string(run_status_name(r.status));
+  if (r.status != RunStatus::ok) j["cause"] = r.cause;
   j["scene"] = c.scene_source;
   j["t_end"] = r.t_end;
   j["steps"] = r.steps;
@@ -60,7 +60,7 @@ std::string summary_text(const Model& m, const RunResult& r, const RunContext& c
     out += format("status       ok: %llu steps to t = %.6g s\n",
                   static_cast<unsigned long long>(r.steps), r.t_end);
   else
-    out += format("status       DIVERGED after %llu steps: %s\n",
+    out += format("status       %s after %llu steps: %s\n", r.status == RunStatus::diverged ? "DIVERGED" : "CUT SHORT",
                   static_cast<unsigned long long>(r.steps), r.cause.c_str());
   out += format("centre mass  (%.4f, %.4f, %.4f) -> (%.4f, %.4f, %.4f) m\n", r.com_start[0],
                 r.com_start[1], r.com_start[2], r.com_end[0], r.com_end[1], r.com_end[2]);

@@ -1,5 +1,6 @@
 #include "cli/simulate_command.hpp"
 
+#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "builtin_scene.hpp"
 #include "cli/run_summary.hpp"
 #include "cli/simd_option.hpp"
+#include "cli/stop_signal.hpp"
 #include "core/model.hpp"
 #include "core/scene.hpp"
 #include "core/simulation.hpp"
@@ -77,6 +79,8 @@ int run_simulate(const SimulateOptions& o) {
   State state = initial_state(scene.spec);
   RunOptions run_options;
   std::unique_ptr<TrajectoryWriter> writer;
+  const StopOnSignal stop;  // Ctrl-C or SIGTERM: end the run there, files complete to then
+  run_options.stop = &stop.requested();
   try {
     if (!o.out.empty()) {
       writer = std::make_unique<TrajectoryWriter>(o.out, model,
@@ -85,7 +89,7 @@ int run_simulate(const SimulateOptions& o) {
       run_options.frame_every = o.every;
     }
     const RunResult result = run(model, state, run_options);
-    if (writer) writer->close();
+    if (writer) writer->close(result.status);
 
     const RunContext context{scene.source};
     if (o.json)
@@ -96,6 +100,12 @@ int run_simulate(const SimulateOptions& o) {
     if (result.status == RunStatus::diverged) {
       std::cerr << "springbok simulate: diverged: " << result.cause << "\n";
       return 3;
+    }
+    if (result.status == RunStatus::interrupted) {
+      std::cerr << "springbok simulate: cut short by " << (stop.signal() == SIGINT ? "SIGINT" : "SIGTERM") << ": "
+                << result.cause << (writer ? "; the trajectory and its sidecar hold the frames up to then" : "")
+                << "\n";
+      return stop.exit_code();
     }
     return 0;
   } catch (const std::exception& e) {

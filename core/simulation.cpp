@@ -79,6 +79,15 @@ std::uint64_t run_steps(const Model& m) {
   return static_cast<std::uint64_t>(std::llround(m.sim.duration / m.sim.dt));
 }
 
+std::string_view run_status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::ok: return "ok";
+    case RunStatus::diverged: return "diverged";
+    case RunStatus::interrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
 RunResult run(const Model& m, State& st, const RunOptions& o) {
   RunResult r;
   const LaneView view = lanes_of(m);
@@ -130,6 +139,13 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
       break;
     }
     if (o.observer && o.frame_every > 0 && k % o.frame_every == 0) o.observer->on_frame(m, st, sample());
+    if (o.stop && o.stop->load(std::memory_order_relaxed) && k < total_steps) {
+      r.status = RunStatus::interrupted;
+      std::ostringstream where;
+      where << "interrupted at t = " << st.t << " s of " << m.sim.duration << " s";
+      r.cause = where.str();
+      break;
+    }
   }
 
   r.threads = !adaptive ? fixed_threads : 2 * steps_on_more > steps ? omp_get_max_threads() : 1;

@@ -2,10 +2,12 @@
 // frames for an observer (a trajectory writer, say). The physics is in step.hpp.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/energy.hpp"
 #include "core/model_spec.hpp"
@@ -17,7 +19,12 @@ struct Model;
 struct State;
 struct StepScratch;
 
-enum class RunStatus { ok, diverged };
+// ok: the run reached its duration; diverged: it left its bounds (RunResult::cause);
+// interrupted: RunOptions::stop was set before it got there.
+enum class RunStatus { ok, diverged, interrupted };
+
+// "ok", "diverged", "interrupted": the one name table of the statuses.
+std::string_view run_status_name(RunStatus status);
 
 // The ledger at one instant: E(t) + dissipated(t) - actuation(t) stays E(0).
 struct LedgerSample {
@@ -49,6 +56,9 @@ struct RunOptions {
   double max_distance = 1000.0;       // [m]
   double max_speed = 1.0e4;           // [m/s]
   double max_energy_factor = 1.0e3;   // [-]
+  // read after every step: once it is true the run ends there, interrupted
+  // (a signal handler's flag, say); null: never
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct EnergyReport {
@@ -59,7 +69,7 @@ struct EnergyReport {
 
 struct RunResult {
   RunStatus status = RunStatus::ok;
-  std::string cause;                  // why it diverged
+  std::string cause;                  // why it diverged, or where it was interrupted
   double t_end = 0.0;                 // [s]
   std::uint64_t steps = 0;
   std::uint64_t force_evaluations = 0;

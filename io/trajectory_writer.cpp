@@ -12,8 +12,10 @@
 // The per-frame datasets are chunked along F and grow by one batch of frames at a
 // time. Root attributes: scene, scene_source, dt, duration, integrator, omega,
 // gravity[3], damping, drag, ground_enabled, ground_stiffness, mu_s, mu_k,
-// friction_normal, every, format = "springbok-trajectory", format_version = 1, and
-// the build that wrote it: springbok_version, _commit, _build_type, _compiler, _simd.
+// friction_normal, every, format = "springbok-trajectory", format_version = 1,
+// status (how the run ended: "ok", "diverged", "interrupted", or "running" while
+// it runs or when it died), and the build that wrote it: springbok_version,
+// _commit, _build_type, _compiler, _simd.
 // Every dataset carries a "units" attribute.
 //
 // The XDMF 3 sidecar (run.h5 -> run.xdmf) is a temporal collection with one grid
@@ -394,6 +396,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
   write_string(root, "friction_normal", friction_normal_name(model.ground.normal), path);
   write_attribute(root, "every", H5T_STD_U64LE, H5T_NATIVE_UINT64, {}, &info.every, path);
   write_build_attributes(root, path);
+  write_string(root, "status", "running", path);
 
   std::size_t frame_bytes = 0;
   for (Series* series : w.all_series()) frame_bytes += series->frame_values * sizeof(double);
@@ -462,6 +465,15 @@ void TrajectoryWriter::flush() {
   if (w.closed) return;
   if (w.broken) throw std::runtime_error("trajectory " + w.path + ": an earlier write failed");
   w.flush();
+}
+
+void TrajectoryWriter::close(RunStatus status) {
+  Impl& w = *impl_;
+  if (w.closed || w.broken) return close();
+  const hid_t root = w.file.get();
+  check(H5Adelete(root, "status"), w.path, "cannot update the status");
+  write_string(root, "status", std::string(run_status_name(status)), w.path);
+  close();
 }
 
 void TrajectoryWriter::close() {

@@ -40,7 +40,11 @@ class TrajectoryWriter final : public FrameObserver {
   void flush();
 
   // Flushes, closes the file and writes the XDMF sidecar; later calls do nothing.
+  // The file's "status" attribute says "running" until a close that is told how
+  // the run ended ("ok", "diverged", "interrupted": core/simulation.hpp); the
+  // destructor's close leaves it so.
   void close();
+  void close(RunStatus status);
 
   std::uint64_t frames() const;  // frames received so far
   const std::string& path() const;

@@ -1,13 +1,21 @@
 // `springbok simulate` as a user runs it: every example scene, the built-in
 // default, the JSON summary's fields, exit codes for divergence and bad input,
 // and the trajectory file.
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -95,6 +103,66 @@ TEST(SimulateCli, DivergedRunExitsNonZeroAndSaysSo) {
   EXPECT_NE(o.err.find("diverged"), std::string::npos);
 }
 
+// Runs `springbok ARGS` without a shell (so that it gets SIGINT as a terminal's
+// Ctrl-C would give it), sends it `signal` a second after `wait_for` appears,
+// and returns how it exited and what it printed.
+Outcome run_and_signal(const std::vector<std::string>& args, const fs::path& wait_for, int signal) {
+  const fs::path out = fs::temp_directory_path() / ("springbok_signal_out_" + std::to_string(getpid()));
+  const fs::path err = fs::temp_directory_path() / ("springbok_signal_err_" + std::to_string(getpid()));
+  const pid_t child = fork();
+  if (child == 0) {
+    dup2(open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
+    dup2(open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
+    std::vector<char*> argv{const_cast<char*>(SPRINGBOK_EXE)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(SPRINGBOK_EXE, argv.data());
+    _exit(127);
+  }
+  for (int i = 0; i < 200 && !fs::exists(wait_for); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  kill(child, signal);
+  int status = 0;
+  waitpid(child, &status, 0);
+  Outcome o;
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream o_in(out), e_in(err);
+  o.out.assign(std::istreambuf_iterator<char>(o_in), {});
+  o.err.assign(std::istreambuf_iterator<char>(e_in), {});
+  fs::remove(out);
+  fs::remove(err);
+  return o;
+}
+
+// Ctrl-C or SIGTERM ends the run where it is: the summary says so, the
+// trajectory and its sidecar hold the frames up to then, the exit status is
+// the shell's for the signal.
+TEST(SimulateCli, ASignalCutsTheRunShortAndKeepsTheTrajectory) {
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const std::string name = signal == SIGINT ? "SIGINT" : "SIGTERM";
+    SCOPED_TRACE(name);
+    const fs::path h5 = fs::temp_directory_path() / "springbok_cli_cut.h5";
+    fs::remove(h5);
+    fs::remove(fs::path(h5).replace_extension(".xdmf"));
+    const Outcome o = run_and_signal({"simulate", "--json", "--duration", "10000", "--every", "1000", "--out", h5.string()},
+                                     h5, signal);
+    EXPECT_EQ(o.exit_code, 128 + signal) << o.err;
+    EXPECT_NE(o.err.find("cut short by " + name), std::string::npos) << o.err;
+    const auto j = nlohmann::json::parse(o.out);
+    EXPECT_EQ(j["status"], "interrupted");
+    EXPECT_LT(j["t_end"].get<double>(), 10000.0);
+    EXPECT_NE(j["cause"].get<std::string>().find("interrupted at t = "), std::string::npos);
+    EXPECT_EQ(test_files::root_text_attribute(h5.string(), "status"), "interrupted");
+    const fs::path xdmf = fs::path(h5).replace_extension(".xdmf");
+    ASSERT_TRUE(fs::exists(xdmf));
+    std::ifstream in(xdmf);
+    const std::string text{std::istreambuf_iterator<char>(in), {}};
+    EXPECT_NE(text.find("</Xdmf>"), std::string::npos);
+    fs::remove(h5);
+    fs::remove(xdmf);
+  }
+}
+
 TEST(SimulateCli, DtAboveTheStabilityLimitIsRefused) {
   const Outcome o = springbok("simulate --json --dt 0.02 " + scene("bouncing_cube.toml"));
   EXPECT_EQ(o.exit_code, 2);
@@ -152,6 +220,7 @@ TEST(SimulateCli, WritesTrajectoryWithFrameZeroAndEveryNthStep) {
   H5Sclose(space);
   H5Dclose(positions);
   H5Fclose(file);
+  EXPECT_EQ(test_files::root_text_attribute(out.string(), "status"), "ok");
   // the build that wrote it
   const auto j = nlohmann::json::parse(o.out);
   for (const char* key : {"version", "commit", "build_type", "compiler", "simd"})
