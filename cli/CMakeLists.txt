@@ -9,6 +9,7 @@ configure_file(builtin_scene.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builti
 add_library(springbok_cli STATIC
   run_summary.cpp
   stop_signal.cpp
+  progress_bar.cpp
   simd_option.cpp
   simulate_command.cpp
   bench_command.cpp

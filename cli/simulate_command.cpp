@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "builtin_scene.hpp"
+#include "cli/progress_bar.hpp"
 #include "cli/run_summary.hpp"
 #include "cli/simd_option.hpp"
 #include "cli/stop_signal.hpp"
@@ -88,7 +89,10 @@ int run_simulate(const SimulateOptions& o) {
       run_options.observer = writer.get();
       run_options.frame_every = o.every;
     }
+    ProgressBar bar("simulate", model.sim.duration, "s");
+    run_options.progress = [&bar](double t) { bar.update(t); };
     const RunResult result = run(model, state, run_options);
+    bar.finish();
     if (writer) writer->close(result.status);
 
     const RunContext context{scene.source};

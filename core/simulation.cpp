@@ -139,6 +139,7 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
       break;
     }
     if (o.observer && o.frame_every > 0 && k % o.frame_every == 0) o.observer->on_frame(m, st, sample());
+    if (o.progress && k % kProgressSteps == 0) o.progress(st.t);
     if (o.stop && o.stop->load(std::memory_order_relaxed) && k < total_steps) {
       r.status = RunStatus::interrupted;
       std::ostringstream where;

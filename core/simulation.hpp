@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -41,10 +42,14 @@ class FrameObserver {
   virtual void on_frame(const Model& model, const State& state, const LedgerSample& ledger) = 0;
 };
 
+inline constexpr std::uint64_t kProgressSteps = 4096;
+
 struct RunOptions {
   bool track_energy = true;           // keep the energy ledger (core/ledger.hpp)
   std::uint64_t frame_every = 0;      // 0: no frames
   FrameObserver* observer = nullptr;
+  // called with the simulated time every kProgressSteps steps (a progress bar, say)
+  std::function<void(double t)> progress;
   std::uint64_t parallel_min_springs = 10000;  // OpenMP inside the model from this size
   // for such a model; 0: one or OpenMP's default, whichever steps faster as the
   // run goes (core/thread_choice.hpp)

@@ -89,6 +89,15 @@ function pageQuery(o) {
   return q.toString();
 }
 
+// "render [######----] 60%  frame 181/301  0:42 left", on a terminal only.
+function progressLine(done, total, started) {
+  const width = 30, fraction = done / total, filled = Math.floor(fraction * width);
+  const left = Math.round(((Date.now() - started) / 1000) * (1 - fraction) / fraction);
+  const clock = `${Math.floor(left / 60)}:${String(left % 60).padStart(2, "0")}`;
+  return `render [${"#".repeat(filled)}${"-".repeat(width - filled)}] ${Math.round(100 * fraction)}%  ` +
+    `frame ${done}/${total}  ${clock} left`;
+}
+
 // Simulated time of each output frame: t0, t0 + speed/fps, ... up to t1.
 function sampleTimes(t0, t1, fps, speed) {
   const count = Math.floor(((t1 - t0) * fps) / speed + 1e-9) + 1;
@@ -136,13 +145,14 @@ async function main() {
       if (t1 < t0) fail(`--start ${t0} is after --end ${t1}`);
       const times = sampleTimes(t0, t1, o.fps, o.speed);
       const out = ffmpeg(o);
+      const started = Date.now();
       for (let k = 0; k < times.length; ++k) {
         await write(out.stdin, await shot(times[k]));
-        if (process.stderr.isTTY) process.stderr.write(`\rframe ${k + 1}/${times.length}`);
+        if (process.stderr.isTTY) process.stderr.write(`\r${progressLine(k + 1, times.length, started)}\x1b[K`);
       }
       out.stdin.end();
       await out.done;
-      if (process.stderr.isTTY) process.stderr.write("\n");
+      if (process.stderr.isTTY) process.stderr.write("\r\x1b[K");
       console.log(`springbok render: wrote ${o.out} (${times.length} frames at ${o.fps} fps, ` +
         `t = ${t0.toFixed(3)}..${t1.toFixed(3)} s, ${o.speed}x)`);
     }
