@@ -1,14 +1,45 @@
 #!/usr/bin/env bash
 # Configures and builds springbok (Release) into build/. Extra arguments go to
-# cmake's configure step, e.g. -DSPRINGBOK_NATIVE=ON.
+# cmake's configure step, e.g. -DSPRINGBOK_NATIVE=ON. Shows how far the build
+# is (on a terminal one line that updates, else a line every 10%); the
+# compiler's output goes to build/build.log, shown when the build fails.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 log="$root/build/build.log"
 mkdir -p "$root/build"
-# the compiler's chatter goes to build/build.log; it is shown when the build fails
-if ! { cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" &&
-       cmake --build "$root/build" -j"$(nproc)"; } >"$log" 2>&1; then
+
+failed() {
   cat "$log" >&2
   echo "build failed (log: $log)" >&2
   exit 1
-fi
+}
+
+# "[ 45%] Building CXX object core/CMakeFiles/springbok_core.dir/lane_kernel.cpp.o"
+# -> "building  45%  core/lane_kernel.cpp"
+show_progress() {
+  local shown=-10 line percent file
+  while IFS= read -r line; do
+    printf '%s\n' "$line" >>"$log"
+    [[ $line =~ ^\[\ *([0-9]+)%\]\ Building\ [A-Z]+\ object\ (.*)\.o$ ]] || continue
+    percent=${BASH_REMATCH[1]}
+    file=$(sed -E 's#CMakeFiles/[^/]+\.dir/##' <<<"${BASH_REMATCH[2]}")
+    if [ -t 2 ]; then
+      printf '\r\033[Kbuilding %3d%%  %s' "$percent" "$file" >&2
+    elif [ "$percent" -ge $((shown + 10)) ]; then
+      printf 'building %3d%%  %s\n' "$percent" "$file" >&2
+      shown=$percent
+    fi
+  done
+  [ -t 2 ] && printf '\r\033[K' >&2
+  return 0
+}
+
+start=$SECONDS
+echo "configuring springbok in $root/build (log: $log)" >&2
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" >"$log" 2>&1 || failed
+set +e
+cmake --build "$root/build" -j"$(nproc)" 2>&1 | show_progress
+status=${PIPESTATUS[0]}
+set -e
+[ "$status" -eq 0 ] || failed
+echo "built springbok in $((SECONDS - start)) s" >&2
