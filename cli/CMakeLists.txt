@@ -10,6 +10,8 @@ add_library(springbok_cli STATIC
   run_summary.cpp
   stop_signal.cpp
   progress_bar.cpp
+  champion_scene.cpp
+  tool_input.cpp
   simd_option.cpp
   simulate_command.cpp
   bench_command.cpp

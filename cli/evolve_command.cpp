@@ -15,6 +15,7 @@
 #include <spdlog/fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include "cli/champion_scene.hpp"
 #include "cli/console_log.hpp"
 #include "cli/evolve_progress.hpp"
 #include "cli/evolve_summary.hpp"
@@ -110,22 +111,6 @@ std::string format(const char* pattern, double v) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, pattern, v);
   return buffer;
-}
-
-// The champion's robot as a scene: its settle and measured phases in one run,
-// with breathing ramping in over the settle time as during evaluation.
-void write_champion_scene(const std::string& path, const EvolutionConfig& config, const GenomeSpace& space,
-                          const Individual& champion) {
-  ModelSpec spec = space.decode(champion.genome);
-  spec.sim.duration = config.fitness.settle + config.fitness.duration;
-  spec.sim.breathing_ramp = config.fitness.settle;
-  const std::string description =
-      "champion " + id_name(champion.id) + " of seed " + std::to_string(config.run.seed) + ": " +
-      fitness_text(champion.fitness, config.fitness.per_body_length ? "body lengths" : "m") +
-      " measured from t = " + format("%g", config.fitness.settle) + " s";
-  std::ofstream out(path, std::ios::binary);
-  out << write_scene(spec, "champion", description);
-  if (!out) throw std::runtime_error("cannot write the champion scene " + path);
 }
 
 // Where the champion's scene goes: --champion-scene, else, for a resumed run,

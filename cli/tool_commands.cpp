@@ -14,6 +14,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/tool_input.hpp"
+
 #ifndef SPRINGBOK_SOURCE_DIR
 #error "SPRINGBOK_SOURCE_DIR must name the source tree (set in cli/CMakeLists.txt)"
 #endif
@@ -55,7 +57,9 @@ class ToolCommand {
  public:
   ToolCommand(CLI::App& app, std::string tool, const std::string& description)
       : tool_(std::move(tool)), sub_(app.add_subcommand(tool_, description)) {
-    sub_->add_option("trajectory", trajectory_, "HDF5 trajectory from `springbok simulate --out`")
+    sub_->add_option("trajectory", trajectory_,
+                     "HDF5 trajectory from `springbok simulate --out`, or a run file from `springbok evolve --out` "
+                     "(its champion, re-simulated)")
         ->required()
         ->check(CLI::ExistingFile);
   }
@@ -75,13 +79,21 @@ class ToolCommand {
   static void on_run(std::shared_ptr<ToolCommand> command, int& exit_code) {
     CLI::App* sub = command->sub_;
     sub->callback([command = std::move(command), &exit_code] {
-      exit_code = exec_launcher(command->tool_, command->arguments());
+      std::vector<std::string> args;
+      try {
+        args = command->arguments();
+      } catch (const std::exception& e) {
+        std::cerr << "springbok " << command->tool_ << ": " << e.what() << "\n";
+        exit_code = dynamic_cast<const ToolInputError*>(&e) ? 2 : 1;
+        return;
+      }
+      exit_code = exec_launcher(command->tool_, args);
     });
   }
 
  private:
   std::vector<std::string> arguments() const {
-    std::vector<std::string> args{trajectory_};
+    std::vector<std::string> args{trajectory_for_tool(tool_, trajectory_)};
     for (const auto& [option, text] : values_) {
       if (option->count() == 0) continue;
       args.push_back(option->get_name());

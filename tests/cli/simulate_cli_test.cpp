@@ -183,6 +183,43 @@ TEST(SimulateCli, AProgressBarOnATerminalOnly) {
   EXPECT_NE(text.find("status       ok"), std::string::npos) << text;
 }
 
+// view, render and plot take a trajectory or a run file (its champion,
+// re-simulated) and refuse anything else before starting.
+TEST(ToolsCli, RefuseWhatIsNeitherATrajectoryNorARunFile) {
+  const fs::path text = fs::temp_directory_path() / "springbok_cli_not_hdf5.h5";
+  std::ofstream(text) << "not HDF5\n";
+  const fs::path other = fs::temp_directory_path() / "springbok_cli_other.h5";
+  H5Fclose(H5Fcreate(other.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  for (const std::string tool : {"view", "render", "plot"}) {
+    SCOPED_TRACE(tool);
+    const std::string out = tool == "view" ? "" : " --out x.png";
+    const Outcome a = springbok(tool + " " + text.string() + out);
+    EXPECT_EQ(a.exit_code, 2) << a.err;
+    EXPECT_NE(a.err.find(text.string() + " is not an HDF5 file"), std::string::npos) << a.err;
+    const Outcome b = springbok(tool + " " + other.string() + out);
+    EXPECT_EQ(b.exit_code, 2) << b.err;
+    EXPECT_NE(b.err.find("is an HDF5 file but not springbok's (no 'format' attribute)"), std::string::npos) << b.err;
+  }
+  fs::remove(text);
+  fs::remove(other);
+}
+
+TEST(ToolsCli, ARunFileShowsItsChampion) {
+  const fs::path run = fs::temp_directory_path() / "springbok_cli_tool_run.h5";
+  const fs::path png = fs::temp_directory_path() / "springbok_cli_tool_run.png";
+  fs::remove(png);
+  const Outcome evolve = springbok("evolve --config " + (fs::path(SPRINGBOK_SOURCE_DIR) / "launch/configs/gait.toml").string() +
+                                   " --generations 1 --threads 2 --out " + run.string());
+  ASSERT_EQ(evolve.exit_code, 0) << evolve.err;
+  const Outcome plot = springbok("plot " + run.string() + " --out " + png.string());
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_NE(plot.err.find(run.string() + " is an evolution run; showing its champion"), std::string::npos) << plot.err;
+  EXPECT_NE(plot.out.find("status       ok"), std::string::npos) << plot.out;
+  EXPECT_TRUE(fs::exists(png));
+  fs::remove(run);
+  fs::remove(png);
+}
+
 TEST(SimulateCli, DtAboveTheStabilityLimitIsRefused) {
   const Outcome o = springbok("simulate --json --dt 0.02 " + scene("bouncing_cube.toml"));
   EXPECT_EQ(o.exit_code, 2);
