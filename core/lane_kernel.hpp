@@ -1,12 +1,14 @@
-// The step's two passes, written once over a lane type (core/lane_kernel-inl.h)
-// and compiled by Google Highway for every SIMD target (core/lane_kernel.cpp):
-//  - the spring pass: every slot's force on its end a (for width 1, runs of
-//    springs with consecutive ends share a register; for W robots, one slot
-//    of all W robots does);
+// The step's two passes, written once over a lane type (core/spring_pass-inl.h,
+// core/mass_pass-inl.h, put together in core/lane_kernel-inl.h) and compiled by
+// Google Highway for every SIMD target (core/lane_kernel.cpp):
+//  - the spring pass: every slot's force on its end a (for width 1, L
+//    consecutive slots per register, their ends loaded run by run of
+//    consecutive masses; for W robots, one slot of all W robots);
 //  - the mass pass: each mass gathers its springs through its CSR lists in
 //    spring order, then adds gravity, drag and the ground's penalty and, for
 //    symplectic Euler, integrates, applies friction and damping and moves the
-//    mass, checking its bounds.
+//    mass, checking its bounds (for width 1, L consecutive masses per
+//    register; for W robots, one mass of all W robots).
 // Every lane of every target does the operations of the scalar target in the
 // same order: no fused multiply-add, correctly rounded square roots and
 // divides. A robot's trajectory is the same bits whatever its lane, its
@@ -33,7 +35,8 @@ struct LaneKernels {
   // One symplectic Euler step (v += dt a; friction; damping; x += dt v) of a
   // view of width 1 << w (not its time); sets scratch.checked and the lanes
   // that left their bounds. With `ledger` (width 1), also leaves the energy
-  // terms of the state it started from in the scratch (StepLedger).
+  // terms of the state it started from in the scratch: its springs' and its
+  // masses' (core/ledger.hpp).
   using SymplecticStep = void (*)(const LaneView&, State&, StepScratch&, bool ledger);
   std::array<SymplecticStep, 4> symplectic_euler{};  // by log2 width; null above max_width
 

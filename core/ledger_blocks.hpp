@@ -1,10 +1,9 @@
 // How the energy ledger's sums are cut up so that they are the same bits on
 // every SIMD target and thread count: slots (per spring region, core/spring_order.hpp)
 // and masses come in blocks of kLedgerBlock; a block is summed by one thread
-// in a fixed order (a spring region of runs of R keeps R partial sums, one per
-// position in the run, added pairwise at the block's end, which every register
-// width computes alike; masses are summed one after the other), and the
-// blocks' sums are added in order.
+// in a fixed order (eight partial sums, its slot or mass i in sum i mod 8,
+// added pairwise at the block's end, which every register width computes
+// alike), and the blocks' sums are added in order.
 #pragma once
 
 #include <array>
