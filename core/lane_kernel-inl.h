@@ -79,6 +79,29 @@ HWY_INLINE MassLaw<V<D>> mass_law(D d, const Model& m) {
   return mass_law_of<V<D>>(m, [d](double v) { return hn::Set(d, v); });
 }
 
+// v[0 .. n) added pairwise, neighbours first (n a power of two).
+template <std::size_t N>
+HWY_INLINE double pairwise_sum(double (&v)[N]) {
+  for (std::size_t width = N / 2; width > 0; width /= 2)
+    for (std::size_t q = 0; q < width; ++q) v[q] = v[2 * q] + v[2 * q + 1];
+  return v[0];
+}
+
+// The full registers of L consecutive elements in [first, last), eight
+// elements at a time: body(p, r) for the register at p, r its place in its
+// eight (the partial sums it adds to; indices the compiler knows keep them in
+// registers). Returns where the full registers end and the next one's place.
+template <std::size_t L, class Body>
+HWY_INLINE std::pair<std::size_t, std::size_t> in_eights(std::size_t first, std::size_t last, Body&& body) {
+  constexpr std::size_t kRegisters = 8 / L;
+  std::size_t p = first;
+  for (; p + 8 <= last; p += 8)
+    for (std::size_t r = 0; r < kRegisters; ++r) body(p + L * r, r);
+  std::size_t r = 0;
+  for (; r < kRegisters && p + L <= last; ++r, p += L) body(p, r);
+  return {p, r};
+}
+
 #include "core/spring_pass-inl.h"
 #include "core/mass_pass-inl.h"
 

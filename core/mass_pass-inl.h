@@ -104,21 +104,23 @@ void measure_masses(const LaneView& v, const State& st, StepScratch& s) {
   const std::size_t n = m.n_masses;
   const double* const arrays[7] = {v.mass, st.x.data(), st.y.data(), st.z.data(),
                                    st.vx.data(), st.vy.data(), st.vz.data()};
+  // the masses at `from` (mass, x, y, z, vx, vy, vz) into sums r
+  const auto add = [&](const double* const (&from)[7], std::size_t at, MassSums<VL>& sums) HWY_INLINE_LAMBDA {
+    VL a[7];
+    for (int k = 0; k < 7; ++k) a[k] = hn::LoadU(d, from[k] + at);
+    add_mass_terms<Ground, Drag, Momentum>(sums, a[0], Vec3Of<VL>{a[4], a[5], a[6]}, a[1], a[2], a[3], law);
+  };
   for (std::size_t begin = 0; begin < n; begin += kLedgerBlock) {
     MassBlockSums<L> block(law);
     const std::size_t end = std::min(n, begin + kLedgerBlock);
-    for (std::size_t i = begin, r = 0; i < end; i += L, r = (r + 1) % block.kRegisters) {
-      VL a[7];
-      if (i + L <= end) {
-        for (int k = 0; k < 7; ++k) a[k] = hn::LoadU(d, arrays[k] + i);
-      } else {
-        double tail[7][L] = {};
-        for (int k = 0; k < 7; ++k)
-          for (std::size_t j = 0; i + j < end; ++j) tail[k][j] = arrays[k][i + j];
-        for (int k = 0; k < 7; ++k) a[k] = hn::LoadU(d, tail[k]);
-      }
-      add_mass_terms<Ground, Drag, Momentum>(block.sums[r], a[0], Vec3Of<VL>{a[4], a[5], a[6]}, a[1],
-                                             a[2], a[3], law);
+    const auto [i, r] = in_eights<L>(begin, end, [&](std::size_t at, std::size_t r) HWY_INLINE_LAMBDA {
+      add(arrays, at, block.sums[r]);
+    });
+    if (i < end) {  // the last masses, padded with zeros
+      double tail[7][L] = {};
+      for (int k = 0; k < 7; ++k) std::copy(arrays[k] + i, arrays[k] + end, tail[k]);
+      const double* const padded[7] = {tail[0], tail[1], tail[2], tail[3], tail[4], tail[5], tail[6]};
+      add(padded, 0, block.sums[r]);
     }
     block.store(m, s.ledger_masses.data() + kMassTerms * (begin / kLedgerBlock));
   }
@@ -284,16 +286,10 @@ unsigned symplectic_masses(const LaneView& v, State& st, StepScratch& s, std::si
   for (std::size_t begin = first; begin < last; begin += kLedgerBlock) {
     MassBlockSums<L> block(law);
     const std::size_t end = std::min(last, begin + kLedgerBlock);
-    const auto full = [&](std::size_t i, std::size_t r) HWY_INLINE_LAMBDA {
+    const auto [i, r] = in_eights<L>(begin, end, [&](std::size_t at, std::size_t r) HWY_INLINE_LAMBDA {
       sane = hn::And(sane, symplectic_lanes<Ground, Friction, Drag, Damping, Track, Momentum>(
-                               d, pull(i, L), a, i, law, bounds, block.sums[r]));
-    };
-    // eight masses at a time, register r into sums r (indices the compiler
-    // knows keep the sums in registers), then what is left
-    std::size_t i = begin, r = 0;
-    for (; i + 8 <= end; i += 8)
-      for (std::size_t k = 0; k < block.kRegisters; ++k) full(i + L * k, k);
-    for (; r < block.kRegisters && i + L <= end; ++r, i += L) full(i, r);
+                               d, pull(at, L), a, at, law, bounds, block.sums[r]));
+    });
     if (i < end) {
       PaddedMasses<L> tail(a, i, end - i);
       const M<Tag<L>> stayed = symplectic_lanes<Ground, Friction, Drag, Damping, Track, Momentum>(

@@ -97,14 +97,6 @@ HWY_INLINE SpringSums<D> no_spring_sums(D d) {
   return {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
 }
 
-// v[0 .. n) added pairwise, neighbours first (n a power of two).
-template <std::size_t N>
-HWY_INLINE double pairwise_sum(double (&v)[N]) {
-  for (std::size_t width = N / 2; width > 0; width /= 2)
-    for (std::size_t q = 0; q < width; ++q) v[q] = v[2 * q] + v[2 * q + 1];
-  return v[0];
-}
-
 // Width 1: the region of `runs` runs of R springs from slot `begin`, in
 // registers of L = kMaxWidth consecutive slots: a register inside one run
 // loads its ends with one load per coordinate, one that spans several runs
@@ -145,17 +137,9 @@ HWY_INLINE void spring_runs(const SpringPass& pass, std::size_t begin, std::size
       for (auto& t : sums) t = no_spring_sums(d);
       const std::size_t first = begin + kLedgerBlock * block;
       const std::size_t last = std::min(begin + slots, first + kLedgerBlock);
-      // eight slots at a time, register r into sums[r] (indices the compiler
-      // knows keep the sums in registers)
-      const std::size_t full_end = std::min(last, begin + full);
-      std::size_t p = first;
-      for (; p + 8 <= full_end; p += 8)
-        for (std::size_t r = 0; r < kRegisters; ++r) lanes(p + L * r, sums[r]);
-      for (std::size_t r = 0; r < kRegisters; ++r)
-        if (p < full_end) {
-          lanes(p, sums[r]);
-          p += L;
-        }
+      std::size_t p = in_eights<L>(first, std::min(last, begin + full),
+                                   [&](std::size_t at, std::size_t r) HWY_INLINE_LAMBDA { lanes(at, sums[r]); })
+                          .first;
       double energy[8], rs[8], rc[8];
       for (std::size_t r = 0; r < kRegisters; ++r) {
         hn::StoreU(sums[r].energy, d, energy + L * r);
