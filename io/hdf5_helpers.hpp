@@ -6,6 +6,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -104,6 +105,23 @@ inline void write_string(hid_t owner, const char* name, const std::string& value
   check(H5Tset_cset(type.get(), H5T_CSET_UTF8), path, "cannot make a string type");
   const char* text = value.c_str();
   write_attribute(owner, name, type.get(), type.get(), {}, &text, path);
+}
+
+// The variable-length text attribute `name` of `owner`; nullopt when it has
+// none or it is not a variable-length text.
+inline std::optional<std::string> read_text_attribute(hid_t owner, const char* name) {
+  if (H5Aexists(owner, name) <= 0) return std::nullopt;
+  Hid attribute(H5Aopen(owner, name, H5P_DEFAULT), H5Aclose);
+  Hid stored(H5Aget_type(attribute.get()), H5Tclose);
+  if (H5Tget_class(stored.get()) != H5T_STRING || H5Tis_variable_str(stored.get()) <= 0) return std::nullopt;
+  Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  char* text = nullptr;
+  if (H5Aread(attribute.get(), type.get(), &text) < 0) return std::nullopt;
+  std::string value = text ? text : "";
+  H5free_memory(text);
+  return value;
 }
 
 // The build that writes the file (core/build_info.hpp), as text attributes

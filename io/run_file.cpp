@@ -19,6 +19,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -194,18 +195,9 @@ bool has_attribute(hid_t owner, const char* name) { return H5Aexists(owner, name
 
 std::string read_string(hid_t owner, const char* name, const std::string& path) {
   if (!has_attribute(owner, name)) refuse(path, std::string("has no '") + name + "' attribute");
-  Hid attribute(H5Aopen(owner, name, H5P_DEFAULT), H5Aclose);
-  Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), H5T_VARIABLE);
-  H5Tset_cset(type.get(), H5T_CSET_UTF8);
-  char* text = nullptr;
-  Hid stored(H5Aget_type(attribute.get()), H5Tclose);
-  if (H5Tget_class(stored.get()) != H5T_STRING || !H5Tis_variable_str(stored.get()) ||
-      H5Aread(attribute.get(), type.get(), &text) < 0)
-    refuse(path, std::string("attribute '") + name + "' is not a text");
-  std::string value = text ? text : "";
-  H5free_memory(text);
-  return value;
+  std::optional<std::string> value = read_text_attribute(owner, name);
+  if (!value) refuse(path, std::string("attribute '") + name + "' is not a text");
+  return *value;
 }
 
 template <class T>
