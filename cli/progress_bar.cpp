@@ -23,7 +23,7 @@ std::string clock_text(double seconds) {
 
 ProgressBar::ProgressBar(std::string what, double total, std::string unit)
     : what_(std::move(what)), unit_(std::move(unit)), total_(total), enabled_(isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+      start_(std::chrono::steady_clock::now()), last_draw_(start_ - std::chrono::seconds(1)) {}  // the first update draws
 
 ProgressBar::~ProgressBar() { finish(); }
 

@@ -1,6 +1,7 @@
 // A one-line progress bar with the time left, for commands that run long
-// (`simulate` of a long scene): redrawn on stderr at most five times a second,
-// and only when stderr is a terminal, so that logs and pipes get nothing extra.
+// (`simulate` of a long scene): drawn on stderr at the first update, then at
+// most five times a second, and only when stderr is a terminal, so that logs
+// and pipes get nothing extra.
 #pragma once
 
 #include <chrono>

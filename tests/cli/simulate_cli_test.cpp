@@ -163,14 +163,14 @@ TEST(SimulateCli, ASignalCutsTheRunShortAndKeepsTheTrajectory) {
   }
 }
 
-// On a terminal a long run draws a progress bar on stderr; through a pipe it
-// prints nothing there.
+// On a terminal a run draws a progress bar on stderr (first at its 4096th
+// step, whatever the machine's speed); through a pipe it prints nothing there.
 TEST(SimulateCli, AProgressBarOnATerminalOnly) {
-  const Outcome piped = springbok("simulate --duration 200");
+  const Outcome piped = springbok("simulate --duration 2");
   ASSERT_EQ(piped.exit_code, 0) << piped.err;
   EXPECT_EQ(piped.err, "");
   // script(1) (util-linux) runs the command on a terminal of its own
-  const std::string command = "script -qec '" + std::string(SPRINGBOK_EXE) + " simulate --duration 200' /dev/null";
+  const std::string command = "script -qec '" + std::string(SPRINGBOK_EXE) + " simulate --duration 2' /dev/null";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string text;
@@ -178,7 +178,7 @@ TEST(SimulateCli, AProgressBarOnATerminalOnly) {
   for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
   EXPECT_EQ(pclose(pipe), 0) << text;
   EXPECT_NE(text.find("simulate ["), std::string::npos) << text;
-  EXPECT_NE(text.find(" of 200 s"), std::string::npos) << text;
+  EXPECT_NE(text.find(" of 2 s"), std::string::npos) << text;
   EXPECT_NE(text.find(" left"), std::string::npos) << text;
   EXPECT_NE(text.find("status       ok"), std::string::npos) << text;
 }
