@@ -85,7 +85,7 @@ int run_simulate(const SimulateOptions& o) {
   try {
     if (!o.out.empty()) {
       writer = std::make_unique<TrajectoryWriter>(o.out, model,
-                                                  TrajectoryInfo{scene.text, scene.source, o.every});
+                                                  TrajectoryInfo{scene.text, scene.source, o.every, o.xdmf});
       run_options.observer = writer.get();
       run_options.frame_every = o.every;
     }
@@ -107,7 +107,8 @@ int run_simulate(const SimulateOptions& o) {
     }
     if (result.status == RunStatus::interrupted) {
       std::cerr << "springbok simulate: cut short by " << (stop.signal() == SIGINT ? "SIGINT" : "SIGTERM") << ": "
-                << result.cause << (writer ? "; the trajectory and its sidecar hold the frames up to then" : "")
+                << result.cause << (!writer ? "" : o.xdmf ? "; the trajectory and its sidecar hold the frames up to then"
+                                           : "; the trajectory holds the frames up to then")
                 << "\n";
       return stop.exit_code();
     }
@@ -126,6 +127,9 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o, int& exit_code) {
   cmd->add_option("--out", o.out, "Write the trajectory to this HDF5 file (plus a .xdmf sidecar)");
   cmd->add_option("--every", o.every, "Keep every N-th step in the trajectory")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("!--no-xdmf", o.xdmf,
+                "Write no .xdmf sidecar (nor the per-frame views it reads, about 0.3 ms and 1.4 KB "
+                "a frame)");
   cmd->add_flag("--json", o.json, "Print one JSON object instead of the summary");
   cmd->add_option("--dt", o.dt, "Override simulation.dt [s]");
   cmd->add_option("--duration", o.duration, "Override simulation.duration [s]");

@@ -1,4 +1,4 @@
-// `springbok simulate [SCENE.toml] [--out TRAJ.h5] [--every N] [--json]`
+// `springbok simulate [SCENE.toml] [--out TRAJ.h5] [--every N] [--no-xdmf] [--json]`
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,7 @@ struct SimulateOptions {
   std::string scene_path;               // empty: the built-in walking cube
   std::string out;                      // HDF5 trajectory, empty for none
   std::uint64_t every = 100;            // keep every N-th step in the trajectory
+  bool xdmf = true;                     // write the .xdmf sidecar and its frame views
   bool json = false;
   std::optional<double> dt, duration;   // override the scene's values
   std::string integrator;               // override the scene's integrator

@@ -28,6 +28,7 @@ std::string champion_trajectory(const std::string& tool, const std::string& path
   SimulateOptions simulate;
   simulate.scene_path = (folder / "champion.toml").string();
   simulate.out = (folder / "champion.h5").string();
+  simulate.xdmf = false;  // for the viewer and the renderer, which read the .h5 alone
   write_champion_scene(simulate.scene_path, record.config, *space, champion);
   std::cerr << "springbok " << tool << ": " << path << " is an evolution run; showing its champion "
             << id_name(champion.id) << ", re-simulated from its genome (" << simulate.scene_path << ")\n";

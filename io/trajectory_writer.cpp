@@ -18,11 +18,10 @@
 // _commit, _build_type, _compiler, _simd.
 // Every dataset carries a "units" attribute.
 //
-// The XDMF 3 sidecar (run.h5 -> run.xdmf) is a temporal collection with one grid
-// per frame: springs as Polyline cells, that frame's positions as points, and
-// velocity (node), tension (cell), mass (node) and cable (cell) attributes. It names
-// the .h5 file without its directory, so the pair can be moved together.
-//
+//   /frames/{positions, velocities, tension}/<f>  one frame of that series, a
+//                 virtual dataset over it (no copy), for the XDMF sidecar
+//                 (io/xdmf_sidecar.hpp); tension's only when S > 0; none
+//                 when the sidecar is not wanted
 // The file keeps HDF5's oldest (default) format: no superblock "open for writing"
 // flag, so a file left behind by a crash opens without h5clear, and any HDF5 1.8+
 // reader (ParaView included) can read it.
@@ -31,12 +30,9 @@
 #include <hdf5.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <ostream>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -47,6 +43,7 @@
 #include "core/state.hpp"
 #include "core/step.hpp"
 #include "io/hdf5_helpers.hpp"
+#include "io/xdmf_sidecar.hpp"
 
 namespace springbok {
 
@@ -88,6 +85,7 @@ struct Series {
   std::vector<hsize_t> frame_dims;  // shape of one frame
   std::size_t frame_values = 1;     // values per frame
   std::vector<double> pending;
+  Hid views;                        // group of its one-frame views, when it has them
 };
 
 Series create_series(hid_t owner, const char* name, const std::vector<hsize_t>& frame_dims,
@@ -138,125 +136,32 @@ void append(Series& s, hsize_t first_frame, hsize_t frames, const std::string& p
   s.pending.clear();
 }
 
-// ---------------------------------------------------------------------------
-// the XDMF sidecar
-
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-// Shortest text that reads back as the same double.
-std::string exact(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
-// A DataItem holding frame `frame` of the dataset `name`, of shape (frames, dims...),
-// as an HDF5 hyperslab in XDMF 3's own notation, "file:/dataset|start:stride:count:
-// dataspace". ParaView's Xdmf3 readers (its default for .xdmf) read this one, and
-// return no points for the ItemType="HyperSlab" wrapper of XDMF 2.
-std::string frame_slab(const std::string& h5_name, const char* name, std::size_t frame,
-                       std::size_t frames, const std::vector<std::size_t>& dims,
-                       const std::string& indent) {
-  std::string result_dims, start = std::to_string(frame), stride = "1", count = "1",
-                           dataspace = std::to_string(frames);
-  for (const std::size_t d : dims) {
-    const std::string n = std::to_string(d);
-    result_dims += (result_dims.empty() ? "" : " ") + n;
-    start += " 0";
-    stride += " 1";
-    count += " " + n;
-    dataspace += " " + n;
-  }
-  return indent + "<DataItem Dimensions=\"" + result_dims +
-         "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + h5_name + ":/" + name + "|" +
-         start + ":" + stride + ":" + count + ":" + dataspace + "</DataItem>\n";
-}
-
-void write_xdmf(std::ostream& out, const std::string& h5_file_name, std::size_t n_masses,
-                std::size_t n_springs, const std::vector<double>& times) {
-  const std::string h5 = xml_escaped(h5_file_name);
-  const std::string n = std::to_string(n_masses), s = std::to_string(n_springs);
-  const std::size_t frames = times.size();
-  // the same for every frame
-  const std::string topology =
-      "        <Topology TopologyType=\"Polyline\" NumberOfElements=\"" + s +
-      "\" NodesPerElement=\"2\">\n"
-      "          <DataItem Dimensions=\"" + s + " 2\" NumberType=\"Int\" Precision=\"4\" "
-      "Format=\"HDF\">" + h5 + ":/springs</DataItem>\n"
-      "        </Topology>\n";
-  const std::string statics =
-      "        <Attribute Name=\"mass\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-      "          <DataItem Dimensions=\"" + n + "\" NumberType=\"Float\" Precision=\"8\" "
-      "Format=\"HDF\">" + h5 + ":/masses</DataItem>\n"
-      "        </Attribute>\n"
-      "        <Attribute Name=\"cable\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
-      "          <DataItem Dimensions=\"" + s + "\" NumberType=\"UChar\" Precision=\"1\" "
-      "Format=\"HDF\">" + h5 + ":/cable</DataItem>\n"
-      "        </Attribute>\n";
-  const std::string slab_indent = "          ";
-
-  out << "<?xml version=\"1.0\" ?>\n"
-         "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-         "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
-         "  <Domain>\n"
-         "    <Grid Name=\"trajectory\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (std::size_t f = 0; f < frames; ++f) {
-    out << "      <Grid Name=\"frame " << f << "\" GridType=\"Uniform\">\n"
-        << "        <Time Value=\"" << exact(times[f]) << "\"/>\n"
-        << topology
-        << "        <Geometry GeometryType=\"XYZ\">\n"
-        << frame_slab(h5, "positions", f, frames, {n_masses, 3}, slab_indent)
-        << "        </Geometry>\n"
-        << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
-        << frame_slab(h5, "velocities", f, frames, {n_masses, 3}, slab_indent)
-        << "        </Attribute>\n";
-    if (n_springs > 0) {
-      out << "        <Attribute Name=\"tension\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
-          << frame_slab(h5, "tension", f, frames, {n_springs}, slab_indent)
-          << "        </Attribute>\n";
-    }
-    out << statics << "      </Grid>\n";
-  }
-  out << "    </Grid>\n"
-         "  </Domain>\n"
-         "</Xdmf>\n";
-}
-
-// Written beside its destination and renamed over it, so a reader never sees half a file.
-template <typename Write>
-void write_atomically(const std::string& path, Write&& write) {
-  const std::string temporary = path + ".tmp";
-  std::error_code error;
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw std::runtime_error("trajectory sidecar " + path + ": cannot create " + temporary);
-    write(out);
-    out.close();
-    if (!out) {
-      std::filesystem::remove(temporary, error);
-      throw std::runtime_error("trajectory sidecar " + path + ": cannot write " + temporary);
-    }
-  }
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    const std::string reason = error.message();
-    std::filesystem::remove(temporary, error);
-    throw std::runtime_error("trajectory sidecar " + path + ": cannot rename " + temporary +
-                             " into place (" + reason + ")");
+// Adds the views /frames/<series>/<f> of frames [first, first + frames), each
+// a virtual dataset mapping all of itself onto that frame of the series.
+void add_frame_views(Series& s, hsize_t first, hsize_t frames, const std::string& path) {
+  if (s.views.get() < 0) return;
+  const std::string what = std::string("cannot add views of dataset ") + s.name;
+  std::vector<hsize_t> dims{first + frames};
+  dims.insert(dims.end(), s.frame_dims.begin(), s.frame_dims.end());
+  const int rank = static_cast<int>(dims.size());
+  Hid source = checked(H5Screate_simple(rank, dims.data(), nullptr), H5Sclose, path, what);
+  Hid view_space = checked(H5Screate_simple(rank - 1, s.frame_dims.data(), nullptr), H5Sclose,
+                           path, what);
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  count[0] = 1;
+  const std::string series = std::string("/") + s.name;
+  for (hsize_t f = first; f < first + frames; ++f) {
+    start[0] = f;
+    check(H5Sselect_hyperslab(source.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                              nullptr),
+          path, what);
+    Hid properties = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, what);
+    check(H5Pset_virtual(properties.get(), view_space.get(), ".", series.c_str(), source.get()),
+          path, what);
+    // an absolute path: the name is frame_view_path's alone
+    checked(H5Dcreate2(s.views.get(), frame_view_path(s.name, f).c_str(), H5T_IEEE_F64LE, view_space.get(), H5P_DEFAULT,
+                       properties.get(), H5P_DEFAULT),
+            H5Dclose, path, what);
   }
 }
 
@@ -265,14 +170,6 @@ const char* friction_normal_name(FrictionNormal normal) {
 }
 
 }  // namespace
-
-std::string xdmf_path_for(const std::string& h5_path) {
-  std::filesystem::path sidecar(h5_path);
-  sidecar.replace_extension(".xdmf");
-  // never the trajectory itself
-  if (sidecar == std::filesystem::path(h5_path)) return h5_path + ".xdmf";
-  return sidecar.string();
-}
 
 // ---------------------------------------------------------------------------
 
@@ -300,7 +197,10 @@ struct TrajectoryWriter::Impl {
   void write_pending() {
     if (pending_frames == 0) return;
     broken = true;
-    for (Series* s : all_series()) append(*s, written_frames, pending_frames, path);
+    for (Series* s : all_series()) {
+      append(*s, written_frames, pending_frames, path);
+      add_frame_views(*s, written_frames, pending_frames, path);
+    }
     written_frames += pending_frames;
     pending_frames = 0;
     broken = false;
@@ -315,7 +215,7 @@ struct TrajectoryWriter::Impl {
   // Closes every id, the file last; false when any close failed.
   bool release() {
     bool ok = true;
-    for (Series* s : all_series()) ok = s->dataset.reset() && ok;
+    for (Series* s : all_series()) ok = s->views.reset() && s->dataset.reset() && ok;
     return file.reset() && ok;
   }
 };
@@ -328,7 +228,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
 
   Impl& w = *impl_;
   w.path = path;
-  w.xdmf_path = xdmf_path_for(path);
+  if (info.xdmf) w.xdmf_path = xdmf_path_for(path);
   w.n_masses = model.n_masses;
   w.n_springs = model.n_springs;
   const hsize_t n = model.n_masses, s = model.n_springs;
@@ -363,6 +263,17 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
   w.positions = create_series(root, "positions", {n, 3}, frames, "m", path);
   w.velocities = create_series(root, "velocities", {n, 3}, frames, "m/s", path);
   w.tension = create_series(root, "tension", {s}, frames, "N", path);
+  if (info.xdmf) {
+    Hid frames_group = checked(H5Gcreate2(root, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                               H5Gclose, path, "cannot create group frames");
+    for (Series* series : {&w.positions, &w.velocities, &w.tension}) {
+      if (series->frame_values == 0) continue;
+      series->views = checked(H5Gcreate2(frames_group.get(), series->name, H5P_DEFAULT,
+                                         H5P_DEFAULT, H5P_DEFAULT),
+                              H5Gclose, path, std::string("cannot create group frames/") +
+                                              series->name);
+    }
+  }
   {
     Hid energy = checked(H5Gcreate2(root, "energy", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                          H5Gclose, path, "cannot create group energy");
@@ -493,10 +404,9 @@ void TrajectoryWriter::close() {
     throw;
   }
   if (!w.release()) fail(w.path, "cannot close the file");
-  const std::string h5_file_name = std::filesystem::path(w.path).filename().string();
-  write_atomically(w.xdmf_path, [&](std::ostream& out) {
-    write_xdmf(out, h5_file_name, w.n_masses, w.n_springs, w.times);
-  });
+  if (!w.xdmf_path.empty())
+    write_xdmf_sidecar(w.xdmf_path, {std::filesystem::path(w.path).filename().string(), w.n_masses,
+                                    w.n_springs, w.times});
 }
 
 std::uint64_t TrajectoryWriter::frames() const { return impl_->times.size(); }

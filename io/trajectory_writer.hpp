@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/simulation.hpp"
+#include "io/xdmf_sidecar.hpp"
 
 namespace springbok {
 
@@ -19,6 +20,9 @@ struct TrajectoryInfo {
   std::string scene_text;    // the scene TOML as read
   std::string scene_source;  // its file name, or a description of a built-in scene
   std::uint64_t every = 1;   // steps between frames
+  // the XDMF sidecar and the per-frame views it reads (about 0.1 ms and 0.5 KB
+  // per frame and series to write: io/xdmf_sidecar.hpp)
+  bool xdmf = true;
 };
 
 // Frames are buffered and appended in batches; every batch is followed by a flush
@@ -39,7 +43,8 @@ class TrajectoryWriter final : public FrameObserver {
   // Appends the buffered frames and flushes the file to disk.
   void flush();
 
-  // Flushes, closes the file and writes the XDMF sidecar; later calls do nothing.
+  // Flushes, closes the file and writes the XDMF sidecar (when asked for); later
+  // calls do nothing.
   // The file's "status" attribute says "running" until a close that is told how
   // the run ended ("ok", "diverged", "interrupted": core/simulation.hpp); the
   // destructor's close leaves it so.
@@ -48,14 +53,11 @@ class TrajectoryWriter final : public FrameObserver {
 
   std::uint64_t frames() const;  // frames received so far
   const std::string& path() const;
-  const std::string& xdmf_path() const;
+  const std::string& xdmf_path() const;  // empty without a sidecar
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// The sidecar's path: the extension replaced by .xdmf ("run.h5" -> "run.xdmf").
-std::string xdmf_path_for(const std::string& h5_path);
 
 }  // namespace springbok

@@ -5,6 +5,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/launch/install-deps.sh"
 bash "$root/viewer/install.sh"   # Chromium, ffmpeg, matplotlib, npm packages for the viewer tests
+"$root/launch/install-deps.sh" python3-meshio   # the XDMF sidecar's test reads it as meshio does
 "$root/launch/build.sh"
 status=0
 ctest --test-dir "$root/build" --output-on-failure -j"$(nproc)" || status=$?

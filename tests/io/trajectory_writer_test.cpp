@@ -456,6 +456,9 @@ TEST(TrajectoryWriter, ModelWithoutSpringsIsWritten) {
   EXPECT_EQ(dims_of(file.get(), "/springs"), (std::vector<hsize_t>{0, 2}));
   EXPECT_EQ(dims_of(file.get(), "/positions"), (std::vector<hsize_t>{6, 1, 3}));
   EXPECT_EQ(read_doubles(file.get(), "/positions").back(), r.final.z[0]);
+  EXPECT_EQ(read_doubles(file.get(), frame_view_path("positions", 5).c_str()).back(), r.final.z[0]);
+  EXPECT_TRUE(dims_of(file.get(), frame_view_path("tension", 0).c_str()).empty());
+  EXPECT_EQ(read_text(fs::path(r.h5).replace_extension(".xdmf")).find("tension"), std::string::npos);
 }
 
 TEST(TrajectoryWriter, XdmfSidecarHasOneGridPerFrameReferencingTheFileByName) {
@@ -470,8 +473,6 @@ TEST(TrajectoryWriter, XdmfSidecarHasOneGridPerFrameReferencingTheFileByName) {
 
   EXPECT_NE(text.find("CollectionType=\"Temporal\""), std::string::npos);
   EXPECT_NE(text.find(">run.h5:/springs<"), std::string::npos);
-  EXPECT_NE(text.find(">run.h5:/positions|"), std::string::npos);
-  EXPECT_NE(text.find(">run.h5:/tension|"), std::string::npos);
   EXPECT_NE(text.find("TopologyType=\"Polyline\""), std::string::npos);
   EXPECT_NE(text.find("NodesPerElement=\"2\""), std::string::npos);
   EXPECT_NE(text.find("Name=\"tension\" AttributeType=\"Scalar\" Center=\"Cell\""),
@@ -492,14 +493,58 @@ TEST(TrajectoryWriter, XdmfSidecarHasOneGridPerFrameReferencingTheFileByName) {
   for (std::size_t f = 1; f < times.size(); ++f) EXPECT_GT(times[f], times[f - 1]);
   EXPECT_EQ(times.front(), 0.0);
 
-  // each frame selects its own slab: start, stride, count and the whole dataspace
-  const std::string all = std::to_string(frames);
+  // each frame names its own views, which hold that frame of the series
   const std::string last = std::to_string(frames - 1);
-  EXPECT_NE(text.find("run.h5:/positions|0 0 0:1 1 1:1 8 3:" + all + " 8 3<"), std::string::npos);
-  EXPECT_NE(text.find("run.h5:/positions|" + last + " 0 0:1 1 1:1 8 3:" + all + " 8 3<"),
+  for (const char* series : {"positions", "velocities", "tension"}) {
+    EXPECT_NE(text.find(">run.h5:/frames/" + std::string(series) + "/0<"), std::string::npos);
+    EXPECT_NE(text.find(">run.h5:/frames/" + std::string(series) + "/" + last + "<"),
+              std::string::npos);
+  }
+  // the positions twice a frame: as the points and as an attribute
+  EXPECT_NE(text.find("<Attribute Name=\"position\" AttributeType=\"Vector\" Center=\"Node\">\n"
+                      "          <DataItem Dimensions=\"8 3\" NumberType=\"Float\" "
+                      "Precision=\"8\" Format=\"HDF\">run.h5:/frames/positions/" + last + "<"),
             std::string::npos);
-  EXPECT_NE(text.find("run.h5:/tension|" + last + " 0:1 1:1 28:" + all + " 28<"),
-            std::string::npos);
+  EXPECT_EQ(text.find("|"), std::string::npos);
+}
+
+TEST(TrajectoryWriter, FrameViewsHoldTheirFrameOfEachSeries) {
+  const fs::path dir = scratch_dir();
+  const Recorded r = record(cube_spec(0.1), 10, dir / "run.h5");
+  const std::size_t frames = r.result.steps / 10 + 1;
+  const H5Id file = open_file(r.h5);
+  const std::vector<std::pair<const char*, std::size_t>> series{
+      {"positions", 8 * 3}, {"velocities", 8 * 3}, {"tension", 28}};
+  for (const auto& [name, values] : series) {
+    const std::vector<double> all = read_doubles(file.get(), (std::string("/") + name).c_str());
+    ASSERT_EQ(all.size(), frames * values) << name;
+    for (const std::size_t f : {std::size_t{0}, frames / 2, frames - 1}) {
+      const std::string view = frame_view_path(name, f);
+      const std::vector<double> one = read_doubles(file.get(), view.c_str());
+      EXPECT_EQ(one, std::vector<double>(all.begin() + f * values, all.begin() + (f + 1) * values))
+          << view;
+    }
+    EXPECT_TRUE(dims_of(file.get(), frame_view_path(name, frames).c_str()).empty()) << name;
+  }
+  EXPECT_EQ(dims_of(file.get(), frame_view_path("positions", 0).c_str()),
+            (std::vector<hsize_t>{8, 3}));
+}
+
+TEST(TrajectoryWriter, WithoutTheSidecarThereAreNoViews) {
+  const fs::path dir = scratch_dir();
+  const ModelSpec spec = cube_spec(0.01);
+  const Model model = build_model(spec);
+  TrajectoryInfo info;
+  info.xdmf = false;
+  {
+    TrajectoryWriter writer((dir / "run.h5").string(), model, info);
+    EXPECT_TRUE(writer.xdmf_path().empty());
+    writer.on_frame(model, initial_state(spec), {});
+  }
+  EXPECT_FALSE(fs::exists(dir / "run.xdmf"));
+  const H5Id file = open_file(dir / "run.h5");
+  EXPECT_EQ(dims_of(file.get(), "/positions"), (std::vector<hsize_t>{1, 8, 3}));
+  EXPECT_LT(H5Lexists(file.get(), "/frames", H5P_DEFAULT), 1);
 }
 
 TEST(TrajectoryWriter, XdmfPathReplacesTheExtension) {
@@ -596,6 +641,10 @@ TEST(TrajectoryWriterDeathTest, PeriodicFlushesSurviveAProcessThatDies) {
     EXPECT_EQ(read_doubles(file.get(), name).size(), frames) << name;
   const State initial = initial_state(spec);
   EXPECT_EQ(frame_of(read_doubles(file.get(), "/positions"), 0, 8).x, initial.x);
+  // the views of every frame on disk came with it
+  EXPECT_EQ(dims_of(file.get(), frame_view_path("tension", frames - 1).c_str()),
+            std::vector<hsize_t>{28});
+  EXPECT_TRUE(dims_of(file.get(), frame_view_path("tension", frames).c_str()).empty());
 }
 
 TEST(TrajectoryWriter, DivergedRunKeepsTheFramesBeforeIt) {
