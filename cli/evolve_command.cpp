@@ -230,7 +230,7 @@ int run_master(const EvolveOptions& o, const mpi::Session& session) {
     const master::DispatchStats& t = evaluator.total();
     spdlog::info("master: {:.1f}% of a core while evaluating, {:.1f} us CPU per evaluation, {:.1f} us per message "
                  "({} messages, {} requests, {} copied to idle workers at the end of a generation); "
-                 "workers {:.1f}% busy over the evaluations",
+                 "worker threads {:.1f}% busy simulating",
                  t.wall_s > 0 ? 100 * t.master_cpu_s / t.wall_s : 0.0,
                  t.evaluations ? 1e6 * t.master_cpu_s / t.evaluations : 0.0,
                  t.messages ? 1e6 * t.master_cpu_s / t.messages : 0.0, t.messages, t.requests, t.copies,

@@ -32,9 +32,11 @@ void ProgressLog::on_generation(const GenerationReport& report, const Archipelag
   std::uint64_t invalid = 0;
   for (const auto& s : report.islands) invalid += s.invalid;
   const double rate = d.wall_s > 0 ? static_cast<double>(d.evaluations) / d.wall_s : 0.0;
+  // busy: the share of the simulating threads' time spent simulating
   std::string workers;
-  if (d.workers > 0)
-    workers = fmt::format("  {} worker{} {:.0f}% busy", d.workers, d.workers == 1 ? "" : "s", 100 * d.utilisation());
+  if (d.workers > 0) workers = fmt::format("  {} worker{},", d.workers, d.workers == 1 ? "" : "s");
+  if (d.threads > 0)
+    workers += fmt::format("  {} thread{} {:.0f}% busy", d.threads, d.threads == 1 ? "" : "s", 100 * d.utilisation());
   const std::string lanes = fmt::format("  side by side {:.0f}% ({:.0f}% full)", 100 * d.side_by_side_share(),
                                         100 * d.mean_lane_fill());
   spdlog::info("gen {}/{}  {} evaluations  {:.1f} eval/s{}{}  eval p50 {:.1f} ms p95 {:.1f} ms  invalid {}  ETA {}",

@@ -22,6 +22,27 @@ void check_sizes(std::span<const Model> models, std::size_t states, const char* 
                                 " models but " + std::to_string(states) + " states");
 }
 
+// Roughly the time a unit takes: its steps times the springs and masses of its
+// shape (lanes side by side cost little more than one).
+double estimated_cost(const LaneUnit& unit, std::span<const Model> models) {
+  const Model& first = models[unit.robots[0]];
+  const std::size_t size = unit.group ? unit.group->union_springs() + unit.group->union_masses()
+                                      : first.n_springs + first.n_masses;
+  return static_cast<double>(run_steps(first)) * static_cast<double>(size);
+}
+
+// Largest first: the threads then end together, on the small ones, instead of
+// one thread finishing a large robot while the others wait.
+void order_largest_first(std::vector<LaneUnit>& units, std::span<const Model> models) {
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t u = 0; u < units.size(); ++u) order.push_back({-estimated_cost(units[u], models), u});
+  std::stable_sort(order.begin(), order.end());
+  std::vector<LaneUnit> sorted;
+  sorted.reserve(units.size());
+  for (const auto& [cost, u] : order) sorted.push_back(std::move(units[u]));
+  units = std::move(sorted);
+}
+
 }  // namespace
 
 std::vector<Evaluation> evaluate_batch(std::span<const Model> models,
@@ -41,6 +62,7 @@ std::vector<Evaluation> evaluate_batch(std::span<const Model> models,
     e.com_end = r.com_end;
     e.steps = r.steps;
     e.wall_s = r.wall_s;
+    e.threads = r.threads;
     e.lanes = r.lanes;
     e.lane_fill = r.lane_fill;
   }
@@ -78,6 +100,7 @@ std::vector<RunResult> run_batch(std::span<const Model> models, std::span<State>
                                                    : kernels.max_width)
                           : 1;
   std::vector<LaneUnit> units = plan_lanes(models, states, small, width, options.min_fill);
+  order_largest_first(units, models);
   const auto n_units = static_cast<std::int64_t>(units.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::int64_t u = 0; u < n_units; ++u) {

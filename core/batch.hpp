@@ -1,8 +1,8 @@
 // Evaluating many models at once, the call evolution's workers make: each model
 // runs from its initial state for its own duration, with the energy ledger off.
-// Small models run one unit per thread, a unit being robots side by side in the
-// lanes of the SIMD target's registers (core/lane_schedule.hpp: a gait
-// population's bodies, or bodies cut from one grid) or one robot alone; a model
+// Small models run one unit per thread, largest first, a unit being robots side
+// by side in the lanes of the SIMD target's registers (core/lane_schedule.hpp: a
+// gait population's bodies, or bodies cut from one grid) or one robot alone; a model
 // of parallel_min_springs springs or more runs alone with its loops spread over
 // the threads. Each result depends only on its own model and state:
 // bit-identical whatever the thread count, the SIMD target, the order of the
@@ -30,6 +30,7 @@ struct Evaluation {
   Vec3 com_start{}, com_end{};  // [m]
   std::uint64_t steps = 0;
   double wall_s = 0.0;          // wall time of this model's run [s]
+  int threads = 1;              // threads it ran on (RunResult::threads)
   std::size_t lanes = 1;        // robots stepped side by side with it (RunResult::lanes)
   double lane_fill = 1.0;       // how full their lanes were
 };

@@ -30,6 +30,12 @@ double body_length(const ModelSpec& spec) {
   return std::max(hi[0] - lo[0], hi[1] - lo[1]);
 }
 
+namespace {
+
+double thread_seconds(double wall_s, int threads) { return wall_s * std::max(threads, 1); }
+
+}  // namespace
+
 std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
                                      const BatchOptions& options, std::vector<EvaluationCost>* costs) {
   std::vector<Fitness> out(specs.size());
@@ -67,7 +73,7 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
   std::vector<std::size_t> measured_which;
   for (std::size_t j = 0; j < models.size(); ++j) {
     const std::size_t i = which[j];
-    cost[i] = {settled[j].steps, settled[j].wall_s};
+    cost[i] = {settled[j].steps, thread_seconds(settled[j].wall_s, settled[j].threads)};
     if (settled[j].status == RunStatus::diverged) {
       out[i] = Fitness::invalid("diverged while settling: " + settled[j].cause);
       continue;
@@ -84,7 +90,7 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
     Fitness& f = out[measured_which[j]];
     const Evaluation& e = evaluations[j];
     cost[measured_which[j]].steps += e.steps;
-    cost[measured_which[j]].wall_s += e.wall_s;
+    cost[measured_which[j]].thread_s += thread_seconds(e.wall_s, e.threads);
     cost[measured_which[j]].lanes = static_cast<std::uint32_t>(e.lanes);
     cost[measured_which[j]].lane_fill = e.lane_fill;
     if (e.status == RunStatus::diverged) {

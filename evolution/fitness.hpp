@@ -36,7 +36,9 @@ struct Fitness {
 // its runs (not part of the fitness: timings differ from run to run).
 struct EvaluationCost {
   std::uint64_t steps = 0;
-  double wall_s = 0.0;
+  // thread-seconds spent on it: its share of its lanes' wall time, times the
+  // threads a model large enough to run over several used
+  double thread_s = 0.0;
   // of the measured phase: robots stepped side by side with it, and how full
   // their lanes were (core/lane_group.hpp)
   std::uint32_t lanes = 1;

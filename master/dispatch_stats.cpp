@@ -7,8 +7,8 @@
 namespace springbok::master {
 
 double DispatchStats::utilisation() const {
-  const double capacity = workers * wall_s;
-  return capacity > 0 ? worker_busy_s / capacity : 0.0;
+  const double capacity = threads * wall_s;
+  return capacity > 0 ? thread_busy_s / capacity : 0.0;
 }
 
 double DispatchStats::evaluation_quantile(double q) const {
@@ -27,15 +27,17 @@ void DispatchStats::add(const DispatchStats& o) {
   copies += o.copies;
   errors += o.errors;
   wall_s += o.wall_s;
-  worker_busy_s += o.worker_busy_s;
+  thread_busy_s += o.thread_busy_s;
   master_cpu_s += o.master_cpu_s;
   workers = o.workers;
+  threads = o.threads;
   side_by_side += o.side_by_side;
   lane_fill_sum += o.lane_fill_sum;
 }
 
 void DispatchStats::add_evaluation(const EvaluationCost& cost) {
-  evaluation_s.push_back(cost.wall_s);
+  evaluation_s.push_back(cost.thread_s);
+  thread_busy_s += cost.thread_s;
   if (cost.lanes > 1) {
     ++side_by_side;
     lane_fill_sum += cost.lane_fill;

@@ -1,6 +1,6 @@
 // What the master measures of the work it hands out, per generation and in
-// total: the evaluation times the workers report, how busy they were, and
-// the master's own CPU time per evaluation and per message.
+// total: the evaluation times the workers report, how busy their threads were,
+// and the master's own CPU time per evaluation and per message.
 #pragma once
 
 #include <cstdint>
@@ -18,19 +18,23 @@ struct DispatchStats {
   std::uint64_t copies = 0;          // requests copied to an idle worker at the end of a batch
   std::uint64_t errors = 0;          // candidates that threw on every attempt
   double wall_s = 0.0;               // from the first request out to the last result in
-  double worker_busy_s = 0.0;        // summed over workers: time spent evaluating
+  // thread-seconds spent simulating, summed over the evaluations (EvaluationCost)
+  double thread_busy_s = 0.0;
   double master_cpu_s = 0.0;         // the master process's CPU time over the same span
-  int workers = 0;
-  std::vector<double> evaluation_s;  // each evaluation's wall time on its worker
+  int workers = 0;                   // worker ranks; 0 when evaluating in-process
+  int threads = 0;                   // simulating threads, over all workers
+  std::vector<double> evaluation_s;  // each evaluation's thread-seconds
   // evaluations stepped side by side with others (core/lane_group.hpp), and
   // the sum of their lanes' fill
   std::uint64_t side_by_side = 0;
   double lane_fill_sum = 0.0;
 
-  // records one evaluation's wall time and lanes
+  // records one evaluation's thread-seconds and lanes
   void add_evaluation(const EvaluationCost& cost);
 
-  // busy time over workers x wall time
+  // thread-seconds simulating over threads x wall time: the share of the
+  // simulating threads' time that went into simulations (not waiting for work,
+  // nor for the slowest robot of a request, nor in messages)
   double utilisation() const;
   // the share of evaluations stepped side by side, and their lanes' mean fill
   double side_by_side_share() const;

@@ -18,6 +18,7 @@ class InProcessEvaluator final : public Evaluator {
 
  private:
   LocalEvaluator local_;
+  int threads_ = 1;  // the threads it simulates on
   DispatchStats last_;
 };
 

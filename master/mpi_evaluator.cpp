@@ -9,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/lane_kernel.hpp"
 #include "proto/codec.hpp"
 
 namespace springbok::master {
@@ -23,6 +24,16 @@ struct InFlight {
   std::vector<std::size_t> items;      // candidate indices
   bool copied = false;                 // a copy went to an idle worker (or this is one)
 };
+
+// The widest register of robots a worker's SIMD target steps; 1 for a target
+// this binary does not know.
+std::size_t lanes_of(const std::string& simd) {
+  try {
+    return lane_kernels(parse_simd_target(simd, "a worker's SIMD target")).max_width;
+  } catch (const std::exception&) {
+    return 1;
+  }
+}
 
 std::string ranks_text(const std::vector<int>& ranks) {
   std::string text;
@@ -52,22 +63,28 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
     if (r.config_hash != config_hash_)
       throw RankFailure(frame->peer, "rank " + std::to_string(frame->peer) + " set up another config");
     for (WorkerInfo& w : workers_)
-      if (w.rank == frame->peer) w.threads = std::max(1, r.threads), w.host = r.host, w.simd = r.simd;
+      if (w.rank == frame->peer)
+        w.threads = std::max(1, r.threads), w.host = r.host, w.simd = r.simd, w.lanes = lanes_of(r.simd);
     ++ready;
   }
   total_.workers = last_.workers = static_cast<int>(workers_.size());
+  for (const WorkerInfo& w : workers_) threads_ += w.threads;
+  total_.threads = threads_;
 }
 
 std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker, std::size_t batch_size) const {
-  const auto threads = static_cast<std::size_t>(worker.threads);
+  auto ceil_div = [](std::size_t a, std::size_t b) { return (a + b - 1) / b; };
+  // a register of robots for every thread: fewer leave lanes or threads idle
+  const std::size_t full = static_cast<std::size_t>(worker.threads) * worker.lanes;
   // enough requests for every slot to be refilled about twice a batch, for balance
   const std::size_t slots = workers_.size() * static_cast<std::size_t>(options_.in_flight);
-  const std::size_t balanced = std::max<std::size_t>(1, (batch_size + 2 * slots - 1) / (2 * slots));
-  std::size_t wanted = threads;   // one robot per thread until times are known
+  const std::size_t balanced = ceil_div(batch_size, 2 * slots);
+  // short evaluations: enough of them that messages cost little beside them
+  std::size_t timed = 1;
   if (seconds_per_candidate_ > 0)
-    wanted = std::max(threads, static_cast<std::size_t>(std::lround(options_.target_request_s /
-                                                                    seconds_per_candidate_)));
-  return std::max<std::size_t>(1, std::min(wanted, balanced));
+    timed = static_cast<std::size_t>(std::lround(options_.target_request_s / seconds_per_candidate_));
+  const std::size_t share = ceil_div(batch_size, workers_.size());
+  return std::clamp<std::size_t>(std::max(full, std::min(timed, balanced)), 1, share);
 }
 
 std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
@@ -76,6 +93,7 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
   const mpi::TrafficCounters traffic_start = endpoint_.traffic();
   last_ = {};
   last_.workers = static_cast<int>(workers_.size());
+  last_.threads = threads_;
 
   const std::size_t n = batch.size();
   std::vector<std::optional<Result>> results(n);
@@ -179,7 +197,7 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
     const auto answer = proto::decode<proto::EvaluationResult>(frame->bytes, rank);
     if (const auto late = late_.find(answer.request_id); late != late_.end()) {
       --outstanding[late->second];
-      take_late_answer(answer.request_id, rank, answer.busy_s);
+      take_late_answer(answer.request_id, rank);
       continue;
     }
     const auto flight = in_flight.find(answer.request_id);
@@ -188,7 +206,6 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
       throw RankFailure(rank, "rank " + std::to_string(rank) + " answered request " +
                                   std::to_string(answer.request_id) + ", which it was not sent");
     --outstanding[flight->second.worker];
-    last_.worker_busy_s += answer.busy_s;
     if (!answer.results.empty()) {
       // a running mean, weighted to the recent: evaluation times drift as bodies evolve
       const double per = answer.busy_s / static_cast<double>(answer.results.size());
@@ -219,7 +236,7 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
         results[i] = Result{r.id, Fitness::invalid("evaluation threw on rank " + std::to_string(rank) + ": " + r.cause),
                             {}};
       } else {
-        results[i] = Result{r.id, r.fitness, {r.steps, r.wall_s, r.lanes, r.lane_fill}};
+        results[i] = Result{r.id, r.fitness, {r.steps, r.thread_s, r.lanes, r.lane_fill}};
         last_.add_evaluation(results[i]->cost);
       }
       ++done;
@@ -243,14 +260,13 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
   return out;
 }
 
-bool MpiEvaluator::take_late_answer(std::uint64_t request_id, int rank, double busy_s) {
+bool MpiEvaluator::take_late_answer(std::uint64_t request_id, int rank) {
   const auto late = late_.find(request_id);
   if (late == late_.end()) return false;
   if (workers_[late->second].rank != rank)
     throw RankFailure(rank, "rank " + std::to_string(rank) + " answered request " + std::to_string(request_id) +
                                 ", which it was not sent");
   late_.erase(late);
-  last_.worker_busy_s += busy_s;
   return true;
 }
 
@@ -262,7 +278,7 @@ void MpiEvaluator::stop(const std::string& reason) {
     if (proto::peek_kind(frame->bytes, frame->peer) == proto::MessageKind::failure)
       throw RankFailure(frame->peer, proto::decode<proto::Failure>(frame->bytes, frame->peer).what);
     const auto answer = proto::decode<proto::EvaluationResult>(frame->bytes, frame->peer);
-    if (!take_late_answer(answer.request_id, frame->peer, answer.busy_s))
+    if (!take_late_answer(answer.request_id, frame->peer))
       throw RankFailure(frame->peer, "rank " + std::to_string(frame->peer) + " answered request " +
                                          std::to_string(answer.request_id) + ", which it was not sent");
   }

@@ -3,8 +3,10 @@
 // Self-scheduling: each worker holds up to `in_flight` requests (the next is
 // queued on the worker while it evaluates the current one) and gets a new one
 // as each answer comes in, so a slow worker never holds up the others.
-// Candidates are packed several to a request when evaluations are short, so
-// that a request takes about `target_request_s` on its worker. Results are
+// A request holds enough candidates for every thread of its worker to step a
+// register full of robots side by side (threads x lanes), more when
+// evaluations are short, so that a request takes about `target_request_s`, but
+// no more than the worker's share of the batch. Results are
 // matched to candidates by id: the outcome does not depend on which worker
 // answered, or when.
 #pragma once
@@ -44,6 +46,7 @@ struct WorkerInfo {
   int threads = 1;
   std::string host;
   std::string simd;  // the SIMD target it simulates on
+  std::size_t lanes = 1;  // robots its SIMD target steps side by side at most
 };
 
 class MpiEvaluator final : public Evaluator {
@@ -66,7 +69,7 @@ class MpiEvaluator final : public Evaluator {
   std::size_t pack_size(const WorkerInfo& worker, std::size_t batch_size) const;
   // takes an answer to a request of an earlier batch (a copy that lost the
   // race); false when `request_id` is not one
-  bool take_late_answer(std::uint64_t request_id, int rank, double busy_s);
+  bool take_late_answer(std::uint64_t request_id, int rank);
 
   mpi::Endpoint& endpoint_;
   std::vector<WorkerInfo> workers_;
@@ -74,6 +77,7 @@ class MpiEvaluator final : public Evaluator {
   std::uint64_t config_hash_ = 0;
   DispatchOptions options_;
   std::uint64_t next_request_ = 1;
+  int threads_ = 0;                      // the workers' threads, summed
   double seconds_per_candidate_ = 0.0;   // running estimate from the workers' busy times
   // requests still out when their batch was done (copies that lost the race,
   // or the originals they beat): request id -> worker index

@@ -84,7 +84,7 @@ struct CandidateResult {
   Fitness fitness;                 // valid only with status ok
   std::string cause;               // why invalid, or what threw
   std::uint64_t steps = 0;
-  double wall_s = 0.0;
+  double thread_s = 0.0;           // thread-seconds spent on it (EvaluationCost)
   std::uint32_t lanes = 1;         // robots stepped side by side with it
   double lane_fill = 1.0;          // how full their lanes were
 

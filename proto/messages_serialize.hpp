@@ -36,7 +36,7 @@ void EvaluationRequest::serialize(Archive& ar, std::uint32_t version) {
 template <class Archive>
 void CandidateResult::serialize(Archive& ar, std::uint32_t version) {
   require_version("CandidateResult", version, 2);
-  ar(id, status, fitness, cause, steps, wall_s, lanes, lane_fill);
+  ar(id, status, fitness, cause, steps, thread_s, lanes, lane_fill);
 }
 
 template <class Archive>

@@ -64,7 +64,7 @@ proto::EvaluationResult evaluate(const proto::EvaluationRequest& request, const 
       r.status = r.fitness.valid ? proto::EvaluationStatus::ok : proto::EvaluationStatus::invalid;
       r.cause = r.fitness.cause;
       r.steps = results[i].cost.steps;
-      r.wall_s = results[i].cost.wall_s;
+      r.thread_s = results[i].cost.thread_s;
       r.lanes = results[i].cost.lanes;
       r.lane_fill = results[i].cost.lane_fill;
     }

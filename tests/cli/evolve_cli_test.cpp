@@ -100,7 +100,8 @@ TEST(EvolveCli, SummaryHasTheDocumentedFields) {
   EXPECT_EQ(j.dump().find("wall"), std::string::npos);   // no timings
   // the log: a line per generation per island
   EXPECT_NE(o.out.find("gen 2/2  island 1  best"), std::string::npos) << o.out;
-  EXPECT_NE(o.out.find("eval/s  side by side 100% (100% full)  eval p50"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find(" busy  side by side"), std::string::npos) << o.out;  // threads N% busy
+  EXPECT_NE(o.out.find("% busy  side by side 100% (100% full)  eval p50"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find(", SIMD "), std::string::npos) << o.out;  // the target it simulates on
   EXPECT_NE(o.out.find("ETA"), std::string::npos);
 }

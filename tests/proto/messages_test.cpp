@@ -181,7 +181,7 @@ TEST(Messages, ResultKeepsStatusCauseAndCosts) {
   EXPECT_EQ(back.results[0].fitness.distance, 1.0 / 3.0);
   EXPECT_EQ(back.results[0].fitness.body_length, 0.1);
   EXPECT_EQ(back.results[0].steps, 35000u);
-  EXPECT_EQ(back.results[0].wall_s, 0.0123);
+  EXPECT_EQ(back.results[0].thread_s, 0.0123);
   EXPECT_EQ(back.results[1].status, EvaluationStatus::invalid);
   EXPECT_FALSE(back.results[1].fitness.valid);
   EXPECT_EQ(back.results[1].fitness.value, -std::numeric_limits<double>::infinity());
