@@ -3,13 +3,15 @@
 // display: the viewer page runs in headless Chromium, each output frame is
 // shown with viewer.seek() and screenshotted, and the pictures are piped to
 // ffmpeg. Frames are stepped, not played, so the result never depends on how
-// fast the machine is.
+// fast the machine is. A video is written under a temporary name beside its
+// destination and renamed when complete, so Ctrl-C or SIGTERM leaves no
+// half-written video behind (exit status 130 or 143).
 //
 //   node viewer/render.mjs TRAJ.h5 --out robot.mp4 [options]   (--help)
 import { spawn } from "node:child_process";
-import { existsSync } from "node:fs";
-import { writeFile } from "node:fs/promises";
-import { extname } from "node:path";
+import { existsSync, rmSync } from "node:fs";
+import { rename, writeFile } from "node:fs/promises";
+import { basename, dirname, extname, join } from "node:path";
 import { parseArgs } from "node:util";
 import { launchBrowser, openViewer, screenshotter } from "./lib/browser.mjs";
 import { startServer } from "./serve.mjs";
@@ -27,6 +29,11 @@ const USAGE = `usage: render.mjs TRAJ.h5 --out FILE.{mp4,gif,png} [options]
   --no-trail       hide the centre-of-mass trail
   --follow         keep the camera on the centre of mass
   --ui             keep the viewer's controls in the picture`;
+
+// The first SIGINT or SIGTERM: the frame loop stops at the next frame.
+const stop = { signal: null };
+for (const signal of ["SIGINT", "SIGTERM"]) process.on(signal, () => { stop.signal ??= signal; });
+const exitCodeOf = { SIGINT: 130, SIGTERM: 143 };
 
 function fail(message) {
   console.error(`springbok render: ${message}`);
@@ -104,29 +111,35 @@ function sampleTimes(t0, t1, fps, speed) {
   return Array.from({ length: Math.max(1, count) }, (_, k) => t0 + (k * speed) / fps);
 }
 
-function ffmpeg(o) {
+// "walk.gif" -> ".walk.partial.gif": the same folder (so renaming is atomic)
+// and the same extension (ffmpeg picks the format from it).
+function partialPath(out) {
+  const ext = extname(out);
+  return join(dirname(out), `.${basename(out, ext)}.partial${ext}`);
+}
+
+function ffmpeg(o, path) {
   const codec = o.kind === "gif"
     // one palette for the whole clip, made from the frames themselves
     ? ["-vf", "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=sierra2_4a", "-loop", "0"]
     : ["-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "20", "-preset", "medium", "-movflags", "+faststart"];
   const args = ["-hide_banner", "-loglevel", "error", "-y", "-f", "image2pipe", "-framerate", String(o.fps),
-    "-c:v", "png", "-i", "-", ...codec, o.out];
+    "-c:v", "png", "-i", "-", ...codec, path];
   const child = spawn("ffmpeg", args, { stdio: ["pipe", "inherit", "inherit"] });
   const done = new Promise((ok, bad) => {
     child.on("error", (e) => bad(new Error(`cannot run ffmpeg (apt-get install ffmpeg): ${e.message}`)));
     child.on("close", (code) => (code === 0 ? ok() : bad(new Error(`ffmpeg exited with ${code}`))));
   });
-  return { stdin: child.stdin, done };
+  return { stdin: child.stdin, done, kill: () => child.kill("SIGKILL") };
 }
 
 function write(stream, buffer) {
   return new Promise((ok, bad) => stream.write(buffer, (e) => (e ? bad(e) : ok())));
 }
 
-async function main() {
-  const o = parse();
+async function main(o) {
   const server = await startServer({ trajectory: o.trajectory });
-  const browser = await launchBrowser();
+  const browser = await launchBrowser({ closeOnSignals: false });
   try {
     const { page, errors } = await openViewer(browser.context, `${server.url}&${pageQuery(o)}`,
       { width: o.width, height: o.height });
@@ -144,15 +157,26 @@ async function main() {
       const t0 = Math.max(first, o.start ?? first), t1 = Math.min(last, o.end ?? last);
       if (t1 < t0) fail(`--start ${t0} is after --end ${t1}`);
       const times = sampleTimes(t0, t1, o.fps, o.speed);
-      const out = ffmpeg(o);
+      const partial = partialPath(o.out);
+      const out = ffmpeg(o, partial);
       const started = Date.now();
-      for (let k = 0; k < times.length; ++k) {
-        await write(out.stdin, await shot(times[k]));
-        if (process.stderr.isTTY) process.stderr.write(`\r${progressLine(k + 1, times.length, started)}\x1b[K`);
+      try {
+        for (let k = 0; k < times.length; ++k) {
+          if (stop.signal) throw new Interrupted(k, times.length);
+          await write(out.stdin, await shot(times[k]));
+          if (process.stderr.isTTY) process.stderr.write(`\r${progressLine(k + 1, times.length, started)}\x1b[K`);
+        }
+        out.stdin.end();
+        await out.done;
+        await rename(partial, o.out);
+      } catch (e) {
+        out.done.catch(() => {});  // ffmpeg's end is no news now
+        out.kill();
+        rmSync(partial, { force: true });
+        throw stop.signal && !(e instanceof Interrupted) ? new Interrupted(null, times.length) : e;
+      } finally {
+        if (process.stderr.isTTY) process.stderr.write("\r\x1b[K");
       }
-      out.stdin.end();
-      await out.done;
-      if (process.stderr.isTTY) process.stderr.write("\r\x1b[K");
       console.log(`springbok render: wrote ${o.out} (${times.length} frames at ${o.fps} fps, ` +
         `t = ${t0.toFixed(3)}..${t1.toFixed(3)} s, ${o.speed}x)`);
     }
@@ -163,7 +187,16 @@ async function main() {
   }
 }
 
-main().catch((e) => {
+class Interrupted extends Error {
+  constructor(frame, frames) {
+    super(`cut short by ${stop.signal}${frame === null ? "" : ` at frame ${frame + 1}/${frames}`}; ` +
+      "no video written");
+  }
+}
+
+const options = parse();
+main(options).catch((e) => {
   console.error(`springbok render: ${e.message}`);
-  process.exit(1);
+  // Chromium shares the terminal: Ctrl-C may end it before the loop sees the flag
+  process.exit(stop.signal ? exitCodeOf[stop.signal] : 1);
 });

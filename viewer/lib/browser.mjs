@@ -26,15 +26,18 @@ const ARGS = [
 
 /**
  * Launches a browser with a fresh profile. Resolves to { browser, close() };
- * close() also removes the profile.
+ * close() also removes the profile. With closeOnSignals false, SIGINT and
+ * SIGTERM leave the browser to the caller, who finishes its frame first.
  */
-export async function launchBrowser() {
+export async function launchBrowser({ closeOnSignals = true } = {}) {
   const profile = mkdtempSync(join(tmpdir(), "springbok-chromium-"));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: CHROMIUM,
     headless: true,
     args: ARGS,
     viewport: null,
+    handleSIGINT: closeOnSignals,
+    handleSIGTERM: closeOnSignals,
   });
   return {
     context,
