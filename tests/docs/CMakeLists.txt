@@ -1,0 +1,12 @@
+# Every shell command of README.md and docs/*.md, run as written in a scratch
+# copy of the source tree whose build/ is this build (doc_commands_test.py
+# says which commands are skipped and why). SPRINGBOK_DOC_COMMANDS=all in the
+# environment adds the slow ones (evolutions of minutes, benchmarks, the
+# aarch64 cross test): each command has its own timeout, and the test's
+# timeout leaves room for that set. Run alone: its commands take both cores,
+# render with Chromium and run ctest tests of this tree themselves.
+add_test(NAME doc_commands
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands_test.py
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+set_tests_properties(doc_commands PROPERTIES
+  LABELS docs SKIP_RETURN_CODE 77 TIMEOUT 5400 RUN_SERIAL TRUE)
