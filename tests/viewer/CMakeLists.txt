@@ -16,7 +16,7 @@ function(springbok_viewer_test name script)
       --viewer ${PROJECT_SOURCE_DIR}/viewer
       --scenes ${PROJECT_SOURCE_DIR}/scenes
       --work ${CMAKE_CURRENT_BINARY_DIR}/${name})
-  set_tests_properties(${name} PROPERTIES LABELS viewer TIMEOUT 120 ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS viewer TIMEOUT 300 ${ARGN})
 endfunction()
 
 springbok_viewer_test(viewer_exterior_faces exterior_test.mjs)

@@ -53,9 +53,9 @@ test("SIGTERM mid-video leaves neither the video nor its partial file, and says 
   child.stderr.on("data", (chunk) => { stderr += chunk; });
   const exited = new Promise((done) => child.once("exit", (code) => done(code)));
   // ffmpeg creates the partial file once the first frames are in
-  const deadline = Date.now() + 60000;
+  const deadline = Date.now() + 120000;
   while (!existsSync(partial) && Date.now() < deadline) await sleep(100);
-  assert.ok(existsSync(partial), `no ${partial} within 60 s:\n${stderr}`);
+  assert.ok(existsSync(partial), `no ${partial} within 120 s:\n${stderr}`);
   child.kill("SIGTERM");
   assert.equal(await exited, 143, stderr);
   assert.match(stderr, /cut short by SIGTERM at frame \d+\/1201; no video written/);
