@@ -74,17 +74,21 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
 
 std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker, std::size_t batch_size) const {
   auto ceil_div = [](std::size_t a, std::size_t b) { return (a + b - 1) / b; };
-  // a register of robots for every thread: fewer leave lanes or threads idle
-  const std::size_t full = static_cast<std::size_t>(worker.threads) * worker.lanes;
-  // enough requests for every slot to be refilled about twice a batch, for balance
+  // As few requests as balance allows: each ends in a barrier (its settle and
+  // its measured phase, core/batch.hpp) where a worker's threads wait for the
+  // last robot. Several workers balance when every slot is refilled about
+  // twice a batch; a lone worker only needs its next request at hand.
   const std::size_t slots = workers_.size() * static_cast<std::size_t>(options_.in_flight);
-  const std::size_t balanced = ceil_div(batch_size, 2 * slots);
+  const std::size_t refills = workers_.size() > 1 ? 2 : 1;
+  const std::size_t balanced = ceil_div(batch_size, refills * slots);
+  // at least a register of robots for every thread: fewer leave lanes idle
+  const std::size_t full = static_cast<std::size_t>(worker.threads) * worker.lanes;
   // short evaluations: enough of them that messages cost little beside them
   std::size_t timed = 1;
   if (seconds_per_candidate_ > 0)
     timed = static_cast<std::size_t>(std::lround(options_.target_request_s / seconds_per_candidate_));
   const std::size_t share = ceil_div(batch_size, workers_.size());
-  return std::clamp<std::size_t>(std::max(full, std::min(timed, balanced)), 1, share);
+  return std::clamp<std::size_t>(std::max({balanced, full, timed}), 1, share);
 }
 
 std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {

@@ -3,10 +3,11 @@
 // Self-scheduling: each worker holds up to `in_flight` requests (the next is
 // queued on the worker while it evaluates the current one) and gets a new one
 // as each answer comes in, so a slow worker never holds up the others.
-// A request holds enough candidates for every thread of its worker to step a
-// register full of robots side by side (threads x lanes), more when
-// evaluations are short, so that a request takes about `target_request_s`, but
-// no more than the worker's share of the batch. Results are
+// Requests are as large as balance allows (every slot refilled about twice a
+// batch; once for a lone worker), at least a register of robots side by side
+// for every thread of the worker (threads x lanes), and when evaluations are
+// short enough of them for a request to take about `target_request_s`; never
+// more than the worker's share of the batch. Results are
 // matched to candidates by id: the outcome does not depend on which worker
 // answered, or when.
 #pragma once
