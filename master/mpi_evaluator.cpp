@@ -45,7 +45,11 @@ std::string ranks_text(const std::vector<int>& ranks) {
 
 MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, const EvolutionConfig& config,
                            const DispatchOptions& options)
-    : endpoint_(endpoint), config_(config), config_hash_(proto::config_hash(config)), options_(options) {
+    : endpoint_(endpoint),
+      config_(config),
+      space_(make_genome_space(config.genome, config.body, config.physics)),
+      config_hash_(proto::config_hash(config)),
+      options_(options) {
   if (workers.empty()) throw std::invalid_argument("MpiEvaluator needs at least one worker");
   const std::vector<char> setup = proto::encode(proto::Setup{config_hash_, config_});
   for (const int rank : workers) {
@@ -91,6 +95,25 @@ std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker, std::size_t batch_
   return std::clamp<std::size_t>(std::max({balanced, full, timed}), 1, share);
 }
 
+std::vector<std::size_t> MpiEvaluator::largest_first(std::span<const Candidate> batch) const {
+  // every robot of a run is simulated for the same time: its size is its cost
+  std::vector<std::pair<std::size_t, std::size_t>> sized;  // (size, index)
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    std::size_t size = 0;
+    try {
+      const ModelSpec spec = space_->decode(batch[i].genome);
+      size = spec.springs.size() + spec.masses.size();
+    } catch (const std::exception&) {
+      // the worker will say what is wrong with it
+    }
+    sized.push_back({size, i});
+  }
+  std::stable_sort(sized.begin(), sized.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::size_t> order;
+  for (const auto& [size, i] : sized) order.push_back(i);
+  return order;
+}
+
 std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
@@ -105,7 +128,7 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
   std::unordered_map<IndividualId, std::size_t> index_of;
   for (std::size_t i = 0; i < n; ++i) index_of.emplace(batch[i].id, i);
   std::deque<std::size_t> pending;
-  for (std::size_t i = 0; i < n; ++i) pending.push_back(i);
+  for (const std::size_t i : largest_first(batch)) pending.push_back(i);
   std::unordered_map<std::uint64_t, InFlight> in_flight;
   std::vector<int> outstanding(workers_.size(), 0);
   for (const auto& [id, w] : late_) ++outstanding[w];

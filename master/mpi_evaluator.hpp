@@ -2,7 +2,8 @@
 // generation's candidates to the worker ranks and collects their results.
 // Self-scheduling: each worker holds up to `in_flight` requests (the next is
 // queued on the worker while it evaluates the current one) and gets a new one
-// as each answer comes in, so a slow worker never holds up the others.
+// as each answer comes in, so a slow worker never holds up the others. The
+// largest bodies go out first, so the generation ends on small ones.
 // Requests are as large as balance allows (every slot refilled about twice a
 // batch; once for a lone worker), at least a register of robots side by side
 // for every thread of the worker (threads x lanes), and when evaluations are
@@ -13,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -21,6 +23,7 @@
 
 #include "evolution/config.hpp"
 #include "evolution/evaluator.hpp"
+#include "evolution/genome_space.hpp"
 #include "master/dispatch_stats.hpp"
 #include "mpi/endpoint.hpp"
 
@@ -68,6 +71,8 @@ class MpiEvaluator final : public Evaluator {
 
  private:
   std::size_t pack_size(const WorkerInfo& worker, std::size_t batch_size) const;
+  // the batch's indices, the largest bodies first
+  std::vector<std::size_t> largest_first(std::span<const Candidate> batch) const;
   // takes an answer to a request of an earlier batch (a copy that lost the
   // race); false when `request_id` is not one
   bool take_late_answer(std::uint64_t request_id, int rank);
@@ -75,6 +80,7 @@ class MpiEvaluator final : public Evaluator {
   mpi::Endpoint& endpoint_;
   std::vector<WorkerInfo> workers_;
   EvolutionConfig config_;
+  std::unique_ptr<GenomeSpace> space_;   // to size the bodies before they are sent
   std::uint64_t config_hash_ = 0;
   DispatchOptions options_;
   std::uint64_t next_request_ = 1;
