@@ -81,10 +81,10 @@ std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker, std::size_t batch_
   // As few requests as balance allows: each ends in a barrier (its settle and
   // its measured phase, core/batch.hpp) where a worker's threads wait for the
   // last robot. Several workers balance when every slot is refilled about
-  // twice a batch; a lone worker only needs its next request at hand.
+  // twice a batch; a lone worker has no one to balance with and takes the
+  // whole batch at once, as the GA evaluating in-process does.
   const std::size_t slots = workers_.size() * static_cast<std::size_t>(options_.in_flight);
-  const std::size_t refills = workers_.size() > 1 ? 2 : 1;
-  const std::size_t balanced = ceil_div(batch_size, refills * slots);
+  const std::size_t balanced = workers_.size() > 1 ? ceil_div(batch_size, 2 * slots) : batch_size;
   // at least a register of robots for every thread: fewer leave lanes idle
   const std::size_t full = static_cast<std::size_t>(worker.threads) * worker.lanes;
   // short evaluations: enough of them that messages cost little beside them

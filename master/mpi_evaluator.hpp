@@ -5,7 +5,7 @@
 // as each answer comes in, so a slow worker never holds up the others. The
 // largest bodies go out first, so the generation ends on small ones.
 // Requests are as large as balance allows (every slot refilled about twice a
-// batch; once for a lone worker), at least a register of robots side by side
+// batch; a lone worker's whole batch in one), at least a register of robots side by side
 // for every thread of the worker (threads x lanes), and when evaluations are
 // short enough of them for a request to take about `target_request_s`; never
 // more than the worker's share of the batch. Results are
