@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
     worker::Options options;
     options.make_batch_function = sleeping(evaluation_ms / 1000.0);
     options.threads = 1;
+    options.simd = "scalar";  // one robot per register: requests are packed by time and balance alone
     return worker::serve(MPI_COMM_WORLD, session.rank(), session.host(), options);
   }
 

@@ -77,22 +77,23 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
 }
 
 std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker, std::size_t batch_size) const {
+  // A request ends in two barriers (its settle and its measured phase,
+  // core/batch.hpp) where the worker's threads wait for its last robot: a lone
+  // worker, with no one to balance with, takes the whole batch at once, as the
+  // GA evaluating in-process does.
+  if (workers_.size() == 1) return std::max<std::size_t>(batch_size, 1);
   auto ceil_div = [](std::size_t a, std::size_t b) { return (a + b - 1) / b; };
-  // As few requests as balance allows: each ends in a barrier (its settle and
-  // its measured phase, core/batch.hpp) where a worker's threads wait for the
-  // last robot. Several workers balance when every slot is refilled about
-  // twice a batch; a lone worker has no one to balance with and takes the
-  // whole batch at once, as the GA evaluating in-process does.
+  // enough requests for every slot to be refilled about twice a batch, for balance
   const std::size_t slots = workers_.size() * static_cast<std::size_t>(options_.in_flight);
-  const std::size_t balanced = workers_.size() > 1 ? ceil_div(batch_size, 2 * slots) : batch_size;
-  // at least a register of robots for every thread: fewer leave lanes idle
-  const std::size_t full = static_cast<std::size_t>(worker.threads) * worker.lanes;
+  const std::size_t balanced = ceil_div(batch_size, 2 * slots);
   // short evaluations: enough of them that messages cost little beside them
   std::size_t timed = 1;
   if (seconds_per_candidate_ > 0)
     timed = static_cast<std::size_t>(std::lround(options_.target_request_s / seconds_per_candidate_));
+  // at least a register of robots side by side for every thread
+  const std::size_t full = static_cast<std::size_t>(worker.threads) * worker.lanes;
   const std::size_t share = ceil_div(batch_size, workers_.size());
-  return std::clamp<std::size_t>(std::max({balanced, full, timed}), 1, share);
+  return std::clamp<std::size_t>(std::max(full, std::min(timed, balanced)), 1, share);
 }
 
 std::vector<std::size_t> MpiEvaluator::largest_first(std::span<const Candidate> batch) const {
