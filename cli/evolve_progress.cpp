@@ -36,7 +36,8 @@ void ProgressLog::on_generation(const GenerationReport& report, const Archipelag
   std::string workers;
   if (d.workers > 0) workers = fmt::format("  {} worker{},", d.workers, d.workers == 1 ? "" : "s");
   if (d.threads > 0)
-    workers += fmt::format("  {} thread{} {:.0f}% busy", d.threads, d.threads == 1 ? "" : "s", 100 * d.utilisation());
+    workers += fmt::format("{}{} thread{} {:.0f}% busy", workers.empty() ? "  " : " ", d.threads,
+                           d.threads == 1 ? "" : "s", 100 * d.utilisation());
   const std::string lanes = fmt::format("  side by side {:.0f}% ({:.0f}% full)", 100 * d.side_by_side_share(),
                                         100 * d.mean_lane_fill());
   spdlog::info("gen {}/{}  {} evaluations  {:.1f} eval/s{}{}  eval p50 {:.1f} ms p95 {:.1f} ms  invalid {}  ETA {}",
