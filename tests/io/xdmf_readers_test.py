@@ -108,7 +108,9 @@ def main():
             os.chdir(cwd)
             seen = read_with_meshio(path)
             ok &= compare(f"meshio {path}", seen, want, keys + ["first", "tension"])
-            ok &= seen["cell_types"] == ["line"] and "velocity" in seen["arrays"]
+            if seen["cell_types"] != ["line"] or "velocity" not in seen["arrays"]:
+                print(f"meshio {path}: cells {seen['cell_types']} (want line), arrays {seen['arrays']}")
+                ok = False
     else:
         # ParaView's Xdmf3 readers join a bare file name to itself ("walk.xdmfwalk.h5"):
         # they are given the name with its folder, as relative paths

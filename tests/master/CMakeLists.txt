@@ -1,0 +1,1 @@
+springbok_add_test(dispatch_stats_test SOURCES dispatch_stats_test.cpp LIBS springbok_master)
