@@ -4,7 +4,9 @@
 #   launch/local.sh N evolve --config launch/configs/default.toml --out run.h5
 # Sets what Open MPI needs here: --allow-run-as-root for root, --oversubscribe
 # when there are more ranks than cores, --bind-to none so a worker's OpenMP
-# threads may use more than one core, and no single-copy mechanism for shared
+# threads may use more than one core, the ob1 messaging layer over shared
+# memory (the ranks are on one machine; choosing it skips probing for network
+# libraries, 0.2 s of every launch), and no single-copy mechanism for shared
 # memory (large messages were 2-3x faster without it on this kind of VM).
 # OMP_NUM_THREADS defaults to the cores shared among the workers; when workers
 # x threads exceed the cores, OMP_WAIT_POLICY=passive stops idle OpenMP threads
@@ -26,7 +28,7 @@ if (( workers * OMP_NUM_THREADS > cores )); then
   export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 fi
 
-flags=(-n "$ranks" --bind-to none --mca btl_vader_single_copy_mechanism none -x OMP_NUM_THREADS)
+flags=(-n "$ranks" --bind-to none --mca pml ob1 --mca btl_vader_single_copy_mechanism none -x OMP_NUM_THREADS)
 [ -n "${OMP_WAIT_POLICY:-}" ] && flags+=(-x OMP_WAIT_POLICY)
 [ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
 (( ranks > cores )) && flags+=(--oversubscribe)
