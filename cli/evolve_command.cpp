@@ -21,6 +21,7 @@
 #include "cli/evolve_summary.hpp"
 #include "cli/run_recorder.hpp"
 #include "cli/simd_option.hpp"
+#include "cli/stop_signal.hpp"
 #include "core/scene_writer.hpp"
 #include "evolution/archipelago.hpp"
 #include "evolution/config_file.hpp"
@@ -152,12 +153,14 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   observers.a = &log;
   observers.b = recorder.get();
 
+  const StopOnSignal signals;  // the first one ends the run after the generation in flight
   const auto start = std::chrono::steady_clock::now();
   const EvolutionResult result = evolve(config, *p.space, evaluator, &observers, {},
-                                        p.resuming ? &p.record.checkpoint : nullptr);
+                                        p.resuming ? &p.record.checkpoint : nullptr,
+                                        [&] { return signals.requested().load(); });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (recorder) {
-    recorder->finish();
+    recorder->finish(!result.stopped);
     spdlog::info("run file {}", out);
   }
 
@@ -170,6 +173,13 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   if (!champion_scene.empty()) {
     write_champion_scene(champion_scene, config, *p.space, result.champion);
     spdlog::info("champion scene {}", champion_scene);
+  }
+  if (result.stopped) {
+    spdlog::warn("stopped by {} after generation {} of {}: {}", signal_name(signals.signal()),
+                 result.history.back().generation, config.run.generations,
+                 out.empty() ? "without a run file (--out) it cannot be resumed"
+                             : "go on with: springbok evolve --resume " + out);
+    return kExitStopped;
   }
   if (!o.summary.empty()) {
     std::ofstream summary(o.summary, std::ios::binary);
@@ -256,6 +266,8 @@ int run_evolve(const EvolveOptions& o, const worker::BatchFunctionFactory& evalu
   mpi::Session session;
   if (session.size() == 1) return run_alone(o);
   if (session.rank() == 0) return run_master(o, session);
+  // mpirun and srun pass a signal on to every rank: rank 0 decides when the job ends
+  ignore_stop_signals();
   // workers log only what goes wrong, to stderr, naming their rank
   use_console_log("rank " + std::to_string(session.rank()) + ": ");
   spdlog::set_level(spdlog::level::warn);

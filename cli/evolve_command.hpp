@@ -17,6 +17,9 @@ class App;
 
 namespace springbok {
 
+// sysexits' EX_TEMPFAIL, "try again": what launch/slurm.sbatch requeues on
+constexpr int kExitStopped = 75;
+
 struct EvolveOptions {
   std::string config;                    // run config (see docs/EVOLUTION.md)
   std::string resume;                    // a run file to continue, instead of a config
@@ -33,7 +36,9 @@ struct EvolveOptions {
 };
 
 // Exit codes: 0 done, 1 an error while running (e.g. the summary cannot be
-// written, a rank failed), 2 bad input (the config, an override, the run file).
+// written, a rank failed), 2 bad input (the config, an override, the run file),
+// kExitStopped when a signal stopped the run after a generation, with its run
+// file up to date to be resumed.
 // Worker ranks evaluate with `evaluate` (the simulator; tests inject faults).
 int run_evolve(const EvolveOptions& options,
                const worker::BatchFunctionFactory& evaluate = worker::simulate_batches());

@@ -13,7 +13,7 @@ void RunRecorder::on_generation(const GenerationReport& report, const Archipelag
   if (report.generation % static_cast<std::uint32_t>(every_) == 0) write(false);
 }
 
-void RunRecorder::finish() { write(true); }
+void RunRecorder::finish(bool complete) { write(complete); }
 
 void RunRecorder::write(bool complete) {
   record_.complete = complete;

@@ -19,8 +19,9 @@ class RunRecorder final : public GenerationObserver {
 
   void on_generation(const GenerationReport& report, const Archipelago& archipelago) override;
 
-  // Writes the last generation seen, marked complete.
-  void finish();
+  // Writes the last generation seen, marked complete or not (a run stopped
+  // early, to be resumed).
+  void finish(bool complete = true);
 
  private:
   void write(bool complete);

@@ -1,6 +1,5 @@
 #include "cli/simulate_command.hpp"
 
-#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -80,7 +79,7 @@ int run_simulate(const SimulateOptions& o) {
   State state = initial_state(scene.spec);
   RunOptions run_options;
   std::unique_ptr<TrajectoryWriter> writer;
-  const StopOnSignal stop;  // Ctrl-C or SIGTERM: end the run there, files complete to then
+  const StopOnSignal stop;  // Ctrl-C, SIGTERM or SIGUSR1: end the run there, files complete to then
   run_options.stop = &stop.requested();
   try {
     if (!o.out.empty()) {
@@ -106,7 +105,7 @@ int run_simulate(const SimulateOptions& o) {
       return 3;
     }
     if (result.status == RunStatus::interrupted) {
-      std::cerr << "springbok simulate: cut short by " << (stop.signal() == SIGINT ? "SIGINT" : "SIGTERM") << ": "
+      std::cerr << "springbok simulate: cut short by " << signal_name(stop.signal()) << ": "
                 << result.cause << (!writer ? "" : o.xdmf ? "; the trajectory and its sidecar hold the frames up to then"
                                            : "; the trajectory holds the frames up to then")
                 << "\n";

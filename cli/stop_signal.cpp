@@ -6,12 +6,24 @@ namespace springbok {
 
 namespace {
 
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGUSR1};
+constexpr int kCount = sizeof kSignals / sizeof kSignals[0];
+
 std::atomic<bool> stop_requested{false};
 volatile std::sig_atomic_t stop_signal = 0;
-struct sigaction previous_int{}, previous_term{};
-bool int_installed = false;
+struct sigaction previous[kCount]{};
+bool installed[kCount]{};
 
 extern "C" void on_stop_signal(int signal) {
+  if (stop_requested.load(std::memory_order_relaxed)) {
+    // the second: end as the signal's default would (sigaction and raise are async-signal-safe)
+    struct sigaction fallback{};
+    fallback.sa_handler = SIG_DFL;
+    sigemptyset(&fallback.sa_mask);
+    sigaction(signal, &fallback, nullptr);
+    raise(signal);
+    return;
+  }
   stop_signal = signal;
   stop_requested.store(true, std::memory_order_relaxed);  // lock-free: safe in a handler
 }
@@ -25,19 +37,33 @@ StopOnSignal::StopOnSignal() {
   struct sigaction action{};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
-  sigaction(SIGTERM, &action, &previous_term);
-  sigaction(SIGINT, nullptr, &previous_int);
-  int_installed = previous_int.sa_handler != SIG_IGN;
-  if (int_installed) sigaction(SIGINT, &action, nullptr);
+  for (int i = 0; i < kCount; ++i) {
+    sigaction(kSignals[i], nullptr, &previous[i]);
+    installed[i] = !(kSignals[i] == SIGINT && previous[i].sa_handler == SIG_IGN);
+    if (installed[i]) sigaction(kSignals[i], &action, nullptr);
+  }
 }
 
 StopOnSignal::~StopOnSignal() {
-  sigaction(SIGTERM, &previous_term, nullptr);
-  if (int_installed) sigaction(SIGINT, &previous_int, nullptr);
+  for (int i = 0; i < kCount; ++i)
+    if (installed[i]) sigaction(kSignals[i], &previous[i], nullptr);
 }
 
 const std::atomic<bool>& StopOnSignal::requested() const { return stop_requested; }
 
 int StopOnSignal::signal() const { return stop_signal; }
+
+const char* signal_name(int signal) {
+  switch (signal) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGUSR1: return "SIGUSR1";
+    default: return "another signal";
+  }
+}
+
+void ignore_stop_signals() {
+  for (const int s : kSignals) std::signal(s, SIG_IGN);
+}
 
 }  // namespace springbok

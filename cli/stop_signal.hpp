@@ -1,8 +1,11 @@
-// SIGINT and SIGTERM (Ctrl-C, `kill`, a batch system's notice before a time
-// limit) as a request to stop: while a StopOnSignal lives, they set a flag that
-// a long command polls, so that it ends cleanly (files closed and complete up
-// to then) instead of dying mid-write. A SIGINT that was ignored when the
-// process started (a background job of a shell) stays ignored.
+// SIGINT, SIGTERM and SIGUSR1 (Ctrl-C, `kill`, the notice a batch system sends
+// before a time limit) as a request to stop: while a StopOnSignal lives, the
+// first of them sets a flag that a long command polls, so that it ends cleanly
+// (files closed and complete up to then) instead of dying mid-write. A second
+// one is not a request: the process ends by it at once, as it would have
+// without the handler (what a user pressing Ctrl-C twice means). A SIGINT that
+// was ignored when the process started (a background job of a shell) stays
+// ignored.
 #pragma once
 
 #include <atomic>
@@ -22,5 +25,13 @@ class StopOnSignal {
   // The exit status of a command stopped by it: 128 + the signal, as a shell reports a process it killed.
   int exit_code() const { return 128 + signal(); }
 };
+
+// "SIGINT", "SIGTERM" or "SIGUSR1"; "another signal" for the rest.
+const char* signal_name(int signal);
+
+// Makes SIGINT, SIGTERM and SIGUSR1 do nothing in this process from now on:
+// for a worker rank, whose master decides when the job ends (mpirun and srun
+// pass a signal on to every rank).
+void ignore_stop_signals();
 
 }  // namespace springbok

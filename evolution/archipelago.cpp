@@ -180,7 +180,8 @@ void Archipelago::restore(ArchipelagoState state) {
 }
 
 EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
-                       GenerationObserver* observer, std::span<const Genome> seeds, const Checkpoint* from) {
+                       GenerationObserver* observer, std::span<const Genome> seeds, const Checkpoint* from,
+                       const std::function<bool()>& stop) {
   Archipelago archipelago(config, space, evaluator);
   EvolutionResult result;
   if (from) {
@@ -195,6 +196,10 @@ EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, 
   const std::uint64_t cap = config.run.max_evaluations;
   while (archipelago.generation() < static_cast<std::uint32_t>(config.run.generations)) {
     if (cap > 0 && archipelago.evaluations() + archipelago.evaluations_per_generation() > cap) break;
+    if (stop && stop()) {
+      result.stopped = true;
+      break;
+    }
     result.history.push_back(archipelago.step());
     if (observer) observer->on_generation(result.history.back(), archipelago);
   }

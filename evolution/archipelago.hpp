@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -109,6 +110,7 @@ struct EvolutionResult {
   Individual champion;
   std::vector<Island> islands;             // the final populations
   std::uint64_t evaluations = 0, invalid = 0;
+  bool stopped = false;                    // ended early because `stop` said so
 };
 
 class GenerationObserver {
@@ -121,9 +123,11 @@ class GenerationObserver {
 // stopping early before a generation that would take the evaluations past
 // config.run.max_evaluations. From a checkpoint, the run goes on from the
 // checkpoint's generation (the observer sees only the new ones) and the
-// result's history starts with the checkpoint's.
+// result's history starts with the checkpoint's. `stop`, asked before each
+// generation after the first, ends the run there when it returns true (a
+// signal to stop, say): the generation in flight is finished, not lost.
 EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
                        GenerationObserver* observer = nullptr, std::span<const Genome> seeds = {},
-                       const Checkpoint* from = nullptr);
+                       const Checkpoint* from = nullptr, const std::function<bool()>& stop = {});
 
 }  // namespace springbok

@@ -3,8 +3,14 @@
 # workers, each worker simulating with --cpus-per-task OpenMP threads.
 #   sbatch launch/slurm.sbatch launch/configs/large.toml run.h5
 #   sbatch --nodes=8 --ntasks-per-node=16 --cpus-per-task=4 --time=12:00:00 launch/slurm.sbatch C.toml run.h5
-# Resuming after a time limit or a failure: the same command with the run file
-# that already exists continues it from its last checkpoint:
+# Arguments after the run file go to `springbok evolve` (--generations 500, say).
+# A run that outlives its time limit goes on by itself: five minutes before
+# the limit Slurm sends this script SIGUSR1 (--signal), which it passes to the
+# tasks; the master finishes the generation in flight, writes its checkpoint
+# and exits with 75, and the script requeues the job (scontrol requeue), which
+# starts again later from the run file. SPRINGBOK_REQUEUE=no stops there
+# instead. After a failure, the same command (or `--resume run.h5`) continues
+# from the last checkpoint:
 #   sbatch launch/slurm.sbatch --resume run.h5
 # Rank 0 (the master) shares its node with workers: it sleeps while it waits,
 # so it takes little of its core.
@@ -14,19 +20,21 @@
 #SBATCH --cpus-per-task=4
 #SBATCH --time=04:00:00
 #SBATCH --output=springbok-%j.log
+#SBATCH --open-mode=append
+#SBATCH --requeue
+#SBATCH --signal=B:USR1@300
 set -euo pipefail
 
-if [ "${1:-}" = "--resume" ]; then
-  [ $# -eq 2 ] || { echo "usage: sbatch $0 --resume RUN.h5" >&2; exit 2; }
+usage="usage: sbatch $0 CONFIG.toml RUN.h5 [evolve options] | --resume RUN.h5 [evolve options]"
+[ $# -ge 2 ] || { echo "$usage" >&2; exit 2; }
+if [ "$1" = "--resume" ]; then
   run_args=(--resume "$2")
+elif [ -e "$2" ]; then
+  run_args=(--resume "$2")   # requeued or resubmitted: go on from the checkpoint
 else
-  [ $# -eq 2 ] || { echo "usage: sbatch $0 CONFIG.toml RUN.h5 | --resume RUN.h5" >&2; exit 2; }
-  if [ -e "$2" ]; then
-    run_args=(--resume "$2")   # requeued or resubmitted: go on from the checkpoint
-  else
-    run_args=(--config "$1" --out "$2")
-  fi
+  run_args=(--config "$1" --out "$2")
 fi
+shift 2
 
 # sbatch runs a copy of this script: find the tree from where it was submitted
 root=${SPRINGBOK_ROOT:-$SLURM_SUBMIT_DIR}
@@ -38,7 +46,25 @@ export OMP_PLACES=cores OMP_PROC_BIND=close
 # a worker waiting for its next request must not spin on its cores
 export OMP_WAIT_POLICY=passive
 
-echo "springbok: $SLURM_NTASKS tasks on $SLURM_JOB_NUM_NODES nodes, $OMP_NUM_THREADS threads each"
-# srun starts the tasks with the cluster's PMI; --cpu-bind=cores keeps each
-# task on its own cores (mpirun users: --map-by node:PE=$OMP_NUM_THREADS)
-srun --cpu-bind=cores "$exe" evolve "${run_args[@]}" --checkpoint-every 1
+echo "springbok: job $SLURM_JOB_ID (restart ${SLURM_RESTART_COUNT:-0}), $SLURM_NTASKS tasks on" \
+  "$SLURM_JOB_NUM_NODES nodes, $OMP_NUM_THREADS threads each: evolve ${run_args[*]} $*"
+# srun starts the tasks with the cluster's PMI and passes signals on to them;
+# --cpu-bind=cores keeps each task on its own cores (mpirun users:
+# --map-by node:PE=$OMP_NUM_THREADS, and SIGUSR1 to mpirun to stop a run)
+srun_pid=
+trap '[ -n "$srun_pid" ] && kill -USR1 "$srun_pid" 2>/dev/null || true' USR1 TERM
+srun --cpu-bind=cores "$exe" evolve "${run_args[@]}" --checkpoint-every 1 "$@" &
+srun_pid=$!
+# a trapped signal ends `wait` early: wait again until srun itself has ended
+code=0
+while :; do
+  wait "$srun_pid" && code=0 || code=$?
+  kill -0 "$srun_pid" 2>/dev/null || break
+done
+
+if [ "$code" -eq 75 ] && [ "${SPRINGBOK_REQUEUE:-yes}" != no ]; then
+  echo "springbok: stopped at a checkpoint; requeueing job $SLURM_JOB_ID to go on from it"
+  scontrol requeue "$SLURM_JOB_ID"
+  exit 0
+fi
+exit "$code"

@@ -17,6 +17,19 @@ same() { cmp -s "$1" "$2" || { diff <(head -c 3000 "$1") <(head -c 3000 "$2") >&
 ranks() { local n=$1; shift; timeout 120 "$local_sh" "$n" "$@"; }
 expect_in() { grep -q -- "$1" "$2" || { cat "$2" >&2; fail "'$1' not in $2"; }; }
 
+# stop_at_generation PID GEN SIG LOG CODE [TARGET]: once LOG shows generation
+# GEN, sends SIG to TARGET (default PID) and expects PID to exit with CODE
+stop_at_generation() {
+  local pid=$1 at=$2 sig=$3 log=$4 want=$5 target=${6:-$1} code=0
+  for _ in $(seq 1 1200); do
+    grep -q "^gen $at/" "$log" 2>/dev/null && break
+    sleep 0.02
+  done
+  kill "-$sig" "$target" 2>/dev/null || fail "the run ended before SIG$sig"
+  wait "$pid" || code=$?
+  [ "$code" -eq "$want" ] || { cat "$log" >&2; fail "exit code $code after SIG$sig, not $want"; }
+}
+
 # the in-process run every distributed one must equal
 reference() { "$SPRINGBOK_EXE" evolve --config "$1" --threads 1 --summary reference.json >reference.log; }
 
@@ -71,6 +84,74 @@ case $case_name in
     "$SPRINGBOK_EXE" evolve --resume run.h5 --summary resumed.json >resumed.log
     expect_in "resuming run.h5 after generation" resumed.log
     same reference.json resumed.json
+    ;;
+
+  signal_and_resume)
+    # each stop signal, at a random generation: the run ends after that
+    # generation with exit 75, and resumed it ends as the run that never stopped
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json >reference.log
+    set -m   # background jobs keep SIGINT, as a terminal's would
+    for sig in INT TERM USR1; do
+      at=$((2 + RANDOM % 30))
+      echo "SIG$sig after generation $at"
+      rm -f run.h5
+      "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --out run.h5 >"$sig.log" 2>&1 &
+      stop_at_generation $! "$at" "$sig" "$sig.log" 75
+      expect_in "stopped by SIG$sig after generation" "$sig.log"
+      "$SPRINGBOK_EXE" evolve --resume run.h5 --summary "$sig.json" >"$sig.resumed.log"
+      same reference.json "$sig.json"
+    done
+    # two ranks: SIGUSR1 to mpirun (it passes it on), SIGTERM to rank 0 itself
+    for sig in USR1 TERM; do
+      at=$((2 + RANDOM % 30))
+      echo "2 ranks, SIG$sig after generation $at"
+      rm -f run.h5
+      # not under timeout, which would not pass SIGUSR1 on: local.sh execs mpirun
+      "$local_sh" 2 evolve --config "$gait" --generations 60 --out run.h5 >"mpi$sig.log" 2>&1 &
+      launcher=$!
+      target=$launcher
+      if [ "$sig" = TERM ]; then
+        target=
+        for _ in $(seq 1 200); do
+          for p in $(pgrep -f "springbok evolve --config $gait" || true); do
+            grep -qz '^OMPI_COMM_WORLD_RANK=0$' "/proc/$p/environ" 2>/dev/null && target=$p
+          done
+          [ -n "$target" ] && break
+          sleep 0.05
+        done
+        [ -n "$target" ] || fail "rank 0 not found"
+      fi
+      stop_at_generation "$launcher" "$at" "$sig" "mpi$sig.log" 75 "$target"
+      expect_in "stopped by SIG$sig after generation" "mpi$sig.log"
+      ranks 2 evolve --resume run.h5 --summary "mpi$sig.json" >"mpi$sig.resumed.log"
+      same reference.json "mpi$sig.json"
+    done
+    ;;
+
+  slurm_requeue)
+    # launch/slurm.sbatch with srun and scontrol standing in: SIGUSR1 before the
+    # time limit stops the run at a checkpoint and requeues the job, and the
+    # requeued job (the same script again) goes on to the uninterrupted end
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json >reference.log
+    mkdir -p bin
+    printf '#!/bin/bash
+while [[ $1 == --* ]]; do shift; done
+exec "$@"
+' >bin/srun
+    printf '#!/bin/bash
+echo "$@" >>%s/scontrol.calls
+' "$PWD" >bin/scontrol
+    chmod +x bin/srun bin/scontrol
+    export PATH=$PWD/bin:$PATH SLURM_JOB_ID=42 SLURM_NTASKS=1 SLURM_JOB_NUM_NODES=1 SLURM_SUBMIT_DIR=$src
+    batch=(bash "$src/launch/slurm.sbatch" "$gait" run.h5 --generations 60 --threads 1 --summary s.json)
+    "${batch[@]}" >first.log 2>&1 &
+    stop_at_generation $! 10 USR1 first.log 0
+    expect_in "requeueing job 42" first.log
+    grep -qx "requeue 42" scontrol.calls || fail "scontrol requeue was not called"
+    [ ! -e s.json ] || fail "a stopped run wrote its summary"
+    "${batch[@]}" >second.log 2>&1 || fail "the requeued job failed"
+    expect_in "resuming run.h5 after generation" second.log
+    same reference.json s.json
     ;;
 
   worker_throws)
