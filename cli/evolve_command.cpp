@@ -87,7 +87,9 @@ Prepared prepare(const EvolveOptions& o) {
   if (!o.resume.empty()) {
     if (!o.config.empty()) throw BadInput("give --config or --resume, not both: a run resumes with its own config");
     try {
-      p.record = read_run_file(o.resume);
+      LatestRun latest = read_latest_run_file(o.resume);
+      if (!latest.note.empty()) spdlog::warn("{}", latest.note);
+      p.record = std::move(latest.record);
     } catch (const RunFileError& e) {
       throw BadInput(e.what());
     }

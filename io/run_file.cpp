@@ -16,7 +16,12 @@
 //     those bytes, so a damaged checkpoint is named as such, not misread.
 #include "io/run_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -212,21 +217,83 @@ T read_number(hid_t owner, const char* name, hid_t memory_type, const std::strin
 
 }  // namespace
 
+namespace {
+
+// Flushes a file, or a directory's entries, to the disk.
+void sync_to_disk(const std::filesystem::path& path, const std::string& run_file) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  const int error = errno;
+  if (fd >= 0) ::close(fd);
+  if (!synced)
+    throw std::runtime_error(run_file + ": cannot flush " + path.string() + " to the disk (" +
+                             std::strerror(error) + ")");
+}
+
+// Keeps `path` as `previous` (atomically replacing an older one): a hard link
+// where the file system has them, else a copy.
+void keep_as_previous(const std::string& path, const std::string& previous) {
+  namespace fs = std::filesystem;
+  const std::string staged = previous + ".tmp";
+  std::error_code error;
+  fs::remove(staged, error);
+  fs::create_hard_link(path, staged, error);
+  if (error) fs::copy_file(path, staged, fs::copy_options::overwrite_existing);
+  fs::rename(staged, previous);
+}
+
+}  // namespace
+
+std::string previous_run_file(const std::string& path) { return path + ".prev"; }
+
 void write_run_file(const std::string& path, const RunRecord& record) {
+  namespace fs = std::filesystem;
   const std::string temporary = path + ".tmp";
   try {
     write_file(temporary, path, record);
+    sync_to_disk(temporary, path);
+    if (fs::exists(path)) keep_as_previous(path, previous_run_file(path));
+  } catch (const fs::filesystem_error& e) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw std::runtime_error(path + ": cannot keep the previous checkpoint (" + e.code().message() + ")");
   } catch (...) {
     std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
+    fs::remove(temporary, ignored);
     throw;
   }
   std::error_code error;
-  std::filesystem::rename(temporary, path, error);
+  fs::rename(temporary, path, error);
   if (error) {
     const std::string reason = error.message();
-    std::filesystem::remove(temporary, error);
+    fs::remove(temporary, error);
     throw std::runtime_error(path + ": cannot rename " + temporary + " into place (" + reason + ")");
+  }
+  // the renames are durable once the folder's entries are
+  sync_to_disk(fs::absolute(path).parent_path(), path);
+}
+
+LatestRun read_latest_run_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  try {
+    return {read_run_file(path), ""};
+  } catch (const RunFileError& latest) {
+    const std::string previous = previous_run_file(path);
+    if (!fs::exists(previous)) throw;
+    LatestRun run;
+    try {
+      run.record = read_run_file(previous);
+    } catch (const RunFileError&) {
+      throw latest;
+    }
+    std::string kept = "it is gone";
+    if (fs::exists(path)) {
+      fs::rename(path, path + ".corrupt");
+      kept = "kept as " + path + ".corrupt";
+    }
+    run.note = std::string(latest.what()) + "; " + kept + "; resuming from " + previous + " (generation " +
+               std::to_string(run.record.checkpoint.archipelago.generation) + ")";
+    return run;
   }
 }
 

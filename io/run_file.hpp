@@ -1,8 +1,9 @@
 // The run file of `springbok evolve --out RUN.h5`: the run's history in plain
 // HDF5 tables (for h5py, pandas, plots) and a checkpoint from which
 // `springbok evolve --resume RUN.h5` continues exactly as if the run had not
-// stopped. Rewritten whole after every checkpointed generation, beside the
-// old one, then renamed over it: a crash leaves the previous checkpoint, never
+// stopped. Rewritten whole after every checkpointed generation beside the old
+// one, flushed to the disk, then renamed over it, the old one kept as
+// RUN.h5.prev: a crash or a power cut leaves the previous checkpoint, never
 // half a file. Layout: the comment at the top of run_file.cpp.
 #pragma once
 
@@ -36,5 +37,18 @@ void write_run_file(const std::string& path, const RunRecord& record);
 
 // Throws RunFileError.
 RunRecord read_run_file(const std::string& path);
+
+// The file a previous write_run_file(path) replaced.
+std::string previous_run_file(const std::string& path);
+
+// The checkpoint to resume from: `path`'s, or, when `path` cannot be read and
+// its previous file can, that one's, `path` then being renamed to
+// PATH.corrupt (kept, not lost) and `note` saying so. Throws RunFileError
+// naming `path`'s problem when neither can be read.
+struct LatestRun {
+  RunRecord record;
+  std::string note;   // empty when `path` itself was read
+};
+LatestRun read_latest_run_file(const std::string& path);
 
 }  // namespace springbok

@@ -54,6 +54,20 @@ Runs make_runs() {
   return runs;
 }
 
+// flips one bit in the middle of the checkpoint
+void damage_checkpoint(const fs::path& path) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t dataset = H5Dopen2(file, "checkpoint/state", H5P_DEFAULT);
+  const hid_t space = H5Dget_space(dataset);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  H5Dread(dataset, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+  bytes[bytes.size() / 2] ^= 0x40;
+  H5Dwrite(dataset, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+  H5Sclose(space);
+  H5Dclose(dataset);
+  H5Fclose(file);
+}
+
 std::string error_reading(const fs::path& path) {
   try {
     read_run_file(path.string());
@@ -94,21 +108,9 @@ TEST(RunFile, ForeignOrDamagedFilesAreRefusedByName) {
   H5Fclose(H5Fcreate(foreign.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
   EXPECT_NE(error_reading(foreign).find("is not a springbok run file (no 'format' attribute)"), std::string::npos);
 
-  // damage one byte in the middle of the checkpoint
   const fs::path damaged = temp("damaged.h5");
   write_run_file(damaged.string(), runs.record);
-  {
-    const hid_t file = H5Fopen(damaged.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    const hid_t dataset = H5Dopen2(file, "checkpoint/state", H5P_DEFAULT);
-    const hid_t space = H5Dget_space(dataset);
-    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-    H5Dread(dataset, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
-    bytes[bytes.size() / 2] ^= 0x40;
-    H5Dwrite(dataset, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
-    H5Sclose(space);
-    H5Dclose(dataset);
-    H5Fclose(file);
-  }
+  damage_checkpoint(damaged);
   EXPECT_NE(error_reading(damaged).find("the checkpoint is damaged"), std::string::npos) << error_reading(damaged);
 
   // another format version
@@ -135,6 +137,62 @@ TEST(RunFile, AFailedWriteLeavesTheLastCheckpointInPlace) {
   fs::create_directories(path.string() + ".tmp");
   EXPECT_THROW(write_run_file(path.string(), runs.record), std::runtime_error);
   EXPECT_EQ(read_run_file(path.string()).checkpoint.archipelago.generation, 2u);
+  fs::remove_all(dir);
+}
+
+TEST(RunFile, EachWriteKeepsThePreviousCheckpoint) {
+  const Runs runs = make_runs();
+  const fs::path dir = temp("previous");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "run.h5").string();
+  RunRecord earlier = runs.record;
+  earlier.checkpoint.history.pop_back();
+  earlier.checkpoint.archipelago.generation = 1;
+  write_run_file(path, earlier);
+  EXPECT_FALSE(fs::exists(previous_run_file(path)));   // nothing was replaced
+  write_run_file(path, runs.record);
+  EXPECT_EQ(read_run_file(path).checkpoint.archipelago.generation, 2u);
+  EXPECT_EQ(read_run_file(previous_run_file(path)).checkpoint.archipelago.generation, 1u);
+  const LatestRun latest = read_latest_run_file(path);
+  EXPECT_EQ(latest.record.checkpoint.archipelago.generation, 2u);
+  EXPECT_EQ(latest.note, "");
+  fs::remove_all(dir);
+}
+
+TEST(RunFile, ADamagedCheckpointFallsBackToThePreviousOneAndIsKept) {
+  const Runs runs = make_runs();
+  const fs::path dir = temp("fallback");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "run.h5").string();
+  RunRecord earlier = runs.record;
+  earlier.checkpoint.history.pop_back();
+  earlier.checkpoint.archipelago.generation = 1;
+  write_run_file(path, earlier);
+  write_run_file(path, runs.record);
+  damage_checkpoint(path);
+
+  const LatestRun latest = read_latest_run_file(path);
+  EXPECT_EQ(latest.record.checkpoint.archipelago.generation, 1u);
+  EXPECT_NE(latest.note.find("the checkpoint is damaged"), std::string::npos) << latest.note;
+  EXPECT_NE(latest.note.find("kept as " + path + ".corrupt; resuming from " + path + ".prev (generation 1)"),
+            std::string::npos)
+      << latest.note;
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_TRUE(fs::exists(path + ".corrupt"));
+
+  // neither readable: the latest one's problem is the error
+  write_run_file(path, runs.record);
+  damage_checkpoint(path);
+  damage_checkpoint(previous_run_file(path));
+  try {
+    read_latest_run_file(path);
+    ADD_FAILURE() << "read a damaged file";
+  } catch (const RunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("run file " + path + ": the checkpoint is damaged"), std::string::npos)
+        << e.what();
+  }
   fs::remove_all(dir);
 }
 

@@ -154,6 +154,19 @@ echo "$@" >>%s/scontrol.calls
     same reference.json s.json
     ;;
 
+  damaged_checkpoint)
+    # the latest checkpoint torn (a disk that lied about a flush, say): the run
+    # goes on from the one before, keeps the torn file, and ends the same
+    reference "$gait"
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 3 --out run.h5 >first.log
+    [ -s run.h5.prev ] || fail "no previous checkpoint beside run.h5"
+    truncate -s 3000 run.h5
+    ranks 2 evolve --resume run.h5 --generations 4 --summary resumed.json >second.log 2>&1
+    expect_in "kept as run.h5.corrupt; resuming from run.h5.prev (generation 3)" second.log
+    [ -s run.h5.corrupt ] || fail "the torn file was not kept"
+    same reference.json resumed.json
+    ;;
+
   worker_throws)
     reference "$gait"
     SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=throw-on-rank:2 \
