@@ -115,13 +115,21 @@ std::optional<Frame> Endpoint::poll() {
 }
 
 std::optional<Frame> Endpoint::wait(std::chrono::duration<double> timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  auto pause = std::chrono::microseconds(5);
+  using std::chrono::microseconds;
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + timeout;
+  auto pause = microseconds(5);
   for (;;) {
     if (auto f = poll()) return f;
-    if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return std::nullopt;
     std::this_thread::sleep_for(pause);
-    pause = std::min(pause * 2, std::chrono::microseconds(1000));
+    // Up to a millisecond, then a hundredth of the time waited so far (at most
+    // 10 ms): a late answer is noticed at most 1% late, and a master waiting
+    // seconds for a generation wakes a hundred times a second, not a thousand,
+    // each wake-up taking a core from a worker's thread for a moment.
+    const auto waited = std::chrono::duration_cast<microseconds>(now - start);
+    pause = std::min(std::max(std::min(pause * 2, microseconds(1000)), waited / 100), microseconds(10000));
   }
 }
 

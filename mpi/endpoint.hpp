@@ -4,8 +4,9 @@
 // (its size) and then its bytes; a receive for the next header is posted for
 // every peer at all times, so each peer is heard as soon as it speaks and no
 // single wildcard receive serialises them. Sends are MPI_Isend, kept until
-// complete. When there is nothing to do, wait() sleeps in growing steps up to
-// a millisecond instead of spinning.
+// complete. When there is nothing to do, wait() sleeps in growing steps
+// instead of spinning: up to a millisecond, then up to a hundredth of the time
+// waited so far (10 ms at most).
 #pragma once
 
 #include <mpi.h>
