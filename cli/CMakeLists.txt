@@ -19,6 +19,7 @@ add_library(springbok_cli STATIC
   evolve_command.cpp
   evolve_progress.cpp
   evolve_summary.cpp
+  inspect_command.cpp
   run_recorder.cpp
   console_log.cpp
   study_command.cpp

@@ -7,6 +7,7 @@
 #include "cli/audit_command.hpp"
 #include "cli/bench_command.hpp"
 #include "cli/evolve_command.hpp"
+#include "cli/inspect_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "cli/study_command.hpp"
 #include "cli/tool_commands.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   springbok::add_bench_command(app, exit_code);
   springbok::add_tool_commands(app, exit_code);
   springbok::add_evolve_command(app, exit_code);
+  springbok::add_inspect_command(app, exit_code);
   springbok::add_study_command(app, exit_code);
   springbok::add_audit_command(app, exit_code);
   try {

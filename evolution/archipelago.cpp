@@ -211,4 +211,16 @@ EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, 
   return result;
 }
 
+EvolutionResult result_so_far(const Checkpoint& checkpoint) {
+  if (checkpoint.history.empty()) throw std::invalid_argument("the checkpoint has no generation");
+  EvolutionResult result;
+  result.history = checkpoint.history;
+  result.migrations = checkpoint.archipelago.migrations;
+  result.champion = checkpoint.archipelago.champion;
+  result.islands = checkpoint.archipelago.islands;
+  result.evaluations = checkpoint.archipelago.evaluations;
+  result.invalid = checkpoint.history.back().invalid_total;
+  return result;
+}
+
 }  // namespace springbok

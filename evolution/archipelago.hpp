@@ -113,6 +113,10 @@ struct EvolutionResult {
   bool stopped = false;                    // ended early because `stop` said so
 };
 
+// What a run stopped at `checkpoint` has produced so far, as evolve() would
+// have returned it then.
+EvolutionResult result_so_far(const Checkpoint& checkpoint);
+
 class GenerationObserver {
  public:
   virtual ~GenerationObserver() = default;

@@ -3,7 +3,7 @@
 //     protocol_version, config_hash, config_source, config_text, genome_kind,
 //     seed, generation (the last one done), evaluations, complete (0/1),
 //     champion_scene (where the run writes its champion's scene, relative to the
-//     file's folder; "" for none), and the
+//     file's folder; "" for none), written (UTC, ISO 8601), and the
 //     build that wrote it: springbok_version, _commit, _build_type, _compiler, _simd
 //   /history/generation (G) int32, evaluations_total (G) uint64, invalid_total (G) uint64,
 //     champion_id (G) uint64, champion_fitness (G)
@@ -22,6 +22,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -42,6 +43,15 @@ using namespace h5;
 
 constexpr const char* kFormat = "springbok-run";
 constexpr std::int32_t kFormatVersion = 1;
+
+std::string utc_now_iso8601() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
 
 void write_u64(hid_t owner, const char* name, std::uint64_t value, const std::string& path) {
   write_attribute(owner, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {}, &value, path);
@@ -174,6 +184,7 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   write_u64(root, "evaluations", r.checkpoint.archipelago.evaluations, path);
   write_int(root, "complete", r.complete ? 1 : 0, path);
   write_string(root, "champion_scene", r.champion_scene, path);
+  write_string(root, "written", utc_now_iso8601(), path);
   write_build_attributes(root, path);
   write_history(root, r, path);
   write_migrations(root, r, path);
@@ -325,6 +336,10 @@ RunRecord read_run_file(const std::string& path) {
   r.config_text = read_string(file.get(), "config_text", path);
   r.complete = read_number<std::int32_t>(file.get(), "complete", H5T_NATIVE_INT32, path) != 0;
   if (has_attribute(file.get(), "champion_scene")) r.champion_scene = read_string(file.get(), "champion_scene", path);
+  if (has_attribute(file.get(), "written")) r.written = read_string(file.get(), "written", path);
+  if (has_attribute(file.get(), "springbok_version") && has_attribute(file.get(), "springbok_commit"))
+    r.written_by = "springbok " + read_string(file.get(), "springbok_version", path) + " (" +
+                   read_string(file.get(), "springbok_commit", path) + ")";
 
   Hid dataset(H5Dopen2(file.get(), "checkpoint/state", H5P_DEFAULT), H5Dclose);
   if (dataset.get() < 0) refuse(path, "has no checkpoint (/checkpoint/state)");

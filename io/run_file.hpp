@@ -24,6 +24,9 @@ struct RunRecord {
                                 // the run file's folder; "" for none
   Checkpoint checkpoint;
   bool complete = false;        // the run reached its last generation
+  // read back only (write_run_file sets them): when the file was written, UTC
+  // ISO 8601, and by which build ("springbok VERSION (COMMIT)")
+  std::string written, written_by;
 };
 
 // A file that is not a springbok run file, of another format version, or

@@ -165,3 +165,38 @@ TEST(EvolveCli, BadInputExitsTwoNamingKeyAndLine) {
 }
 
 }  // namespace
+
+// `inspect` reads a run file back: its JSON is the summary of the run with
+// where it stands; its text names the run's progress and the champion; a file
+// that is not a run file exits 2 naming the file.
+TEST(InspectCli, ARunFileReadsBackAsItsSummary) {
+  const fs::path run = temp("inspect.h5");
+  fs::remove(run);
+  const Outcome evolved = springbok("evolve --config " + config("gait.toml") + " --generations 2 --out " +
+                                    run.string() + " --summary " + temp("inspect_summary.json").string());
+  ASSERT_EQ(evolved.exit_code, 0) << evolved.err;
+  const Outcome json = springbok("inspect --json " + run.string());
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  nlohmann::json inspected = nlohmann::json::parse(json.out);
+  EXPECT_EQ(inspected["file"], run.string());
+  EXPECT_EQ(inspected["generations_done"], 2);
+  EXPECT_EQ(inspected["complete"], true);
+  EXPECT_EQ(inspected["written_by"].get<std::string>().rfind("springbok ", 0), 0u) << inspected["written_by"];
+  EXPECT_EQ(inspected["written"].get<std::string>().size(), std::string("2026-01-01T00:00:00Z").size());
+  for (const char* added : {"file", "config_source", "generations_done", "complete", "written", "written_by"})
+    inspected.erase(added);
+  EXPECT_EQ(inspected, nlohmann::json::parse(read(temp("inspect_summary.json"))));
+
+  const Outcome text = springbok("inspect " + run.string());
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("generation 2 of 2, complete"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("champion i"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("checkpoint written 20"), std::string::npos) << text.out;
+
+  const fs::path not_run = temp("not_a_run.h5");
+  std::ofstream(not_run) << "text";
+  const Outcome refused = springbok("inspect " + not_run.string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("run file " + not_run.string() + ": is not an HDF5 file"), std::string::npos)
+      << refused.err;
+}

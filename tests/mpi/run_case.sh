@@ -30,6 +30,14 @@ stop_at_generation() {
   [ "$code" -eq "$want" ] || { cat "$log" >&2; fail "exit code $code after SIG$sig, not $want"; }
 }
 
+# inspect --json without what differs between two files of the same run
+without_file_and_time() {
+  /usr/bin/python3 -c 'import json, sys
+j = json.load(sys.stdin)
+for k in ("file", "written", "written_by"): j.pop(k)
+print(json.dumps(j, indent=1))'
+}
+
 # the in-process run every distributed one must equal
 reference() { "$SPRINGBOK_EXE" evolve --config "$1" --threads 1 --summary reference.json >reference.log; }
 
@@ -89,7 +97,9 @@ case $case_name in
   signal_and_resume)
     # each stop signal, at a random generation: the run ends after that
     # generation with exit 75, and resumed it ends as the run that never stopped
-    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json >reference.log
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json \
+      --out reference.h5 >reference.log
+    "$SPRINGBOK_EXE" inspect --json reference.h5 | without_file_and_time >reference.inspect.json
     set -m   # background jobs keep SIGINT, as a terminal's would
     for sig in INT TERM USR1; do
       at=$((2 + RANDOM % 30))
@@ -98,8 +108,12 @@ case $case_name in
       "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --out run.h5 >"$sig.log" 2>&1 &
       stop_at_generation $! "$at" "$sig" "$sig.log" 75
       expect_in "stopped by SIG$sig after generation" "$sig.log"
+      "$SPRINGBOK_EXE" inspect run.h5 >"$sig.inspect.txt"
+      expect_in "not complete: go on with springbok evolve --resume run.h5" "$sig.inspect.txt"
       "$SPRINGBOK_EXE" evolve --resume run.h5 --summary "$sig.json" >"$sig.resumed.log"
       same reference.json "$sig.json"
+      "$SPRINGBOK_EXE" inspect --json run.h5 | without_file_and_time >"$sig.inspect.json"
+      same reference.inspect.json "$sig.inspect.json"
     done
     # two ranks: SIGUSR1 to mpirun (it passes it on), SIGTERM to rank 0 itself
     for sig in USR1 TERM; do
