@@ -140,9 +140,9 @@ TEST(RunFile, AFailedWriteLeavesTheLastCheckpointInPlace) {
   fs::remove_all(dir);
 }
 
-TEST(RunFile, EachWriteKeepsThePreviousCheckpoint) {
-  const Runs runs = make_runs();
-  const fs::path dir = temp("previous");
+// a fresh folder with run.h5 written twice, at generation 1 then 2; its path
+std::string written_twice(const Runs& runs, const std::string& folder) {
+  const fs::path dir = temp(folder);
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "run.h5").string();
@@ -150,27 +150,25 @@ TEST(RunFile, EachWriteKeepsThePreviousCheckpoint) {
   earlier.checkpoint.history.pop_back();
   earlier.checkpoint.archipelago.generation = 1;
   write_run_file(path, earlier);
-  EXPECT_FALSE(fs::exists(previous_run_file(path)));   // nothing was replaced
+  EXPECT_FALSE(fs::exists(previous_run_file(path)));   // the first write replaced nothing
   write_run_file(path, runs.record);
+  return path;
+}
+
+TEST(RunFile, EachWriteKeepsThePreviousCheckpoint) {
+  const Runs runs = make_runs();
+  const std::string path = written_twice(runs, "previous");
   EXPECT_EQ(read_run_file(path).checkpoint.archipelago.generation, 2u);
   EXPECT_EQ(read_run_file(previous_run_file(path)).checkpoint.archipelago.generation, 1u);
   const LatestRun latest = read_latest_run_file(path);
   EXPECT_EQ(latest.record.checkpoint.archipelago.generation, 2u);
   EXPECT_EQ(latest.note, "");
-  fs::remove_all(dir);
+  fs::remove_all(fs::path(path).parent_path());
 }
 
 TEST(RunFile, ADamagedCheckpointFallsBackToThePreviousOneAndIsKept) {
   const Runs runs = make_runs();
-  const fs::path dir = temp("fallback");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string path = (dir / "run.h5").string();
-  RunRecord earlier = runs.record;
-  earlier.checkpoint.history.pop_back();
-  earlier.checkpoint.archipelago.generation = 1;
-  write_run_file(path, earlier);
-  write_run_file(path, runs.record);
+  const std::string path = written_twice(runs, "fallback");
   damage_checkpoint(path);
 
   const LatestRun latest = read_latest_run_file(path);
@@ -193,7 +191,7 @@ TEST(RunFile, ADamagedCheckpointFallsBackToThePreviousOneAndIsKept) {
     EXPECT_NE(std::string(e.what()).find("run file " + path + ": the checkpoint is damaged"), std::string::npos)
         << e.what();
   }
-  fs::remove_all(dir);
+  fs::remove_all(fs::path(path).parent_path());
 }
 
 }  // namespace
