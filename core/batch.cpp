@@ -26,9 +26,9 @@ void check_sizes(std::span<const Model> models, std::size_t states, const char* 
 // shape (lanes side by side cost little more than one).
 double estimated_cost(const LaneUnit& unit, std::span<const Model> models) {
   const Model& first = models[unit.robots[0]];
-  const std::size_t size = unit.group ? unit.group->union_springs() + unit.group->union_masses()
-                                      : first.n_springs + first.n_masses;
-  return static_cast<double>(run_steps(first)) * static_cast<double>(size);
+  const double step = unit.group ? step_cost(unit.group->union_springs(), unit.group->union_masses())
+                                 : step_cost(first.n_springs, first.n_masses);
+  return static_cast<double>(run_steps(first)) * step;
 }
 
 // Largest first: the threads then end together, on the small ones, instead of

@@ -47,6 +47,13 @@ struct BatchOptions {
   double min_fill = 0.4;
 };
 
+// What a step of a body costs, roughly, in units of one spring's force: its
+// springs and masses. Orders work largest first here and on the master, which
+// sizes the genomes it sends.
+inline double step_cost(std::size_t springs, std::size_t masses) {
+  return static_cast<double>(springs + masses);
+}
+
 // models[i] starts from initial[i]; returns one Evaluation per model, in order.
 std::vector<Evaluation> evaluate_batch(std::span<const Model> models,
                                        std::span<const State> initial,

@@ -9,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/batch.hpp"
 #include "core/lane_kernel.hpp"
 #include "proto/codec.hpp"
 
@@ -97,13 +98,13 @@ std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker, std::size_t batch_
 }
 
 std::vector<std::size_t> MpiEvaluator::largest_first(std::span<const Candidate> batch) const {
-  // every robot of a run is simulated for the same time: its size is its cost
-  std::vector<std::pair<std::size_t, std::size_t>> sized;  // (size, index)
+  // every robot of a run is simulated for the same time: a step's cost is its cost
+  std::vector<std::pair<double, std::size_t>> sized;  // (cost, index)
   for (std::size_t i = 0; i < batch.size(); ++i) {
-    std::size_t size = 0;
+    double size = 0;
     try {
       const ModelSpec spec = space_->decode(batch[i].genome);
-      size = spec.springs.size() + spec.masses.size();
+      size = step_cost(spec.springs.size(), spec.masses.size());
     } catch (const std::exception&) {
       // the worker will say what is wrong with it
     }
