@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <deque>
 #include <optional>
 #include <unordered_map>
@@ -11,6 +10,7 @@
 
 #include "core/batch.hpp"
 #include "core/lane_kernel.hpp"
+#include "master/request_size.hpp"
 #include "proto/codec.hpp"
 
 namespace springbok::master {
@@ -78,23 +78,8 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
 }
 
 std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker, std::size_t batch_size) const {
-  // A request ends in two barriers (its settle and its measured phase,
-  // core/batch.hpp) where the worker's threads wait for its last robot: a lone
-  // worker, with no one to balance with, takes the whole batch at once, as the
-  // GA evaluating in-process does.
-  if (workers_.size() == 1) return std::max<std::size_t>(batch_size, 1);
-  auto ceil_div = [](std::size_t a, std::size_t b) { return (a + b - 1) / b; };
-  // enough requests for every slot to be refilled about twice a batch, for balance
-  const std::size_t slots = workers_.size() * static_cast<std::size_t>(options_.in_flight);
-  const std::size_t balanced = ceil_div(batch_size, 2 * slots);
-  // short evaluations: enough of them that messages cost little beside them
-  std::size_t timed = 1;
-  if (seconds_per_candidate_ > 0)
-    timed = static_cast<std::size_t>(std::lround(options_.target_request_s / seconds_per_candidate_));
-  // at least a register of robots side by side for every thread
-  const std::size_t full = static_cast<std::size_t>(worker.threads) * worker.lanes;
-  const std::size_t share = ceil_div(batch_size, workers_.size());
-  return std::clamp<std::size_t>(std::max(full, std::min(timed, balanced)), 1, share);
+  return request_size({workers_.size(), options_.in_flight, options_.target_request_s, seconds_per_candidate_},
+                      worker.threads, worker.lanes, batch_size);
 }
 
 std::vector<std::size_t> MpiEvaluator::largest_first(std::span<const Candidate> batch) const {

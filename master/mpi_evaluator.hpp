@@ -4,11 +4,7 @@
 // queued on the worker while it evaluates the current one) and gets a new one
 // as each answer comes in, so a slow worker never holds up the others. The
 // largest bodies go out first, so the generation ends on small ones.
-// A lone worker gets the whole batch in one request. With several, a request
-// holds enough candidates to take about `target_request_s`, but no more than
-// lets every slot be refilled about twice a batch (for balance), and at least a
-// register of robots side by side for every thread of its worker (threads x
-// lanes), never more than its share of the batch. Results are
+// How many candidates a request holds: master/request_size.hpp. Results are
 // matched to candidates by id: the outcome does not depend on which worker
 // answered, or when.
 #pragma once

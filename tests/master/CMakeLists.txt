@@ -1,1 +1,2 @@
 springbok_add_test(dispatch_stats_test SOURCES dispatch_stats_test.cpp LIBS springbok_master)
+springbok_add_test(request_size_test SOURCES request_size_test.cpp LIBS springbok_master)
