@@ -4,15 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/fmt/ranges.h>
@@ -131,36 +128,6 @@ std::string champion_scene_path(const EvolveOptions& o, RunRecord& record, const
   return path;
 }
 
-// Says as soon as a signal is taken what it will do: a generation in flight
-// can take minutes, and a silent Ctrl-C looks ignored.
-class AnnounceStop {
- public:
-  explicit AnnounceStop(const StopOnSignal& signals)
-      : watcher_([this, &signals] {
-          std::unique_lock lock(mutex_);
-          while (!wake_.wait_for(lock, std::chrono::milliseconds(250), [this] { return done_; }))
-            if (signals.requested()) {
-              spdlog::warn("{}: the run stops when the generation in flight ends; a second signal stops it now",
-                           signal_name(signals.signal()));
-              return;
-            }
-        }) {}
-  ~AnnounceStop() {
-    {
-      std::lock_guard lock(mutex_);
-      done_ = true;
-    }
-    wake_.notify_all();
-    watcher_.join();
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  bool done_ = false;
-  std::thread watcher_;
-};
-
 // Rank 0's part, whatever evaluates: the GA, the log, the run file, the outputs.
 int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
           std::function<const master::DispatchStats&()> dispatch, const std::string& where) {
@@ -188,13 +155,12 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   observers.a = &log;
   observers.b = recorder.get();
 
-  const StopOnSignal signals;  // the first one ends the run after the generation in flight
+  // the first signal ends the run after the generation in flight, which can take minutes: say so at once
+  const StopOnSignal signals("the run stops when the generation in flight ends; a second signal stops it now");
   const auto start = std::chrono::steady_clock::now();
-  const EvolutionResult result = [&] {
-    const AnnounceStop announce(signals);
-    return evolve(config, *p.space, evaluator, &observers, {}, p.resuming ? &p.record.checkpoint : nullptr,
-                  [&] { return signals.requested().load(); });
-  }();
+  const EvolutionResult result = evolve(config, *p.space, evaluator, &observers, {},
+                                        p.resuming ? &p.record.checkpoint : nullptr,
+                                        [&] { return signals.requested().load(); });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (recorder) {
     recorder->finish(!result.stopped);

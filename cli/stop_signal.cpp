@@ -1,6 +1,9 @@
 #include "cli/stop_signal.hpp"
 
+#include <unistd.h>
+
 #include <csignal>
+#include <cstring>
 
 namespace springbok {
 
@@ -11,6 +14,7 @@ constexpr int kCount = sizeof kSignals / sizeof kSignals[0];
 
 std::atomic<bool> stop_requested{false};
 volatile std::sig_atomic_t stop_signal = 0;
+const char* stop_notice = nullptr;
 struct sigaction previous[kCount]{};
 bool installed[kCount]{};
 
@@ -26,14 +30,20 @@ extern "C" void on_stop_signal(int signal) {
   }
   stop_signal = signal;
   stop_requested.store(true, std::memory_order_relaxed);  // lock-free: safe in a handler
+  if (stop_notice) {
+    // write() is async-signal-safe, stdio is not
+    for (const char* part : {signal_name(signal), ": ", stop_notice, "\n"})
+      if (::write(STDERR_FILENO, part, std::strlen(part)) < 0) return;
+  }
 }
 
 }  // namespace
 
-StopOnSignal::StopOnSignal() {
+StopOnSignal::StopOnSignal(const char* notice) {
   static_assert(std::atomic<bool>::is_always_lock_free);
   stop_requested.store(false);
   stop_signal = 0;
+  stop_notice = notice;
   struct sigaction action{};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);

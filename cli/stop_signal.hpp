@@ -14,7 +14,10 @@ namespace springbok {
 
 class StopOnSignal {
  public:
-  StopOnSignal();   // installs the handlers
+  // Installs the handlers. `notice`, when given, is printed on stderr as soon
+  // as the first signal arrives ("SIGTERM: " then the notice), for a command
+  // that takes a while to reach the point where it stops.
+  explicit StopOnSignal(const char* notice = nullptr);
   ~StopOnSignal();  // restores the previous ones
 
   StopOnSignal(const StopOnSignal&) = delete;

@@ -183,43 +183,41 @@ EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, 
                        GenerationObserver* observer, std::span<const Genome> seeds, const Checkpoint* from,
                        const std::function<bool()>& stop) {
   Archipelago archipelago(config, space, evaluator);
-  EvolutionResult result;
+  std::vector<GenerationReport> history;
   if (from) {
     if (from->history.empty() || from->history.back().generation != from->archipelago.generation)
       throw std::invalid_argument("the checkpoint's history does not end at its generation");
     archipelago.restore(from->archipelago);
-    result.history = from->history;
+    history = from->history;
   } else {
-    result.history.push_back(archipelago.initialize(seeds));
-    if (observer) observer->on_generation(result.history.back(), archipelago);
+    history.push_back(archipelago.initialize(seeds));
+    if (observer) observer->on_generation(history.back(), archipelago);
   }
   const std::uint64_t cap = config.run.max_evaluations;
+  bool stopped = false;
   while (archipelago.generation() < static_cast<std::uint32_t>(config.run.generations)) {
     if (cap > 0 && archipelago.evaluations() + archipelago.evaluations_per_generation() > cap) break;
     if (stop && stop()) {
-      result.stopped = true;
+      stopped = true;
       break;
     }
-    result.history.push_back(archipelago.step());
-    if (observer) observer->on_generation(result.history.back(), archipelago);
+    history.push_back(archipelago.step());
+    if (observer) observer->on_generation(history.back(), archipelago);
   }
-  result.migrations = archipelago.migrations();
-  result.champion = archipelago.champion();
-  result.islands = archipelago.islands();
-  result.evaluations = archipelago.evaluations();
-  result.invalid = result.history.back().invalid_total;
+  EvolutionResult result = result_so_far({archipelago.state(), std::move(history)});
+  result.stopped = stopped;
   return result;
 }
 
-EvolutionResult result_so_far(const Checkpoint& checkpoint) {
+EvolutionResult result_so_far(Checkpoint checkpoint) {
   if (checkpoint.history.empty()) throw std::invalid_argument("the checkpoint has no generation");
   EvolutionResult result;
-  result.history = checkpoint.history;
-  result.migrations = checkpoint.archipelago.migrations;
-  result.champion = checkpoint.archipelago.champion;
-  result.islands = checkpoint.archipelago.islands;
-  result.evaluations = checkpoint.archipelago.evaluations;
   result.invalid = checkpoint.history.back().invalid_total;
+  result.history = std::move(checkpoint.history);
+  result.migrations = std::move(checkpoint.archipelago.migrations);
+  result.champion = std::move(checkpoint.archipelago.champion);
+  result.islands = std::move(checkpoint.archipelago.islands);
+  result.evaluations = checkpoint.archipelago.evaluations;
   return result;
 }
 

@@ -115,7 +115,7 @@ struct EvolutionResult {
 
 // What a run stopped at `checkpoint` has produced so far, as evolve() would
 // have returned it then.
-EvolutionResult result_so_far(const Checkpoint& checkpoint);
+EvolutionResult result_so_far(Checkpoint checkpoint);
 
 class GenerationObserver {
  public:

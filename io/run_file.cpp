@@ -226,10 +226,6 @@ T read_number(hid_t owner, const char* name, hid_t memory_type, const std::strin
   return value;
 }
 
-}  // namespace
-
-namespace {
-
 // Flushes a file, or a directory's entries, to the disk.
 void sync_to_disk(const std::filesystem::path& path, const std::string& run_file) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);

@@ -107,6 +107,7 @@ case $case_name in
       rm -f run.h5
       "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --out run.h5 >"$sig.log" 2>&1 &
       stop_at_generation $! "$at" "$sig" "$sig.log" 75
+      expect_in "SIG$sig: the run stops when the generation in flight ends" "$sig.log"
       expect_in "stopped by SIG$sig after generation" "$sig.log"
       "$SPRINGBOK_EXE" inspect run.h5 >"$sig.inspect.txt"
       expect_in "not complete: go on with springbok evolve --resume run.h5" "$sig.inspect.txt"
