@@ -128,8 +128,10 @@ case $case_name in
       if [ "$sig" = TERM ]; then
         target=
         for _ in $(seq 1 200); do
-          for p in $(pgrep -f "springbok evolve --config $gait" || true); do
-            grep -qz '^OMPI_COMM_WORLD_RANK=0$' "/proc/$p/environ" 2>/dev/null && target=$p
+          # /proc, not pgrep: procps is not part of a minimal Debian
+          for d in /proc/[0-9]*; do
+            [ "$(cat "$d/comm" 2>/dev/null)" = springbok ] || continue
+            grep -qz '^OMPI_COMM_WORLD_RANK=0$' "$d/environ" 2>/dev/null && target=${d#/proc/}
           done
           [ -n "$target" ] && break
           sleep 0.05
