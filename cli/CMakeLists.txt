@@ -20,6 +20,7 @@ add_library(springbok_cli STATIC
   evolve_progress.cpp
   evolve_summary.cpp
   inspect_command.cpp
+  replay_command.cpp
   run_recorder.cpp
   console_log.cpp
   study_command.cpp

@@ -18,7 +18,7 @@ void write_champion_scene(const std::string& path, const EvolutionConfig& config
   std::snprintf(settle, sizeof settle, "%g", config.fitness.settle);
   const std::string description =
       "champion " + id_name(champion.id) + " of seed " + std::to_string(config.run.seed) + ": " +
-      fitness_text(champion.fitness, config.fitness.per_body_length ? "body lengths" : "m") +
+      fitness_text(champion.fitness, fitness_unit(config.fitness)) +
       " measured from t = " + settle + " s";
   std::ofstream out(path, std::ios::binary);
   out << write_scene(spec, "champion", description);

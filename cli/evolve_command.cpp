@@ -73,6 +73,7 @@ void apply_overrides(const EvolveOptions& o, EvolutionConfig& c, bool resuming) 
 // What the run starts from: a config file, or a run file to continue.
 struct Prepared {
   RunRecord record;                    // config, its source and text; the checkpoint when resuming
+  Checkpoint checkpoint;               // when resuming: the archipelago and the history so far
   bool resuming = false;
   std::unique_ptr<GenomeSpace> space;
 };
@@ -90,12 +91,13 @@ Prepared prepare(const EvolveOptions& o) {
       LatestRun latest = read_latest_run_file(o.resume);
       if (!latest.note.empty()) spdlog::warn("{}", latest.note);
       p.record = std::move(latest.record);
+      p.checkpoint = read_checkpoint(p.record);
     } catch (const RunFileError& e) {
       throw BadInput(e.what());
     }
     p.resuming = true;
     apply_overrides(o, p.record.config, true);
-    const std::uint32_t done = p.record.checkpoint.archipelago.generation;
+    const std::uint32_t done = p.record.archipelago.generation;
     if (done >= static_cast<std::uint32_t>(p.record.config.run.generations))
       throw BadInput(o.resume + ": the run has done its " + std::to_string(done) +
                      " generations; pass --generations N with N > " + std::to_string(done) + " to go on");
@@ -105,6 +107,7 @@ Prepared prepare(const EvolveOptions& o) {
     p.record.config_source = o.config;
     p.record.config_text = read_text(o.config);
     apply_overrides(o, p.record.config, false);
+    p.record.run_id = proto::config_hash(p.record.config);
   }
   p.space = make_genome_space(p.record.config.genome, p.record.config.body, p.record.config.physics);
   return p;
@@ -135,7 +138,7 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   spdlog::info("springbok evolve: {}, {}, {} islands x {}, {} generations, seed {}, {}{}", kind_name(config.genome),
                algorithm_name(config.algorithm), config.run.islands, config.run.population, config.run.generations,
                config.run.seed, where, p.resuming ? fmt::format(", resuming {} after generation {}", o.resume,
-                                                                p.record.checkpoint.archipelago.generation)
+                                                                p.record.archipelago.generation)
                                                   : std::string());
   ProgressLog log(config, std::move(dispatch));
   std::unique_ptr<RunRecorder> recorder;
@@ -159,7 +162,7 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   const StopOnSignal signals("the run stops when the generation in flight ends; a second signal stops it now");
   const auto start = std::chrono::steady_clock::now();
   const EvolutionResult result = evolve(config, *p.space, evaluator, &observers, {},
-                                        p.resuming ? &p.record.checkpoint : nullptr,
+                                        p.resuming ? &p.checkpoint : nullptr,
                                         [&] { return signals.requested().load(); });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (recorder) {
@@ -167,7 +170,7 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
     spdlog::info("run file {}", out);
   }
 
-  const char* unit = config.fitness.per_body_length ? "body lengths" : "m";
+  const char* unit = fitness_unit(config.fitness);
   std::string line = "champion " + id_name(result.champion.id) + ": " + fitness_text(result.champion.fitness, unit);
   if (config.fitness.per_body_length && result.champion.fitness.valid)
     line += " (" + format("%.4f", result.champion.fitness.distance) + " m)";

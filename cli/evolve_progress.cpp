@@ -48,10 +48,12 @@ void ProgressLog::on_generation(const GenerationReport& report, const Archipelag
                  total, s.island, fitness_text(s.best, unit_), id_name(s.best_id),
                  s.mean ? fmt::format("{:.4f} {}", *s.mean, unit_) : std::string("-"), s.diversity, s.invalid,
                  s.evaluations);
-  constexpr std::size_t kShown = 3;
-  for (std::size_t i = 0; i < report.invalid.size() && i < kShown; ++i)
-    spdlog::info("  invalid {}: {}", id_name(report.invalid[i].id), report.invalid[i].cause);
-  if (report.invalid.size() > kShown) spdlog::info("  ... and {} more invalid", report.invalid.size() - kShown);
+  constexpr std::uint64_t kShown = 3;
+  std::uint64_t shown = 0;
+  for (const EvaluationRecord& e : report.evaluations)
+    if (!e.individual.fitness.valid && shown++ < kShown)
+      spdlog::info("  invalid {}: {}", id_name(e.individual.id), e.individual.fitness.cause);
+  if (invalid > kShown) spdlog::info("  ... and {} more invalid", invalid - kShown);
   for (const auto& m : report.migrations)
     spdlog::info("  migrant {} ({}) island {} -> {}, replacing {}", id_name(m.id), fitness_text(m.fitness, unit_),
                  m.from, m.to, id_name(m.replaced));

@@ -11,8 +11,6 @@ nlohmann::json fitness_value(const Fitness& f) { return f.valid ? nlohmann::json
 
 nlohmann::json table_json(const MaterialTable& t) { return {{"k", t.k}, {"b", t.b}, {"c", t.c}}; }
 
-const char* unit(const FitnessConfig& f) { return f.per_body_length ? "body lengths" : "m"; }
-
 }  // namespace
 
 std::string kind_name(const GenomeConfig& g) {
@@ -112,7 +110,7 @@ nlohmann::json evolve_summary_json(const EvolutionConfig& c, const EvolutionResu
             {"max_evaluations", c.run.max_evaluations},
             {"settle", c.fitness.settle},
             {"duration", c.fitness.duration},
-            {"fitness_unit", unit(c.fitness)}}},
+            {"fitness_unit", fitness_unit(c.fitness)}}},
           {"generations", generations},
           {"migrations", migrations},
           {"champion", champion},

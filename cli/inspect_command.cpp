@@ -22,22 +22,22 @@ struct InspectOptions {
   bool json = false;
 };
 
-nlohmann::json inspect_json(const std::string& path, const RunRecord& r) {
-  nlohmann::json j = evolve_summary_json(r.config, result_so_far(r.checkpoint));
+nlohmann::json inspect_json(const std::string& path, const RunRecord& r, Checkpoint checkpoint) {
+  nlohmann::json j = evolve_summary_json(r.config, result_so_far(std::move(checkpoint)));
   j["file"] = path;
   j["config_source"] = r.config_source;
-  j["generations_done"] = r.checkpoint.archipelago.generation;
+  j["generations_done"] = r.archipelago.generation;
   j["complete"] = r.complete;
   j["written"] = r.written;
   j["written_by"] = r.written_by;
   return j;
 }
 
-void print_text(const std::string& path, const RunRecord& r) {
+void print_text(const std::string& path, const RunRecord& r, Checkpoint checkpoint) {
   const EvolutionConfig& c = r.config;
-  const EvolutionResult so_far = result_so_far(r.checkpoint);
-  const char* unit = c.fitness.per_body_length ? "body lengths" : "m";
-  const std::uint32_t done = r.checkpoint.archipelago.generation;
+  const EvolutionResult so_far = result_so_far(std::move(checkpoint));
+  const char* unit = fitness_unit(c.fitness);
+  const std::uint32_t done = r.archipelago.generation;
   std::cout << fmt::format("{}: {}, {}, {} islands x {}, seed {}, config {}\n", path, kind_name(c.genome),
                            algorithm_name(c.algorithm), c.run.islands, c.run.population, c.run.seed,
                            r.config_source.empty() ? "(none)" : r.config_source);
@@ -62,16 +62,18 @@ int run_inspect(const InspectOptions& o) {
   nlohmann::json all = nlohmann::json::array();
   for (const std::string& path : o.files) {
     RunRecord record;
+    Checkpoint checkpoint;
     try {
       record = read_run_file(path);
+      checkpoint = read_checkpoint(record);
     } catch (const RunFileError& e) {
       std::cerr << "springbok inspect: " << e.what() << "\n";
       return 2;
     }
     if (o.json)
-      all.push_back(inspect_json(path, record));
+      all.push_back(inspect_json(path, record, std::move(checkpoint)));
     else
-      print_text(path, record);
+      print_text(path, record, std::move(checkpoint));
   }
   if (o.json) std::cout << (all.size() == 1 ? all[0] : all).dump(2) << "\n";
   return 0;

@@ -8,6 +8,7 @@
 #include "cli/bench_command.hpp"
 #include "cli/evolve_command.hpp"
 #include "cli/inspect_command.hpp"
+#include "cli/replay_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "cli/study_command.hpp"
 #include "cli/tool_commands.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   springbok::add_tool_commands(app, exit_code);
   springbok::add_evolve_command(app, exit_code);
   springbok::add_inspect_command(app, exit_code);
+  springbok::add_replay_command(app, exit_code);
   springbok::add_study_command(app, exit_code);
   springbok::add_audit_command(app, exit_code);
   try {

@@ -1,8 +1,10 @@
 // Keeps the run file of `springbok evolve --out RUN.h5` up to date: after
-// every `every` generations (and at the end) it writes the history so far and
-// a checkpoint of the archipelago, atomically.
+// every generation it appends the generation to the run's history, after
+// every `every` generations (and at the end) it writes a checkpoint of the
+// archipelago, atomically.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -13,8 +15,8 @@ namespace springbok {
 
 class RunRecorder final : public GenerationObserver {
  public:
-  // `record` holds the config and its source; its checkpoint, when resuming,
-  // the history so far.
+  // `record` holds the config and its source; when resuming, the checkpoint
+  // and the history it goes with (record.history, record.history_file).
   RunRecorder(std::string path, RunRecord record, int every);
 
   void on_generation(const GenerationReport& report, const Archipelago& archipelago) override;
@@ -28,7 +30,9 @@ class RunRecorder final : public GenerationObserver {
 
   std::string path_;
   RunRecord record_;
+  HistoryWriter history_;
   int every_;
+  double last_record_s_ = std::numeric_limits<double>::quiet_NaN();   // the last generation's recording
 };
 
 }  // namespace springbok

@@ -18,8 +18,8 @@ namespace {
 // A run file's champion simulated into a trajectory of a folder of its own.
 std::string champion_trajectory(const std::string& tool, const std::string& path) {
   const RunRecord record = read_run_file(path);
-  const Individual& champion = record.checkpoint.archipelago.champion;
-  if (!record.checkpoint.archipelago.has_champion)
+  const Individual& champion = record.archipelago.champion;
+  if (!record.archipelago.has_champion)
     throw ToolInputError(path + ": the run has no champion yet");
   const auto space = make_genome_space(record.config.genome, record.config.body, record.config.physics);
   const std::filesystem::path folder =

@@ -83,7 +83,6 @@ GenerationReport Archipelago::step() {
 
   // 4. migration
   report.migrations = migrate(islands_, generation_, config_.migration, config_.run.seed);
-  migrations_.insert(migrations_.end(), report.migrations.begin(), report.migrations.end());
 
   finish(report, offspring);
   return report;
@@ -103,29 +102,27 @@ void Archipelago::evaluate(std::vector<std::vector<Individual>>& offspring, Gene
   if (results.size() != batch.size())
     throw std::runtime_error("evaluator returned " + std::to_string(results.size()) + " results for " +
                              std::to_string(batch.size()) + " candidates");
-  std::unordered_map<IndividualId, bool> seen;
+  std::unordered_map<IndividualId, std::pair<std::uint32_t, EvaluationCost>> where;
   for (const Result& r : results) {
     const auto it = by_id.find(r.id);
     if (it == by_id.end()) throw std::runtime_error("evaluator returned unknown id " + id_name(r.id));
-    if (!seen.emplace(r.id, true).second)
-      throw std::runtime_error("evaluator returned id " + id_name(r.id) + " twice");
+    if (where.count(r.id)) throw std::runtime_error("evaluator returned id " + id_name(r.id) + " twice");
     it->second->fitness = r.fitness;
+    where[r.id] = {r.worker, r.cost};
   }
 
+  // in batch order, which is id order: island, then index
   for (const auto& island : offspring)
     for (const auto& ind : island) {
       ++evaluations_;
-      if (!ind.fitness.valid) {
-        ++invalid_;
-        report.invalid.push_back({ind.id, ind.fitness.cause});
-      }
+      if (!ind.fitness.valid) ++invalid_;
       if (!has_champion_ || ranks_above(ind, champion_)) {
         champion_ = ind;
         has_champion_ = true;
       }
+      const auto& [worker, cost] = where.at(ind.id);
+      report.evaluations.push_back({ind, worker, cost});
     }
-  std::sort(report.invalid.begin(), report.invalid.end(),
-            [](const InvalidIndividual& a, const InvalidIndividual& b) { return a.id < b.id; });
 }
 
 void Archipelago::finish(GenerationReport& report, const std::vector<std::vector<Individual>>& offspring) {
@@ -149,11 +146,12 @@ void Archipelago::finish(GenerationReport& report, const std::vector<std::vector
   }
   report.evaluations_total = evaluations_;
   report.invalid_total = invalid_;
-  report.champion = champion_;
+  report.champion_id = champion_.id;
+  report.champion = champion_.fitness;
 }
 
 ArchipelagoState Archipelago::state() const {
-  return {islands_, champion_, has_champion_, generation_, evaluations_, invalid_, migrations_};
+  return {islands_, champion_, has_champion_, generation_, evaluations_, invalid_};
 }
 
 void Archipelago::restore(ArchipelagoState state) {
@@ -176,7 +174,6 @@ void Archipelago::restore(ArchipelagoState state) {
   generation_ = state.generation;
   evaluations_ = state.evaluations;
   invalid_ = state.invalid;
-  migrations_ = std::move(state.migrations);
 }
 
 EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
@@ -192,6 +189,7 @@ EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, 
   } else {
     history.push_back(archipelago.initialize(seeds));
     if (observer) observer->on_generation(history.back(), archipelago);
+    history.back().evaluations = {};
   }
   const std::uint64_t cap = config.run.max_evaluations;
   bool stopped = false;
@@ -203,6 +201,7 @@ EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, 
     }
     history.push_back(archipelago.step());
     if (observer) observer->on_generation(history.back(), archipelago);
+    history.back().evaluations = {};   // the observers have had them; a long run would hoard them
   }
   EvolutionResult result = result_so_far({archipelago.state(), std::move(history)});
   result.stopped = stopped;
@@ -214,7 +213,8 @@ EvolutionResult result_so_far(Checkpoint checkpoint) {
   EvolutionResult result;
   result.invalid = checkpoint.history.back().invalid_total;
   result.history = std::move(checkpoint.history);
-  result.migrations = std::move(checkpoint.archipelago.migrations);
+  for (const GenerationReport& g : result.history)
+    result.migrations.insert(result.migrations.end(), g.migrations.begin(), g.migrations.end());
   result.champion = std::move(checkpoint.archipelago.champion);
   result.islands = std::move(checkpoint.archipelago.islands);
   result.evaluations = checkpoint.archipelago.evaluations;

@@ -31,19 +31,25 @@ struct IslandStats {
   std::uint64_t invalid = 0;      // of those, invalid
 };
 
-struct InvalidIndividual {
-  IndividualId id = 0;
-  std::string cause;
+// One evaluation as it was made: the individual (id, parents, genome, the
+// fitness or the cause of its invalidity), the worker that ran it and its cost.
+struct EvaluationRecord {
+  Individual individual;
+  std::uint32_t worker = 0;   // the rank that simulated it; 0 for this process
+  EvaluationCost cost;
 };
 
 struct GenerationReport {
   std::uint32_t generation = 0;
   std::vector<IslandStats> islands;
-  std::vector<InvalidIndividual> invalid;     // this generation's, in id order
+  // this generation's, in id order: given to the observers, not kept in a
+  // run's history (a run file's evaluation table holds them)
+  std::vector<EvaluationRecord> evaluations;
   std::vector<MigrationRecord> migrations;    // made at the end of this generation
   std::uint64_t evaluations_total = 0;        // since the start, this generation included
   std::uint64_t invalid_total = 0;
-  Individual champion;                        // best individual evaluated so far
+  IndividualId champion_id = 0;               // best individual evaluated so far
+  Fitness champion;
 };
 
 // Everything an archipelago holds between generations: with the config, enough
@@ -55,7 +61,6 @@ struct ArchipelagoState {
   bool has_champion = false;
   std::uint32_t generation = 0;
   std::uint64_t evaluations = 0, invalid = 0;
-  std::vector<MigrationRecord> migrations;
 };
 
 class Archipelago {
@@ -75,7 +80,6 @@ class Archipelago {
   std::uint64_t evaluations_per_generation() const;
   const std::vector<Island>& islands() const { return islands_; }
   const Individual& champion() const { return champion_; }
-  const std::vector<MigrationRecord>& migrations() const { return migrations_; }
 
   ArchipelagoState state() const;
   // Continues from a state taken from an archipelago of the same config;
@@ -95,18 +99,18 @@ class Archipelago {
   bool has_champion_ = false;
   std::uint32_t generation_ = 0;
   std::uint64_t evaluations_ = 0, invalid_ = 0;
-  std::vector<MigrationRecord> migrations_;
 };
 
-// A run stopped after a generation: the archipelago and every report so far.
+// A run stopped after a generation: the archipelago and every report so far
+// (without their evaluations).
 struct Checkpoint {
   ArchipelagoState archipelago;
   std::vector<GenerationReport> history;   // generation 0 first
 };
 
 struct EvolutionResult {
-  std::vector<GenerationReport> history;   // generation 0 first
-  std::vector<MigrationRecord> migrations;
+  std::vector<GenerationReport> history;   // generation 0 first, without their evaluations
+  std::vector<MigrationRecord> migrations; // every generation's, in order
   Individual champion;
   std::vector<Island> islands;             // the final populations
   std::uint64_t evaluations = 0, invalid = 0;

@@ -25,6 +25,7 @@ struct Result {
   IndividualId id = 0;
   Fitness fitness;
   EvaluationCost cost;
+  std::uint32_t worker = 0;   // the rank that simulated it; 0 for this process
 };
 
 class Evaluator {

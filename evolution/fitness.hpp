@@ -20,6 +20,9 @@ struct FitnessConfig {
   bool per_body_length = false;   // divide the distance by the body length
 };
 
+// What a fitness is measured in: "body lengths" or "m".
+inline const char* fitness_unit(const FitnessConfig& c) { return c.per_body_length ? "body lengths" : "m"; }
+
 // A diverged simulation is an invalid individual: `valid` is false and
 // `value` is -inf, which no valid result can rank below.
 struct Fitness {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ constexpr IdParts split_id(IndividualId id) {
 
 // "i<island>.g<generation>.n<index>"
 std::string id_name(IndividualId id);
+
+// The id id_name() names; nullopt for a text that is not such a name or is out of range.
+std::optional<IndividualId> parse_id_name(const std::string& name);
 
 struct Individual {
   IndividualId id = 0;

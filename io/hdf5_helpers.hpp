@@ -77,6 +77,23 @@ inline Hid checked(hid_t id, Hid::Closer closer, const std::string& path, const 
   return Hid(id, closer);
 }
 
+// Silences HDF5's printing of its error stack while alive: the callers report
+// errors in their own words (hdf5_reason() still reads the stack).
+class QuietErrors {
+ public:
+  QuietErrors() {
+    H5Eget_auto2(H5E_DEFAULT, &handler_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, handler_, data_); }
+  QuietErrors(const QuietErrors&) = delete;
+  QuietErrors& operator=(const QuietErrors&) = delete;
+
+ private:
+  H5E_auto2_t handler_ = nullptr;
+  void* data_ = nullptr;
+};
+
 inline void check(herr_t status, const std::string& path, const std::string& what) {
   if (status < 0) fail(path, what);
 }

@@ -1,19 +1,21 @@
-// On-disk layout (G generations, I islands, M migrations):
-//   root attributes: format = "springbok-run", format_version = 1,
-//     protocol_version, config_hash, config_source, config_text, genome_kind,
+// On-disk layout:
+//   root attributes: format = "springbok-run", format_version = 2,
+//     protocol_version, run_id (the config hash the run started with), config_hash, config_source, config_text, genome_kind,
 //     seed, generation (the last one done), evaluations, complete (0/1),
 //     champion_scene (where the run writes its champion's scene, relative to the
 //     file's folder; "" for none), written (UTC, ISO 8601), and the
 //     build that wrote it: springbok_version, _commit, _build_type, _compiler, _simd
-//   /history/generation (G) int32, evaluations_total (G) uint64, invalid_total (G) uint64,
-//     champion_id (G) uint64, champion_fitness (G)
-//   /history/best, mean, diversity (G, I); evaluations, invalid, best_id (G, I) uint64;
-//     mean is NaN for an island with no valid member, an invalid best is -inf
-//   /migrations/generation, from, to (M) uint32, id, replaced (M) uint64, fitness (M)
+//   history_file: the run history's file name, in this file's folder;
+//     history_generations, history_migrations, history_evaluations,
+//     history_genome_bytes, history_cause_bytes (uint64): the rows of it this
+//     checkpoint goes with
+//   /history, /migrations, /evaluations: external links to those groups of
+//     the history file (io/run_history.cpp has their layout); they may hold
+//     rows of generations recorded after this checkpoint
 //   /champion: attributes id, name, valid, fitness, distance, body_length, genome (JSON)
-//   /checkpoint/state (B) uint8: the config and the archipelago with its whole
-//     history in cereal's portable binary archive; attribute fnv1a (uint64) of
-//     those bytes, so a damaged checkpoint is named as such, not misread.
+//   /checkpoint/state (B) uint8: the config and the archipelago in cereal's
+//     portable binary archive; attribute fnv1a (uint64) of those bytes, so a
+//     damaged checkpoint is named as such, not misread.
 #include "io/run_file.hpp"
 
 #include <fcntl.h>
@@ -31,6 +33,7 @@
 
 #include <cereal/archives/portable_binary.hpp>
 
+#include "io/disk_sync.hpp"
 #include "io/hdf5_helpers.hpp"
 #include "proto/codec.hpp"
 #include "proto/serialize_types.hpp"
@@ -42,7 +45,7 @@ namespace {
 using namespace h5;
 
 constexpr const char* kFormat = "springbok-run";
-constexpr std::int32_t kFormatVersion = 1;
+constexpr std::int32_t kFormatVersion = 2;
 
 std::string utc_now_iso8601() {
   const std::time_t now = std::time(nullptr);
@@ -57,94 +60,27 @@ void write_u64(hid_t owner, const char* name, std::uint64_t value, const std::st
   write_attribute(owner, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {}, &value, path);
 }
 
-template <class T>
-void write_column(hid_t group, const char* name, const std::vector<T>& values, std::size_t columns,
-                  const char* units, const std::string& path) {
-  hid_t file_type, memory_type;
-  if constexpr (std::is_same_v<T, double>) {
-    file_type = H5T_IEEE_F64LE, memory_type = H5T_NATIVE_DOUBLE;
-  } else if constexpr (std::is_same_v<T, std::uint64_t>) {
-    file_type = H5T_STD_U64LE, memory_type = H5T_NATIVE_UINT64;
-  } else if constexpr (std::is_same_v<T, std::uint32_t>) {
-    file_type = H5T_STD_U32LE, memory_type = H5T_NATIVE_UINT32;
-  } else if constexpr (std::is_same_v<T, std::uint8_t>) {
-    file_type = H5T_STD_U8LE, memory_type = H5T_NATIVE_UINT8;
-  } else {
-    static_assert(std::is_same_v<T, std::int32_t>);
-    file_type = H5T_STD_I32LE, memory_type = H5T_NATIVE_INT32;
-  }
-  std::vector<hsize_t> dims{values.size() / (columns ? columns : 1)};
-  if (columns) dims.push_back(columns);
-  write_dataset(group, name, file_type, memory_type, dims, values.data(), units, path);
-}
-
 Hid make_group(hid_t owner, const char* name, const std::string& path) {
   return checked(H5Gcreate2(owner, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, path,
                  std::string("cannot create group ") + name);
 }
 
-const char* fitness_units(const EvolutionConfig& c) { return c.fitness.per_body_length ? "body lengths" : "m"; }
-
-void write_history(hid_t file, const RunRecord& r, const std::string& path) {
-  const auto& history = r.checkpoint.history;
-  const std::size_t islands = static_cast<std::size_t>(r.config.run.islands);
-  std::vector<std::int32_t> generation;
-  std::vector<std::uint64_t> evaluations_total, invalid_total, champion_id, evaluations, invalid, best_id;
-  std::vector<double> champion_fitness, best, mean, diversity;
-  for (const GenerationReport& g : history) {
-    generation.push_back(static_cast<std::int32_t>(g.generation));
-    evaluations_total.push_back(g.evaluations_total);
-    invalid_total.push_back(g.invalid_total);
-    champion_id.push_back(g.champion.id);
-    champion_fitness.push_back(g.champion.fitness.value);
-    for (std::size_t i = 0; i < islands; ++i) {
-      const IslandStats& s = g.islands.at(i);
-      best.push_back(s.best.value);
-      mean.push_back(s.mean.value_or(std::numeric_limits<double>::quiet_NaN()));
-      diversity.push_back(s.diversity);
-      evaluations.push_back(s.evaluations);
-      invalid.push_back(s.invalid);
-      best_id.push_back(s.best_id);
-    }
-  }
-  const char* units = fitness_units(r.config);
-  Hid group = make_group(file, "history", path);
-  write_column(group.get(), "generation", generation, 0, "1", path);
-  write_column(group.get(), "evaluations_total", evaluations_total, 0, "1", path);
-  write_column(group.get(), "invalid_total", invalid_total, 0, "1", path);
-  write_column(group.get(), "champion_id", champion_id, 0, "id", path);
-  write_column(group.get(), "champion_fitness", champion_fitness, 0, units, path);
-  write_column(group.get(), "best", best, islands, units, path);
-  write_column(group.get(), "mean", mean, islands, units, path);
-  write_column(group.get(), "diversity", diversity, islands, "1", path);
-  write_column(group.get(), "evaluations", evaluations, islands, "1", path);
-  write_column(group.get(), "invalid", invalid, islands, "1", path);
-  write_column(group.get(), "best_id", best_id, islands, "id", path);
-}
-
-void write_migrations(hid_t file, const RunRecord& r, const std::string& path) {
-  std::vector<std::uint32_t> generation, from, to;
-  std::vector<std::uint64_t> id, replaced;
-  std::vector<double> fitness;
-  for (const MigrationRecord& m : r.checkpoint.archipelago.migrations) {
-    generation.push_back(m.generation);
-    from.push_back(m.from);
-    to.push_back(m.to);
-    id.push_back(m.id);
-    replaced.push_back(m.replaced);
-    fitness.push_back(m.fitness.value);
-  }
-  Hid group = make_group(file, "migrations", path);
-  write_column(group.get(), "generation", generation, 0, "1", path);
-  write_column(group.get(), "from", from, 0, "island", path);
-  write_column(group.get(), "to", to, 0, "island", path);
-  write_column(group.get(), "id", id, 0, "id", path);
-  write_column(group.get(), "replaced", replaced, 0, "id", path);
-  write_column(group.get(), "fitness", fitness, 0, fitness_units(r.config), path);
+// The run's history tables, where h5py users look for them: links into the history file.
+void link_history(hid_t file, const RunRecord& r, const std::string& path) {
+  const std::string name = std::filesystem::path(r.history_file).filename().string();
+  write_string(file, "history_file", name, path);
+  write_u64(file, "history_generations", r.history.generations, path);
+  write_u64(file, "history_migrations", r.history.migrations, path);
+  write_u64(file, "history_evaluations", r.history.evaluations, path);
+  write_u64(file, "history_genome_bytes", r.history.genome_bytes, path);
+  write_u64(file, "history_cause_bytes", r.history.cause_bytes, path);
+  for (const char* group : {"history", "migrations", "evaluations"})
+    check(H5Lcreate_external(name.c_str(), (std::string("/") + group).c_str(), file, group, H5P_DEFAULT, H5P_DEFAULT),
+          path, std::string("cannot link ") + group);
 }
 
 void write_champion(hid_t file, const RunRecord& r, const std::string& path) {
-  const Individual& c = r.checkpoint.archipelago.champion;
+  const Individual& c = r.archipelago.champion;
   Hid group = make_group(file, "champion", path);
   write_u64(group.get(), "id", c.id, path);
   write_string(group.get(), "name", id_name(c.id), path);
@@ -159,7 +95,7 @@ std::string encode_state(const RunRecord& r) {
   std::ostringstream out(std::ios::binary);
   {
     cereal::PortableBinaryOutputArchive archive(out);
-    archive(r.config, r.checkpoint.archipelago, r.checkpoint.history);
+    archive(r.config, r.archipelago);
   }
   return std::move(out).str();
 }
@@ -171,6 +107,7 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   write_string(root, "format", kFormat, path);
   write_int(root, "format_version", kFormatVersion, path);
   write_int(root, "protocol_version", proto::kProtocolVersion, path);
+  write_u64(root, "run_id", r.run_id, path);
   write_u64(root, "config_hash", proto::config_hash(r.config), path);
   write_string(root, "config_source", r.config_source, path);
   write_string(root, "config_text", r.config_text, path);
@@ -180,23 +117,22 @@ void write_file(const std::string& file_path, const std::string& path, const Run
                                                                : "morphology",
                path);
   write_u64(root, "seed", r.config.run.seed, path);
-  write_u64(root, "generation", r.checkpoint.archipelago.generation, path);
-  write_u64(root, "evaluations", r.checkpoint.archipelago.evaluations, path);
+  write_u64(root, "generation", r.archipelago.generation, path);
+  write_u64(root, "evaluations", r.archipelago.evaluations, path);
   write_int(root, "complete", r.complete ? 1 : 0, path);
   write_string(root, "champion_scene", r.champion_scene, path);
   write_string(root, "written", utc_now_iso8601(), path);
   write_build_attributes(root, path);
-  write_history(root, r, path);
-  write_migrations(root, r, path);
+  link_history(root, r, path);
   write_champion(root, r, path);
 
   const std::string state = encode_state(r);
   Hid group = make_group(root, "checkpoint", path);
   const std::vector<std::uint8_t> bytes(state.begin(), state.end());
-  write_column(group.get(), "state", bytes, 0, "bytes", path);
+  write_dataset(group.get(), "state", H5T_STD_U8LE, H5T_NATIVE_UINT8, {bytes.size()}, bytes.data(), "bytes", path);
   Hid dataset = checked(H5Dopen2(group.get(), "state", H5P_DEFAULT), H5Dclose, path, "cannot reopen state");
   write_u64(dataset.get(), "fnv1a", proto::fnv1a(state), path);
-  write_string(dataset.get(), "encoding", "cereal portable binary: config, archipelago state, history", path);
+  write_string(dataset.get(), "encoding", "cereal portable binary: config, archipelago state", path);
   if (!file.reset()) fail(path, "cannot close " + file_path);
 }
 
@@ -224,17 +160,6 @@ T read_number(hid_t owner, const char* name, hid_t memory_type, const std::strin
   if (H5Aread(attribute.get(), memory_type, &value) < 0)
     refuse(path, std::string("attribute '") + name + "' is not a number");
   return value;
-}
-
-// Flushes a file, or a directory's entries, to the disk.
-void sync_to_disk(const std::filesystem::path& path, const std::string& run_file) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  const bool synced = fd >= 0 && ::fsync(fd) == 0;
-  const int error = errno;
-  if (fd >= 0) ::close(fd);
-  if (!synced)
-    throw std::runtime_error(run_file + ": cannot flush " + path.string() + " to the disk (" +
-                             std::strerror(error) + ")");
 }
 
 // Keeps `path` as `previous` (atomically replacing an older one): a hard link
@@ -299,22 +224,14 @@ LatestRun read_latest_run_file(const std::string& path) {
       kept = "kept as " + path + ".corrupt";
     }
     run.note = std::string(latest.what()) + "; " + kept + "; resuming from " + previous + " (generation " +
-               std::to_string(run.record.checkpoint.archipelago.generation) + ")";
+               std::to_string(run.record.archipelago.generation) + ")";
     return run;
   }
 }
 
 RunRecord read_run_file(const std::string& path) {
   if (!std::filesystem::exists(path)) refuse(path, "no such file");
-  H5E_auto2_t handler;
-  void* handler_data;
-  H5Eget_auto2(H5E_DEFAULT, &handler, &handler_data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);   // our messages, not HDF5's stack dump
-  struct Restore {
-    H5E_auto2_t handler;
-    void* data;
-    ~Restore() { H5Eset_auto2(H5E_DEFAULT, handler, data); }
-  } restore{handler, handler_data};
+  QuietErrors quiet;   // our messages, not HDF5's stack dump
 
   if (H5Fis_hdf5(path.c_str()) <= 0) refuse(path, "is not an HDF5 file");
   Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
@@ -351,14 +268,33 @@ RunRecord read_run_file(const std::string& path) {
   std::istringstream in(state, std::ios::binary);
   try {
     cereal::PortableBinaryInputArchive archive(in);
-    archive(r.config, r.checkpoint.archipelago, r.checkpoint.history);
+    archive(r.config, r.archipelago);
   } catch (const std::exception& e) {
     refuse(path, std::string("the checkpoint cannot be decoded: ") + e.what());
   }
   const auto hash = read_number<std::uint64_t>(file.get(), "config_hash", H5T_NATIVE_UINT64, path);
   if (hash != proto::config_hash(r.config))
     refuse(path, "the checkpoint's config does not match the file's config_hash");
+  r.run_id = read_number<std::uint64_t>(file.get(), "run_id", H5T_NATIVE_UINT64, path);
+  const std::string history = read_string(file.get(), "history_file", path);
+  r.history_file = (std::filesystem::path(path).parent_path() / history).string();
+  r.history.generations = read_number<std::uint64_t>(file.get(), "history_generations", H5T_NATIVE_UINT64, path);
+  r.history.migrations = read_number<std::uint64_t>(file.get(), "history_migrations", H5T_NATIVE_UINT64, path);
+  r.history.evaluations = read_number<std::uint64_t>(file.get(), "history_evaluations", H5T_NATIVE_UINT64, path);
+  r.history.genome_bytes = read_number<std::uint64_t>(file.get(), "history_genome_bytes", H5T_NATIVE_UINT64, path);
+  r.history.cause_bytes = read_number<std::uint64_t>(file.get(), "history_cause_bytes", H5T_NATIVE_UINT64, path);
   return r;
+}
+
+Checkpoint read_checkpoint(const RunRecord& record) {
+  Checkpoint checkpoint{record.archipelago,
+                        read_history(record.history_file, record.run_id,
+                                     static_cast<std::uint32_t>(record.config.run.islands), record.history)};
+  if (checkpoint.history.empty() || checkpoint.history.back().generation != record.archipelago.generation)
+    throw RunFileError("run history " + record.history_file + ": its " + std::to_string(checkpoint.history.size()) +
+                       " generations do not end at the checkpoint's generation " +
+                       std::to_string(record.archipelago.generation));
+  return checkpoint;
 }
 
 }  // namespace springbok

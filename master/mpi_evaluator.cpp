@@ -248,9 +248,9 @@ std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
                       ranks_text(failed_on[i]), r.cause);
         ++last_.errors;
         results[i] = Result{r.id, Fitness::invalid("evaluation threw on rank " + std::to_string(rank) + ": " + r.cause),
-                            {}};
+                            {}, static_cast<std::uint32_t>(rank)};
       } else {
-        results[i] = Result{r.id, r.fitness, {r.steps, r.thread_s, r.lanes, r.lane_fill}};
+        results[i] = Result{r.id, r.fitness, {r.steps, r.thread_s, r.lanes, r.lane_fill}, static_cast<std::uint32_t>(rank)};
         last_.add_evaluation(results[i]->cost);
       }
       ++done;

@@ -141,28 +141,8 @@ void serialize(Archive& ar, EvolutionConfig& c) {
 // --- what the run file keeps of a run ---
 
 template <class Archive>
-void serialize(Archive& ar, MigrationRecord& m) {
-  ar(m.generation, m.from, m.to, m.id, m.fitness, m.replaced);
-}
-
-template <class Archive>
-void serialize(Archive& ar, IslandStats& s) {
-  ar(s.island, s.best_id, s.best, s.mean, s.diversity, s.evaluations, s.invalid);
-}
-
-template <class Archive>
-void serialize(Archive& ar, InvalidIndividual& i) {
-  ar(i.id, i.cause);
-}
-
-template <class Archive>
-void serialize(Archive& ar, GenerationReport& r) {
-  ar(r.generation, r.islands, r.invalid, r.migrations, r.evaluations_total, r.invalid_total, r.champion);
-}
-
-template <class Archive>
 void serialize(Archive& ar, ArchipelagoState& s) {
-  ar(s.islands, s.champion, s.has_champion, s.generation, s.evaluations, s.invalid, s.migrations);
+  ar(s.islands, s.champion, s.has_champion, s.generation, s.evaluations, s.invalid);
 }
 
 }  // namespace springbok

@@ -200,3 +200,43 @@ TEST(InspectCli, ARunFileReadsBackAsItsSummary) {
   EXPECT_NE(refused.err.find("run file " + not_run.string() + ": is not an HDF5 file"), std::string::npos)
       << refused.err;
 }
+
+// `replay` re-simulates an individual from the genome the run recorded and
+// finds its fitness bit for bit; a recorded fitness that the simulation does
+// not give back is reported as a difference (exit 1); an id the history does
+// not hold, or not an id at all, is bad input naming it.
+TEST(ReplayCli, AnIndividualReplaysToItsRecordedFitness) {
+  const fs::path run = temp("replay.h5");
+  const Outcome evolved =
+      springbok("evolve --config " + config("gait.toml") + " --generations 2 --threads 2 --out " + run.string());
+  ASSERT_EQ(evolved.exit_code, 0) << evolved.err;
+
+  const Outcome champion = springbok("replay " + run.string());
+  EXPECT_EQ(champion.exit_code, 0) << champion.out << champion.err;
+  EXPECT_NE(champion.out.find("the same, bit for bit"), std::string::npos) << champion.out;
+
+  const fs::path trajectory = temp("replay_trajectory.h5");
+  fs::remove(trajectory);
+  const Outcome early = springbok("replay " + run.string() + " --id i1.g0.n3 --threads 1 --out " + trajectory.string());
+  EXPECT_EQ(early.exit_code, 0) << early.out << early.err;
+  EXPECT_NE(early.out.find("i1.g0.n3 of " + run.string() + " (generation 0, island 1)"), std::string::npos)
+      << early.out;
+  EXPECT_TRUE(fs::exists(trajectory));
+
+  const Outcome absent = springbok("replay " + run.string() + " --id i1.g9.n0");
+  EXPECT_EQ(absent.exit_code, 2);
+  EXPECT_NE(absent.err.find("has no evaluation of i1.g9.n0"), std::string::npos) << absent.err;
+  const Outcome junk = springbok("replay " + run.string() + " --id champion");
+  EXPECT_EQ(junk.exit_code, 2);
+  EXPECT_NE(junk.err.find("--id champion: not an individual's name"), std::string::npos) << junk.err;
+
+  // the recorded fitnesses changed behind the run's back: the replay does not match them
+  const fs::path history = temp("replay.history.h5");
+  const std::string tamper =
+      "/usr/bin/python3 -c \"import h5py; f = h5py.File('" + history.string() +
+      "', 'r+'); f['evaluations/fitness'][:] = f['evaluations/fitness'][:] + 1e-12\"";
+  ASSERT_EQ(std::system(tamper.c_str()), 0) << "python3-h5py is needed to tamper with the history";
+  const Outcome changed = springbok("replay " + run.string());
+  EXPECT_EQ(changed.exit_code, 1) << changed.out;
+  EXPECT_NE(changed.out.find("DIFFERENT"), std::string::npos) << changed.out;
+}

@@ -61,9 +61,22 @@ TEST(Archipelago, RecordsIdsParentsAndCounts) {
   const auto space = make_genome_space(c.genome, c.body, c.physics);
   LocalEvaluator evaluator(*space, c.fitness, {});
   Archipelago a(c, *space, evaluator);
-  a.initialize();
-  for (int g = 0; g < 4; ++g) a.step();
+  std::vector<GenerationReport> reports{a.initialize()};
+  for (int g = 0; g < 4; ++g) reports.push_back(a.step());
   EXPECT_EQ(a.generation(), 4u);
+  // every evaluation is reported once, in id order, with its parents
+  std::uint64_t reported = 0;
+  for (const GenerationReport& r : reports) {
+    for (std::size_t e = 0; e < r.evaluations.size(); ++e) {
+      const Individual& ind = r.evaluations[e].individual;
+      EXPECT_EQ(split_id(ind.id).generation, r.generation);
+      EXPECT_EQ(ind.parents.empty(), r.generation == 0) << id_name(ind.id);
+      if (e > 0) EXPECT_LT(r.evaluations[e - 1].individual.id, ind.id);
+      EXPECT_GT(r.evaluations[e].cost.steps, 0u);
+    }
+    reported += r.evaluations.size();
+  }
+  EXPECT_EQ(reported, a.evaluations());
   EXPECT_EQ(a.evaluations(), 2u * 6 + 4u * 2 * 5);   // elitism 1: 5 offspring per island
   std::set<IndividualId> ids;
   for (const auto& island : a.islands()) {
@@ -79,9 +92,11 @@ TEST(Archipelago, RecordsIdsParentsAndCounts) {
     }
   }
   // migration every 2 generations on a ring of 2: one migrant each way, at 2 and 4
-  ASSERT_EQ(a.migrations().size(), 4u);
-  EXPECT_EQ(a.migrations()[0].generation, 2u);
-  EXPECT_EQ(a.migrations()[2].generation, 4u);
+  std::vector<MigrationRecord> migrations;
+  for (const GenerationReport& r : reports) migrations.insert(migrations.end(), r.migrations.begin(), r.migrations.end());
+  ASSERT_EQ(migrations.size(), 4u);
+  EXPECT_EQ(migrations[0].generation, 2u);
+  EXPECT_EQ(migrations[2].generation, 4u);
 }
 
 // an evaluator that loses one result: the archipelago refuses to go on
@@ -135,15 +150,23 @@ TEST(Archipelago, APlantedDivergingGenomeIsInvalidAndTheRunGoesOn) {
   std::fill(planted.k.begin(), planted.k.end(), 1e9);   // dt * sqrt(k / m) = 10: far past stability
   const std::vector<Genome> seeds{planted};
   LocalEvaluator evaluator(space, c.fitness, {});
-  const auto r = evolve(c, space, evaluator, nullptr, seeds);
+  struct FirstReport final : GenerationObserver {
+    GenerationReport report;
+    void on_generation(const GenerationReport& r, const Archipelago&) override {
+      if (r.generation == 0) report = r;
+    }
+  } first_report;
+  const auto r = evolve(c, space, evaluator, &first_report, seeds);
 
   ASSERT_EQ(r.history.size(), 3u);
   const auto& first = r.history[0];
-  ASSERT_FALSE(first.invalid.empty());
-  EXPECT_EQ(first.invalid[0].id, make_id(0, 0, 0));
-  EXPECT_NE(first.invalid[0].cause.find("diverged"), std::string::npos);
+  ASSERT_FALSE(first_report.report.evaluations.empty());
+  const Individual& planted_one = first_report.report.evaluations[0].individual;
+  EXPECT_EQ(planted_one.id, make_id(0, 0, 0));
+  EXPECT_FALSE(planted_one.fitness.valid);
+  EXPECT_NE(planted_one.fitness.cause.find("diverged"), std::string::npos);
   EXPECT_GE(first.islands[0].invalid, 1u);
-  std::cout << "[ measured ] planted genome " << id_name(first.invalid[0].id) << ": " << first.invalid[0].cause
+  std::cout << "[ measured ] planted genome " << id_name(planted_one.id) << ": " << planted_one.fitness.cause
             << "; invalid over the run: " << r.invalid << " of " << r.evaluations << "\n";
   // never ranked above a valid individual
   for (const auto& g : r.history)
@@ -263,6 +286,19 @@ TEST(ToyProblem, MaxEvaluationsStopsBeforeTheBudgetIsPassed) {
   const auto r = evolve(t.config, *t.space, evaluator);
   EXPECT_EQ(r.evaluations, 156u);
   EXPECT_EQ(r.history.size(), 2u);
+}
+
+}  // namespace
+}  // namespace springbok
+
+namespace springbok {
+namespace {
+
+TEST(IndividualIds, NamesReadBackAsTheirIds) {
+  for (const IndividualId id : {make_id(0, 0, 0), make_id(3, 17, 5), make_id(kMaxIslands, kMaxGenerations, kMaxIndex)})
+    EXPECT_EQ(parse_id_name(id_name(id)), id) << id_name(id);
+  for (const char* bad : {"", "i0.g1", "i0.g1.n2x", "i-1.g1.n2", "i01.g1.n2", "i65536.g0.n0", "x0.g0.n0", "i0.g0.n 1"})
+    EXPECT_FALSE(parse_id_name(bad).has_value()) << bad;
 }
 
 }  // namespace

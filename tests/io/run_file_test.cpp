@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include "evolution/genome_space.hpp"
 #include "core/build_info.hpp"
 #include "io/run_file.hpp"
+#include "proto/codec.hpp"
 #include "../root_attribute.hpp"
 
 namespace springbok {
@@ -21,34 +23,42 @@ namespace fs = std::filesystem;
 
 fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("springbok_run_file_" + name); }
 
+// records every generation into a history, the checkpoint up to `checkpoint_after`
 struct Recorder final : GenerationObserver {
   RunRecord record;
-  std::uint32_t stop_after = 0;
+  std::optional<HistoryWriter> history;
+  std::uint32_t checkpoint_after = 0;
   void on_generation(const GenerationReport& r, const Archipelago& a) override {
-    if (r.generation > stop_after) return;
-    record.checkpoint.history.push_back(r);
-    record.checkpoint.archipelago = a.state();
+    history->append(r, 0.0);
+    if (r.generation > checkpoint_after) return;
+    record.archipelago = a.state();
+    record.history = history->length();
   }
 };
 
-// a toy run stopped after generation 2, its record, and the same run to the end
+// a toy run checkpointed after generation 2 (its history going on to the
+// end), its record, and the same run to the end
 struct Runs {
   EvolutionConfig config = test::small_gait_config();
   RunRecord record;
   std::string straight;
 };
 
-Runs make_runs() {
+Runs make_runs(const std::string& name = "runs") {
   Runs runs;
   runs.config.run.generations = 5;
   auto space = make_genome_space(runs.config.genome, runs.config.body, runs.config.physics);
   test::ToyEvaluator evaluator(runs.config.genome);
   runs.straight = test::fingerprint(evolve(runs.config, *space, evaluator));
   Recorder recorder;
-  recorder.stop_after = 2;
+  recorder.checkpoint_after = 2;
   recorder.record.config = runs.config;
   recorder.record.config_source = "toy.toml";
   recorder.record.config_text = "# toy\n";
+  recorder.record.history_file = temp(name + ".history.h5").string();
+  recorder.record.run_id = proto::config_hash(runs.config);
+  recorder.history = HistoryWriter::create(recorder.record.history_file, recorder.record.run_id,
+                                           static_cast<std::uint32_t>(runs.config.run.islands), "m");
   evolve(runs.config, *space, evaluator, &recorder);
   runs.record = recorder.record;
   return runs;
@@ -85,14 +95,16 @@ TEST(RunFile, ACheckpointReadBackContinuesTheRunExactly) {
   const RunRecord back = read_run_file(path.string());
   EXPECT_EQ(back.config_source, "toy.toml");
   EXPECT_EQ(back.config_text, "# toy\n");
-  EXPECT_EQ(back.checkpoint.archipelago.generation, 2u);
-  EXPECT_EQ(back.checkpoint.history.size(), 3u);
+  EXPECT_EQ(back.archipelago.generation, 2u);
+  EXPECT_EQ(fs::path(back.history_file), fs::path(runs.record.history_file));
+  const Checkpoint checkpoint = read_checkpoint(back);
+  EXPECT_EQ(checkpoint.history.size(), 3u);
   EXPECT_EQ(test_files::root_text_attribute(path.string(), "springbok_commit"), build_info().commit);
   EXPECT_EQ(test_files::root_text_attribute(path.string(), "springbok_version"), build_info().version);
 
   auto space = make_genome_space(back.config.genome, back.config.body, back.config.physics);
   test::ToyEvaluator evaluator(back.config.genome);
-  const EvolutionResult resumed = evolve(back.config, *space, evaluator, nullptr, {}, &back.checkpoint);
+  const EvolutionResult resumed = evolve(back.config, *space, evaluator, nullptr, {}, &checkpoint);
   EXPECT_EQ(test::fingerprint(resumed), runs.straight);
 }
 
@@ -136,7 +148,7 @@ TEST(RunFile, AFailedWriteLeavesTheLastCheckpointInPlace) {
   // the temporary's name taken by a directory: the next write fails
   fs::create_directories(path.string() + ".tmp");
   EXPECT_THROW(write_run_file(path.string(), runs.record), std::runtime_error);
-  EXPECT_EQ(read_run_file(path.string()).checkpoint.archipelago.generation, 2u);
+  EXPECT_EQ(read_run_file(path.string()).archipelago.generation, 2u);
   fs::remove_all(dir);
 }
 
@@ -147,8 +159,7 @@ std::string written_twice(const Runs& runs, const std::string& folder) {
   fs::create_directories(dir);
   const std::string path = (dir / "run.h5").string();
   RunRecord earlier = runs.record;
-  earlier.checkpoint.history.pop_back();
-  earlier.checkpoint.archipelago.generation = 1;
+  earlier.archipelago.generation = 1;
   write_run_file(path, earlier);
   EXPECT_FALSE(fs::exists(previous_run_file(path)));   // the first write replaced nothing
   write_run_file(path, runs.record);
@@ -158,10 +169,10 @@ std::string written_twice(const Runs& runs, const std::string& folder) {
 TEST(RunFile, EachWriteKeepsThePreviousCheckpoint) {
   const Runs runs = make_runs();
   const std::string path = written_twice(runs, "previous");
-  EXPECT_EQ(read_run_file(path).checkpoint.archipelago.generation, 2u);
-  EXPECT_EQ(read_run_file(previous_run_file(path)).checkpoint.archipelago.generation, 1u);
+  EXPECT_EQ(read_run_file(path).archipelago.generation, 2u);
+  EXPECT_EQ(read_run_file(previous_run_file(path)).archipelago.generation, 1u);
   const LatestRun latest = read_latest_run_file(path);
-  EXPECT_EQ(latest.record.checkpoint.archipelago.generation, 2u);
+  EXPECT_EQ(latest.record.archipelago.generation, 2u);
   EXPECT_EQ(latest.note, "");
   fs::remove_all(fs::path(path).parent_path());
 }
@@ -172,7 +183,7 @@ TEST(RunFile, ADamagedCheckpointFallsBackToThePreviousOneAndIsKept) {
   damage_checkpoint(path);
 
   const LatestRun latest = read_latest_run_file(path);
-  EXPECT_EQ(latest.record.checkpoint.archipelago.generation, 1u);
+  EXPECT_EQ(latest.record.archipelago.generation, 1u);
   EXPECT_NE(latest.note.find("the checkpoint is damaged"), std::string::npos) << latest.note;
   EXPECT_NE(latest.note.find("kept as " + path + ".corrupt; resuming from " + path + ".prev (generation 1)"),
             std::string::npos)
@@ -192,6 +203,74 @@ TEST(RunFile, ADamagedCheckpointFallsBackToThePreviousOneAndIsKept) {
         << e.what();
   }
   fs::remove_all(fs::path(path).parent_path());
+}
+
+// the run file's /history, /migrations and /evaluations are the history file's
+TEST(RunFile, ItsHistoryTablesAreLinksToTheHistoryFile) {
+  const Runs runs = make_runs();
+  const fs::path path = temp("linked.h5");
+  write_run_file(path.string(), runs.record);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  for (const char* table : {"history/best", "migrations/id", "evaluations/genomes"}) {
+    const hid_t dataset = H5Dopen2(file, table, H5P_DEFAULT);
+    EXPECT_GE(dataset, 0) << table;
+    if (dataset >= 0) H5Dclose(dataset);
+  }
+  // every generation recorded (5 + generation 0), past the checkpoint's 3
+  const hid_t generation = H5Dopen2(file, "history/generation", H5P_DEFAULT);
+  const hid_t space = H5Dget_space(generation);
+  EXPECT_EQ(H5Sget_simple_extent_npoints(space), 6);
+  H5Sclose(space);
+  H5Dclose(generation);
+  H5Fclose(file);
+}
+
+TEST(RunHistory, ReopeningCutsItBackToTheCheckpoint) {
+  const Runs runs = make_runs("cut");
+  const auto hash = runs.record.run_id;
+  const auto islands = static_cast<std::uint32_t>(runs.config.run.islands);
+  HistoryWriter::reopen(runs.record.history_file, hash, islands, runs.record.history);
+  HistoryLength all = runs.record.history;
+  all.generations = 6;
+  try {
+    read_history(runs.record.history_file, hash, islands, all);
+    ADD_FAILURE() << "read rows that were cut";
+  } catch (const RunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("run history " + runs.record.history_file + ": history/generation has 3 rows"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_history(runs.record.history_file, hash, islands, runs.record.history).size(), 3u);
+}
+
+TEST(RunHistory, ForeignHistoriesAreRefusedByName) {
+  const Runs runs = make_runs("foreign");
+  const auto islands = static_cast<std::uint32_t>(runs.config.run.islands);
+  try {
+    HistoryWriter::reopen(runs.record.history_file, runs.record.run_id + 1, islands, runs.record.history);
+    ADD_FAILURE() << "reopened another run's history";
+  } catch (const RunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(runs.record.history_file + ": belongs to another run"), std::string::npos)
+        << e.what();
+  }
+  const fs::path text = temp("text.history.h5");
+  std::ofstream(text) << "not hdf5";
+  EXPECT_THROW(read_history(text.string(), 0, islands, {}), RunFileError);
+}
+
+TEST(RunHistory, EveryEvaluationIsRecordedWithItsGenome) {
+  const Runs runs = make_runs("evaluations");
+  const auto hash = runs.record.run_id;
+  // the toy run: 2 islands of 6, then 2 x 5 offspring a generation
+  EXPECT_EQ(runs.record.history.evaluations, 12u + 2 * 10u);
+  const Individual& champion = runs.record.archipelago.champion;
+  const auto found = find_evaluation(runs.record.history_file, hash, champion.id, runs.record.history);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_EQ(found->individual.parents, champion.parents);
+  EXPECT_EQ(found->individual.fitness.value, champion.fitness.value);
+  EXPECT_EQ(test::genome_bits(found->individual.genome), test::genome_bits(champion.genome));
+  EXPECT_FALSE(find_evaluation(runs.record.history_file, hash, make_id(0, 4, 0), runs.record.history).has_value());
 }
 
 }  // namespace

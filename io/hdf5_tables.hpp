@@ -1,0 +1,75 @@
+// Growing HDF5 tables: chunked datasets of rows (one-dimensional, or rows of
+// a fixed number of columns) that are appended to and cut back in place, so
+// adding a row costs the same however many there are. Failures throw
+// std::runtime_error naming the file, as hdf5_helpers.hpp's do.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "io/hdf5_helpers.hpp"
+
+namespace springbok::h5 {
+
+// The HDF5 types of a column of T: little-endian in the file, native in memory.
+template <class T>
+hid_t file_type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_IEEE_F64LE;
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_STD_U64LE;
+  else if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_STD_U32LE;
+  else if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_STD_U8LE;
+  else {
+    static_assert(std::is_same_v<T, std::int32_t>);
+    return H5T_STD_I32LE;
+  }
+}
+
+template <class T>
+hid_t memory_type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
+  else if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_NATIVE_UINT32;
+  else if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
+  else {
+    static_assert(std::is_same_v<T, std::int32_t>);
+    return H5T_NATIVE_INT32;
+  }
+}
+
+// An empty table `name` of `columns` columns per row (0: one value per row),
+// stored in chunks of `chunk_rows` rows, with a "units" attribute. Stored as
+// is, not deflated: a deflated chunk rewritten by an append moves, and the
+// place it left is lost to the file once it is closed.
+void create_table(hid_t owner, const char* name, hid_t file_type, hsize_t columns, hsize_t chunk_rows,
+                  const char* units, const std::string& path);
+
+hsize_t table_rows(hid_t owner, const char* name, const std::string& path);
+
+// Appends `rows` rows of `memory_type` from `data` (rows x columns values).
+void append_rows(hid_t owner, const char* name, hid_t memory_type, hsize_t rows, const void* data,
+                 const std::string& path);
+
+template <class T>
+void append_rows(hid_t owner, const char* name, const std::vector<T>& values, hsize_t columns,
+                 const std::string& path) {
+  append_rows(owner, name, memory_type<T>(), values.size() / (columns ? columns : 1), values.data(), path);
+}
+
+// Keeps the first `rows` rows.
+void cut_rows(hid_t owner, const char* name, hsize_t rows, const std::string& path);
+
+// Rows [first, first + count) into `out` (count x columns values).
+void read_rows(hid_t owner, const char* name, hid_t memory_type, hsize_t first, hsize_t count, void* out,
+               const std::string& path);
+
+template <class T>
+std::vector<T> read_rows(hid_t owner, const char* name, hsize_t first, hsize_t count, hsize_t columns,
+                         const std::string& path) {
+  std::vector<T> values(count * (columns ? columns : 1));
+  read_rows(owner, name, memory_type<T>(), first, count, values.data(), path);
+  return values;
+}
+
+}  // namespace springbok::h5

@@ -1,0 +1,16 @@
+// What the readers of run files throw: the message names the file and what
+// is wrong with it.
+#pragma once
+
+#include <stdexcept>
+
+namespace springbok {
+
+// A file that is not a springbok run file (or run history), of another format
+// version, cut short, or whose checkpoint does not decode.
+class RunFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace springbok

@@ -1,0 +1,461 @@
+// On-disk layout (G generations, I islands, M migrations, E evaluations, B
+// bytes of genomes), every table growing along its rows:
+//   root attributes: format = "springbok-run-history", format_version = 1,
+//     run_id (of the run it belongs to: io/run_file.hpp), islands
+//   /history/generation (G) int32, evaluations_total (G) uint64, invalid_total (G) uint64,
+//     champion_id (G) uint64, champion_fitness (G), record_s (G): the seconds
+//     recording the generation before took (its rows and checkpoint), NaN for
+//     the first generation of a process
+//   /history/best, mean, diversity (G, I); evaluations, invalid, best_id (G, I) uint64;
+//     mean is NaN for an island with no valid member, an invalid best is -inf
+//   /migrations/generation, from, to (M) uint32, id, replaced (M) uint64, fitness (M)
+//   /evaluations/id (E) uint64, generation, island (E) uint32, parents (E, 2) uint64
+//     (2^64 - 1: none), age (E) uint32, valid (E) uint8, fitness, distance,
+//     body_length (E), worker (E) uint32 (the rank; 0: the master's own
+//     process), thread_s (E), steps (E) uint64,
+//     genome_offset (E) uint64, genome_size (E) uint32: the individual's genome
+//     in /evaluations/genomes (B) uint8, cereal's portable binary archive;
+//     cause_offset (E) uint64, cause_size (E) uint32: why it is invalid, UTF-8
+//     in /evaluations/causes (C) uint8 (size 0 when valid)
+#include "io/run_history.hpp"
+
+#include <filesystem>
+#include <span>
+#include <limits>
+#include <sstream>
+
+#include <cereal/archives/portable_binary.hpp>
+
+#include "io/disk_sync.hpp"
+#include "io/hdf5_tables.hpp"
+#include "io/run_file_error.hpp"
+#include "proto/serialize_types.hpp"
+
+namespace springbok {
+
+namespace {
+
+using namespace h5;
+
+constexpr const char* kFormat = "springbok-run-history";
+constexpr std::int32_t kFormatVersion = 1;
+constexpr IndividualId kNoParent = std::numeric_limits<IndividualId>::max();
+
+enum class Kind { f64, u64, u32, u8, i32 };
+
+struct TableSpec {
+  const char* name;
+  Kind kind;
+  hsize_t columns;      // 0: one value per row; kPerIsland: one per island
+  const char* units;    // "fit": the run's fitness unit
+};
+constexpr hsize_t kPerIsland = ~hsize_t{0};
+
+const TableSpec kHistory[] = {
+    {"generation", Kind::i32, 0, "1"},        {"evaluations_total", Kind::u64, 0, "1"},
+    {"invalid_total", Kind::u64, 0, "1"},     {"champion_id", Kind::u64, 0, "id"},
+    {"champion_fitness", Kind::f64, 0, "fit"}, {"record_s", Kind::f64, 0, "s"},
+    {"best", Kind::f64, kPerIsland, "fit"},
+    {"mean", Kind::f64, kPerIsland, "fit"},   {"diversity", Kind::f64, kPerIsland, "1"},
+    {"evaluations", Kind::u64, kPerIsland, "1"}, {"invalid", Kind::u64, kPerIsland, "1"},
+    {"best_id", Kind::u64, kPerIsland, "id"}};
+const TableSpec kMigrations[] = {{"generation", Kind::u32, 0, "1"}, {"from", Kind::u32, 0, "island"},
+                                 {"to", Kind::u32, 0, "island"},    {"id", Kind::u64, 0, "id"},
+                                 {"replaced", Kind::u64, 0, "id"},  {"fitness", Kind::f64, 0, "fit"}};
+const TableSpec kEvaluations[] = {
+    {"id", Kind::u64, 0, "id"},           {"generation", Kind::u32, 0, "1"},   {"island", Kind::u32, 0, "island"},
+    {"parents", Kind::u64, 2, "id"},      {"age", Kind::u32, 0, "generations"}, {"valid", Kind::u8, 0, "1"},
+    {"fitness", Kind::f64, 0, "fit"},     {"distance", Kind::f64, 0, "m"},     {"body_length", Kind::f64, 0, "m"},
+    {"worker", Kind::u32, 0, "rank"},     {"thread_s", Kind::f64, 0, "s"},     {"steps", Kind::u64, 0, "1"},
+    {"genome_offset", Kind::u64, 0, "byte"}, {"genome_size", Kind::u32, 0, "byte"},
+    {"cause_offset", Kind::u64, 0, "byte"},  {"cause_size", Kind::u32, 0, "byte"}};
+
+// The evaluations' texts of any length, in the evaluations group: a table of
+// bytes that the offset and size columns index (variable-length HDF5 strings
+// would cost a heap of several KiB at each append).
+struct ByteTable {
+  TableSpec spec;
+  std::uint64_t HistoryLength::*rows;
+};
+const ByteTable kByteTables[] = {{{"genomes", Kind::u8, 0, "byte"}, &HistoryLength::genome_bytes},
+                                 {{"causes", Kind::u8, 0, "UTF-8"}, &HistoryLength::cause_bytes}};
+
+struct Group {
+  const char* name;
+  std::span<const TableSpec> tables;
+  std::uint64_t HistoryLength::*rows;
+  hsize_t chunk_rows;
+};
+const Group kGroups[] = {{"history", kHistory, &HistoryLength::generations, 128},
+                         {"migrations", kMigrations, &HistoryLength::migrations, 128},
+                         {"evaluations", kEvaluations, &HistoryLength::evaluations, 1024}};
+constexpr hsize_t kByteChunk = 1 << 16;
+
+Hid stored_type(Kind kind, const std::string& path) {
+  const auto copy = [&](hid_t type) { return checked(H5Tcopy(type), H5Tclose, path, "cannot copy a type"); };
+  switch (kind) {
+    case Kind::f64: return copy(file_type<double>());
+    case Kind::u64: return copy(file_type<std::uint64_t>());
+    case Kind::u32: return copy(file_type<std::uint32_t>());
+    case Kind::u8: return copy(file_type<std::uint8_t>());
+    case Kind::i32: return copy(file_type<std::int32_t>());
+  }
+  throw std::logic_error("stored_type: unknown kind");
+}
+
+void create_spec(hid_t group, const TableSpec& t, std::uint32_t islands, hsize_t chunk, const char* fitness_units,
+                 const std::string& path) {
+  Hid type = stored_type(t.kind, path);
+  const hsize_t columns = t.columns == kPerIsland ? islands : t.columns;
+  const char* units = std::string(t.units) == "fit" ? fitness_units : t.units;
+  create_table(group, t.name, type.get(), columns, chunk, units, path);
+}
+
+void create_tables(hid_t file, std::uint32_t islands, const char* fitness_units, const std::string& path) {
+  for (const Group& g : kGroups) {
+    Hid group = checked(H5Gcreate2(file, g.name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, path,
+                        std::string("cannot create group ") + g.name);
+    for (const TableSpec& t : g.tables) create_spec(group.get(), t, islands, g.chunk_rows, fitness_units, path);
+    if (g.rows == &HistoryLength::evaluations)
+      for (const ByteTable& b : kByteTables) create_spec(group.get(), b.spec, islands, kByteChunk, "", path);
+  }
+}
+
+// Calls visit(group, table name, rows the length gives it) for every table.
+template <class Visit>
+void for_each_table(hid_t file, const HistoryLength& length, const std::string& path, Visit&& visit) {
+  for (const Group& g : kGroups) {
+    Hid group = checked(H5Gopen2(file, g.name, H5P_DEFAULT), H5Gclose, path, std::string("has no group ") + g.name);
+    for (const TableSpec& t : g.tables) visit(group.get(), g.name, t.name, length.*g.rows);
+    if (g.rows == &HistoryLength::evaluations)
+      for (const ByteTable& b : kByteTables) visit(group.get(), g.name, b.spec.name, length.*b.rows);
+  }
+}
+
+Hid open_history(const std::string& path, unsigned flags) {
+  if (!std::filesystem::exists(path)) throw RunFileError("run history " + path + ": no such file");
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw RunFileError("run history " + path + ": is not an HDF5 file");
+  Hid file(H5Fopen(path.c_str(), flags, H5P_DEFAULT), H5Fclose);
+  if (file.get() < 0) throw RunFileError("run history " + path + ": cannot be opened (" + hdf5_reason() + ")");
+  return file;
+}
+
+// Refuses a file that is not the history of the run `run_id`.
+void check_identity(hid_t file, std::uint64_t run_id, const std::string& path) {
+  const std::optional<std::string> format = read_text_attribute(file, "format");
+  if (format != kFormat) throw RunFileError("run history " + path + ": is not a springbok run history");
+  std::int32_t version = 0;
+  std::uint64_t hash = 0;
+  if (H5Aexists(file, "format_version") <= 0 || H5Aexists(file, "run_id") <= 0)
+    throw RunFileError("run history " + path + ": has no format_version or run_id");
+  Hid v(H5Aopen(file, "format_version", H5P_DEFAULT), H5Aclose), h(H5Aopen(file, "run_id", H5P_DEFAULT), H5Aclose);
+  H5Aread(v.get(), H5T_NATIVE_INT32, &version);
+  H5Aread(h.get(), H5T_NATIVE_UINT64, &hash);
+  if (version != kFormatVersion)
+    throw RunFileError("run history " + path + ": is of format version " + std::to_string(version) +
+                       "; this build reads " + std::to_string(kFormatVersion));
+  if (hash != run_id)
+    throw RunFileError("run history " + path + ": belongs to another run (run id " + std::to_string(hash) +
+                       ", this run's " + std::to_string(run_id) + ")");
+}
+
+// Refuses a history shorter than `length` in any table.
+void check_length(hid_t file, const HistoryLength& length, const std::string& path) {
+  for_each_table(file, length, path, [&](hid_t group, const char* group_name, const char* name, std::uint64_t need) {
+    const hsize_t have = table_rows(group, name, path);
+    if (have < need)
+      throw RunFileError("run history " + path + ": " + group_name + "/" + name + " has " + std::to_string(have) +
+                         " rows; the checkpoint needs " + std::to_string(need));
+  });
+}
+
+std::string encode_genome(const Genome& genome) {
+  std::ostringstream out(std::ios::binary);
+  {
+    cereal::PortableBinaryOutputArchive archive(out);
+    archive(genome);
+  }
+  return std::move(out).str();
+}
+
+Fitness stored_fitness(double value) {
+  Fitness f;
+  f.valid = value > -std::numeric_limits<double>::infinity();
+  f.value = value;
+  return f;
+}
+
+}  // namespace
+
+std::string history_file_of(const std::string& run_file) {
+  std::filesystem::path p(run_file);
+  if (p.extension() == ".h5") p.replace_extension();
+  return p.string() + ".history.h5";
+}
+
+HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, std::uint32_t islands,
+                                    const char* fitness_units) {
+  QuietErrors quiet;
+  // the library's oldest format that holds these tables: the newer ones mark
+  // a file open for writing in it, and a writer killed mid-append would leave
+  // it marked, refused by every later opening
+  Hid file = checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path,
+                     "cannot create the run history");
+  write_string(file.get(), "format", kFormat, path);
+  write_int(file.get(), "format_version", kFormatVersion, path);
+  write_attribute(file.get(), "run_id", H5T_STD_U64LE, H5T_NATIVE_UINT64, {}, &run_id, path);
+  write_attribute(file.get(), "islands", H5T_STD_U32LE, H5T_NATIVE_UINT32, {}, &islands, path);
+  create_tables(file.get(), islands, fitness_units, path);
+  if (!file.reset()) fail(path, "cannot close the run history");
+  sync_to_disk(path, path);
+  return HistoryWriter(std::move(path), islands, {});
+}
+
+HistoryWriter HistoryWriter::reopen(std::string path, std::uint64_t run_id, std::uint32_t islands,
+                                    HistoryLength keep) {
+  QuietErrors quiet;
+  Hid file = open_history(path, H5F_ACC_RDWR);
+  check_identity(file.get(), run_id, path);
+  check_length(file.get(), keep, path);
+  for_each_table(file.get(), keep, path,
+                 [&](hid_t group, const char*, const char* name, std::uint64_t rows) { cut_rows(group, name, rows, path); });
+  if (!file.reset()) fail(path, "cannot close the run history");
+  sync_to_disk(path, path);
+  return HistoryWriter(std::move(path), islands, keep);
+}
+
+namespace {
+
+void append_generation(hid_t file, const GenerationReport& r, double previous_record_s, std::uint32_t islands,
+                       const std::string& path) {
+  Hid g = checked(H5Gopen2(file, "history", H5P_DEFAULT), H5Gclose, path, "has no group history");
+  if (r.islands.size() != islands) fail(path, "a generation of " + std::to_string(r.islands.size()) + " islands");
+  std::vector<double> best, mean, diversity;
+  std::vector<std::uint64_t> evaluations, invalid, best_id;
+  for (const IslandStats& s : r.islands) {
+    best.push_back(s.best.value);
+    mean.push_back(s.mean.value_or(std::numeric_limits<double>::quiet_NaN()));
+    diversity.push_back(s.diversity);
+    evaluations.push_back(s.evaluations);
+    invalid.push_back(s.invalid);
+    best_id.push_back(s.best_id);
+  }
+  const auto one = [&](const char* name, auto value) { append_rows(g.get(), name, std::vector{value}, 0, path); };
+  one("generation", static_cast<std::int32_t>(r.generation));
+  one("evaluations_total", r.evaluations_total);
+  one("invalid_total", r.invalid_total);
+  one("champion_id", r.champion_id);
+  one("champion_fitness", r.champion.value);
+  one("record_s", previous_record_s);
+  append_rows(g.get(), "best", best, islands, path);
+  append_rows(g.get(), "mean", mean, islands, path);
+  append_rows(g.get(), "diversity", diversity, islands, path);
+  append_rows(g.get(), "evaluations", evaluations, islands, path);
+  append_rows(g.get(), "invalid", invalid, islands, path);
+  append_rows(g.get(), "best_id", best_id, islands, path);
+}
+
+void append_migrations(hid_t file, const std::vector<MigrationRecord>& migrations, const std::string& path) {
+  Hid g = checked(H5Gopen2(file, "migrations", H5P_DEFAULT), H5Gclose, path, "has no group migrations");
+  std::vector<std::uint32_t> generation, from, to;
+  std::vector<std::uint64_t> id, replaced;
+  std::vector<double> fitness;
+  for (const MigrationRecord& m : migrations) {
+    generation.push_back(m.generation), from.push_back(m.from), to.push_back(m.to);
+    id.push_back(m.id), replaced.push_back(m.replaced), fitness.push_back(m.fitness.value);
+  }
+  append_rows(g.get(), "generation", generation, 0, path);
+  append_rows(g.get(), "from", from, 0, path);
+  append_rows(g.get(), "to", to, 0, path);
+  append_rows(g.get(), "id", id, 0, path);
+  append_rows(g.get(), "replaced", replaced, 0, path);
+  append_rows(g.get(), "fitness", fitness, 0, path);
+}
+
+// Appends the evaluations, their genomes and causes after the `length` bytes already there.
+void append_evaluations(hid_t file, const std::vector<EvaluationRecord>& records, HistoryLength& length,
+                        const std::string& path) {
+  Hid g = checked(H5Gopen2(file, "evaluations", H5P_DEFAULT), H5Gclose, path, "has no group evaluations");
+  std::vector<std::uint64_t> id, parents, steps, genome_offset, cause_offset;
+  std::vector<std::uint32_t> generation, island, age, worker, genome_size, cause_size;
+  std::vector<std::uint8_t> valid, genomes, causes;
+  std::vector<double> fitness, distance, body_length, thread_s;
+  // a text appended to `bytes`, indexed by `offset` and `size`
+  const auto ragged = [](const std::string& text, std::vector<std::uint8_t>& bytes, std::uint64_t& end,
+                         std::vector<std::uint64_t>& offset, std::vector<std::uint32_t>& size) {
+    offset.push_back(end), size.push_back(static_cast<std::uint32_t>(text.size()));
+    bytes.insert(bytes.end(), text.begin(), text.end());
+    end += text.size();
+  };
+  for (const EvaluationRecord& e : records) {
+    const Individual& ind = e.individual;
+    const IdParts parts = split_id(ind.id);
+    id.push_back(ind.id), generation.push_back(parts.generation), island.push_back(parts.island);
+    parents.push_back(ind.parents.size() > 0 ? ind.parents[0] : kNoParent);
+    parents.push_back(ind.parents.size() > 1 ? ind.parents[1] : kNoParent);
+    age.push_back(ind.age), valid.push_back(ind.fitness.valid ? 1 : 0);
+    fitness.push_back(ind.fitness.value), distance.push_back(ind.fitness.distance);
+    body_length.push_back(ind.fitness.body_length);
+    worker.push_back(e.worker), thread_s.push_back(e.cost.thread_s), steps.push_back(e.cost.steps);
+    ragged(encode_genome(ind.genome), genomes, length.genome_bytes, genome_offset, genome_size);
+    ragged(ind.fitness.cause, causes, length.cause_bytes, cause_offset, cause_size);
+  }
+  append_rows(g.get(), "id", id, 0, path);
+  append_rows(g.get(), "generation", generation, 0, path);
+  append_rows(g.get(), "island", island, 0, path);
+  append_rows(g.get(), "parents", parents, 2, path);
+  append_rows(g.get(), "age", age, 0, path);
+  append_rows(g.get(), "valid", valid, 0, path);
+  append_rows(g.get(), "fitness", fitness, 0, path);
+  append_rows(g.get(), "distance", distance, 0, path);
+  append_rows(g.get(), "body_length", body_length, 0, path);
+  append_rows(g.get(), "worker", worker, 0, path);
+  append_rows(g.get(), "thread_s", thread_s, 0, path);
+  append_rows(g.get(), "steps", steps, 0, path);
+  append_rows(g.get(), "genome_offset", genome_offset, 0, path);
+  append_rows(g.get(), "genome_size", genome_size, 0, path);
+  append_rows(g.get(), "cause_offset", cause_offset, 0, path);
+  append_rows(g.get(), "cause_size", cause_size, 0, path);
+  append_rows(g.get(), "genomes", genomes, 0, path);
+  append_rows(g.get(), "causes", causes, 0, path);
+  length.evaluations += records.size();
+}
+
+}  // namespace
+
+void HistoryWriter::append(const GenerationReport& r, double previous_record_s) {
+  QuietErrors quiet;
+  Hid file = open_history(path_, H5F_ACC_RDWR);
+  HistoryLength after = length_;
+  append_generation(file.get(), r, previous_record_s, islands_, path_);
+  append_migrations(file.get(), r.migrations, path_);
+  append_evaluations(file.get(), r.evaluations, after, path_);
+  if (!file.reset()) fail(path_, "cannot close the run history");
+  sync_to_disk(path_, path_);
+  after.generations += 1;
+  after.migrations += r.migrations.size();
+  length_ = after;
+}
+
+namespace {
+
+// Runs read(file) on the history at `path` once it is known to be the run
+// `run_id`'s and to hold `length`; every failure is a RunFileError naming the file.
+template <class Read>
+auto read_checked(const std::string& path, std::uint64_t run_id, const HistoryLength& length, Read&& read) {
+  QuietErrors quiet;
+  try {
+    Hid file = open_history(path, H5F_ACC_RDONLY);
+    check_identity(file.get(), run_id, path);
+    check_length(file.get(), length, path);
+    return read(file.get());
+  } catch (const RunFileError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw RunFileError(std::string("run history ") + e.what());
+  }
+}
+
+std::vector<GenerationReport> read_generations(hid_t file, hsize_t G, hsize_t I, const std::string& path) {
+  Hid h = checked(H5Gopen2(file, "history", H5P_DEFAULT), H5Gclose, path, "has no group history");
+  const auto column = [&]<class T>(const char* name, T, hsize_t columns) {
+    return read_rows<T>(h.get(), name, 0, G, columns, path);
+  };
+  const auto generation = column("generation", std::int32_t{}, 0);
+  const auto evaluations_total = column("evaluations_total", std::uint64_t{}, 0);
+  const auto invalid_total = column("invalid_total", std::uint64_t{}, 0);
+  const auto champion_id = column("champion_id", std::uint64_t{}, 0);
+  const auto champion_fitness = column("champion_fitness", 0.0, 0);
+  const auto best = column("best", 0.0, I), mean = column("mean", 0.0, I), diversity = column("diversity", 0.0, I);
+  const auto evaluations = column("evaluations", std::uint64_t{}, I), invalid = column("invalid", std::uint64_t{}, I);
+  const auto best_id = column("best_id", std::uint64_t{}, I);
+  std::vector<GenerationReport> reports(G);
+  for (hsize_t g = 0; g < G; ++g) {
+    GenerationReport& r = reports[g];
+    r.generation = static_cast<std::uint32_t>(generation[g]);
+    r.evaluations_total = evaluations_total[g], r.invalid_total = invalid_total[g];
+    r.champion_id = champion_id[g], r.champion = stored_fitness(champion_fitness[g]);
+    for (hsize_t i = 0; i < I; ++i) {
+      const hsize_t k = g * I + i;
+      IslandStats s;
+      s.island = static_cast<std::uint32_t>(i), s.best_id = best_id[k], s.best = stored_fitness(best[k]);
+      if (!std::isnan(mean[k])) s.mean = mean[k];
+      s.diversity = diversity[k], s.evaluations = evaluations[k], s.invalid = invalid[k];
+      r.islands.push_back(s);
+    }
+  }
+  return reports;
+}
+
+// Files the first M migrations under the reports of their generations.
+void read_migrations(hid_t file, hsize_t M, std::vector<GenerationReport>& reports, const std::string& path) {
+  Hid m = checked(H5Gopen2(file, "migrations", H5P_DEFAULT), H5Gclose, path, "has no group migrations");
+  const auto column = [&]<class T>(const char* name, T) { return read_rows<T>(m.get(), name, 0, M, 0, path); };
+  const auto generation = column("generation", std::uint32_t{}), from = column("from", std::uint32_t{}),
+             to = column("to", std::uint32_t{});
+  const auto id = column("id", std::uint64_t{}), replaced = column("replaced", std::uint64_t{});
+  const auto fitness = column("fitness", 0.0);
+  for (hsize_t k = 0; k < M; ++k) {
+    if (generation[k] >= reports.size() || reports[generation[k]].generation != generation[k])
+      throw RunFileError("run history " + path + ": migration " + std::to_string(k) + " is of generation " +
+                         std::to_string(generation[k]) + ", not one of the history's");
+    reports[generation[k]].migrations.push_back(
+        {generation[k], from[k], to[k], id[k], stored_fitness(fitness[k]), replaced[k]});
+  }
+}
+
+// The evaluation in row `row` of the evaluations group `g`, its genome decoded.
+EvaluationRecord read_evaluation(hid_t g, hsize_t row, const std::string& path) {
+  const auto value = [&]<class T>(const char* name, T) { return read_rows<T>(g, name, row, 1, 0, path)[0]; };
+  EvaluationRecord e;
+  Individual& ind = e.individual;
+  ind.id = value("id", std::uint64_t{});
+  for (IndividualId p : read_rows<std::uint64_t>(g, "parents", row, 1, 2, path))
+    if (p != kNoParent) ind.parents.push_back(p);
+  ind.age = value("age", std::uint32_t{});
+  ind.fitness.valid = value("valid", std::uint8_t{}) != 0;
+  ind.fitness.value = value("fitness", 0.0);
+  ind.fitness.distance = value("distance", 0.0);
+  ind.fitness.body_length = value("body_length", 0.0);
+  const auto cause = read_rows<std::uint8_t>(g, "causes", value("cause_offset", std::uint64_t{}),
+                                             value("cause_size", std::uint32_t{}), 0, path);
+  ind.fitness.cause.assign(cause.begin(), cause.end());
+  e.worker = value("worker", std::uint32_t{});
+  e.cost.thread_s = value("thread_s", 0.0);
+  e.cost.steps = value("steps", std::uint64_t{});
+  const auto bytes = read_rows<std::uint8_t>(g, "genomes", value("genome_offset", std::uint64_t{}),
+                                             value("genome_size", std::uint32_t{}), 0, path);
+  std::istringstream in(std::string(bytes.begin(), bytes.end()), std::ios::binary);
+  try {
+    cereal::PortableBinaryInputArchive archive(in);
+    archive(ind.genome);
+  } catch (const std::exception& error) {
+    throw RunFileError("run history " + path + ": the genome of " + id_name(ind.id) + " does not decode (" +
+                       error.what() + ")");
+  }
+  return e;
+}
+
+}  // namespace
+
+std::vector<GenerationReport> read_history(const std::string& path, std::uint64_t run_id, std::uint32_t islands,
+                                           const HistoryLength& length) {
+  return read_checked(path, run_id, length, [&](hid_t file) {
+    std::vector<GenerationReport> reports = read_generations(file, length.generations, islands, path);
+    read_migrations(file, length.migrations, reports, path);
+    return reports;
+  });
+}
+
+std::optional<EvaluationRecord> find_evaluation(const std::string& path, std::uint64_t run_id, IndividualId id,
+                                                const HistoryLength& length) {
+  return read_checked(path, run_id, length, [&](hid_t file) -> std::optional<EvaluationRecord> {
+    Hid g = checked(H5Gopen2(file, "evaluations", H5P_DEFAULT), H5Gclose, path, "has no group evaluations");
+    const auto ids = read_rows<std::uint64_t>(g.get(), "id", 0, length.evaluations, 0, path);
+    const auto found = std::find(ids.begin(), ids.end(), id);
+    if (found == ids.end()) return std::nullopt;
+    return read_evaluation(g.get(), static_cast<hsize_t>(found - ids.begin()), path);
+  });
+}
+
+}  // namespace springbok
