@@ -56,14 +56,11 @@ void apply_overrides(const EvolveOptions& o, EvolutionConfig& c, bool resuming) 
   if (o.max_evaluations) c.run.max_evaluations = *o.max_evaluations;
   if (o.threads) c.run.threads = *o.threads;
   if (!o.algorithm.empty()) {
-    if (o.algorithm == "ga")
-      c.algorithm.name = Algorithm::ga;
-    else if (o.algorithm == "hill_climber")
-      c.algorithm.name = Algorithm::hill_climber;
-    else if (o.algorithm == "random_search")
-      c.algorithm.name = Algorithm::random_search;
-    else
+    const auto named = std::find_if(std::begin(kAlgorithmNames), std::end(kAlgorithmNames),
+                                    [&](const auto& entry) { return entry.first == o.algorithm; });
+    if (named == std::end(kAlgorithmNames))
       throw BadInput("--algorithm: unknown algorithm '" + o.algorithm + "' (ga, hill_climber, random_search)");
+    c.algorithm.name = named->second;
   }
   if (const auto problem = validate(c))
     throw BadInput((resuming ? o.resume : o.config) + " with the command-line overrides: " + problem->field + ": " +

@@ -24,12 +24,9 @@ std::string kind_name(const GenomeConfig& g) {
 }
 
 std::string algorithm_name(const AlgorithmConfig& a) {
-  switch (a.name) {
-    case Algorithm::ga: return a.survival == Survival::afpo ? "ga (afpo)" : "ga";
-    case Algorithm::hill_climber: return "hill_climber";
-    case Algorithm::random_search: return "random_search";
-  }
-  return "?";
+  std::string name(name_of(a.name));
+  if (a.name == Algorithm::ga && a.survival == Survival::afpo) name += " (afpo)";
+  return name;
 }
 
 nlohmann::json genome_json(const Genome& genome) {

@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <span>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -98,6 +99,12 @@ class TableReader {
   template <class Enum>
   Enum choice(std::string_view key, Enum fallback, std::string_view what,
               std::initializer_list<std::pair<std::string_view, Enum>> options) const {
+    return choice(key, fallback, what, std::span<const std::pair<std::string_view, Enum>>(options.begin(), options.size()));
+  }
+
+  template <class Enum>
+  Enum choice(std::string_view key, Enum fallback, std::string_view what,
+              std::span<const std::pair<std::string_view, Enum>> options) const {
     const auto text = string(key);
     if (!text) return fallback;
     std::string valid;

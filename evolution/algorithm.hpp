@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "evolution/individual.hpp"
@@ -20,6 +22,16 @@ enum class Algorithm {
   hill_climber,   // every member is a climber: it makes one mutant, and the better of the two stays
   random_search,  // random genomes; the island keeps the best it has seen
 };
+
+// Each algorithm's name in configs, on the command line and in summaries.
+inline constexpr std::pair<std::string_view, Algorithm> kAlgorithmNames[] = {
+    {"ga", Algorithm::ga}, {"hill_climber", Algorithm::hill_climber}, {"random_search", Algorithm::random_search}};
+
+constexpr std::string_view name_of(Algorithm a) {
+  for (const auto& [name, value] : kAlgorithmNames)
+    if (value == a) return name;
+  return "?";
+}
 
 enum class Survival {
   generational,   // the elites plus the offspring

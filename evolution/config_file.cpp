@@ -61,9 +61,7 @@ void read_run(const Errors& err, const toml::table& root, RunConfig& r) {
 void read_algorithm(const Errors& err, const toml::table& root, AlgorithmConfig& a) {
   const TableReader t = top_level_table(err, root, "algorithm",
                                         {"name", "tournament", "elitism", "crossover_rate", "mutation_rate", "survival"});
-  a.name = t.choice("name", a.name, "value",
-                    {{"ga", Algorithm::ga}, {"hill_climber", Algorithm::hill_climber},
-                     {"random_search", Algorithm::random_search}});
+  a.name = t.choice("name", a.name, "value", std::span<const std::pair<std::string_view, Algorithm>>(kAlgorithmNames));
   a.tournament = t.small_integer("tournament", a.tournament);
   a.elitism = t.small_integer("elitism", a.elitism);
   a.crossover_rate = t.number("crossover_rate", a.crossover_rate);

@@ -1,7 +1,8 @@
 // On-disk layout:
 //   root attributes: format = "springbok-run", format_version = 2,
-//     protocol_version, run_id (the config hash the run started with), config_hash, config_source, config_text, genome_kind,
-//     seed, generation (the last one done), evaluations, complete (0/1),
+//     protocol_version, run_id (the config hash the run started with), config_hash,
+//     config_source, config_text, genome_kind, algorithm (ga, hill_climber,
+//     random_search), seed, generation (the last one done), evaluations, complete (0/1),
 //     champion_scene (where the run writes its champion's scene, relative to the
 //     file's folder; "" for none), written (UTC, ISO 8601), and the
 //     build that wrote it: springbok_version, _commit, _build_type, _compiler, _simd
@@ -116,6 +117,7 @@ void write_file(const std::string& file_path, const std::string& path, const Run
                : r.config.genome.kind == GenomeKind::materials ? "materials"
                                                                : "morphology",
                path);
+  write_string(root, "algorithm", std::string(name_of(r.config.algorithm.name)), path);
   write_u64(root, "seed", r.config.run.seed, path);
   write_u64(root, "generation", r.archipelago.generation, path);
   write_u64(root, "evaluations", r.archipelago.evaluations, path);
