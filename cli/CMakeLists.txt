@@ -20,6 +20,9 @@ add_library(springbok_cli STATIC
   evolve_progress.cpp
   evolve_summary.cpp
   inspect_command.cpp
+  child_process.cpp
+  run_file_arguments.cpp
+  report_command.cpp
   replay_command.cpp
   run_recorder.cpp
   console_log.cpp
@@ -31,8 +34,9 @@ target_include_directories(springbok_cli PUBLIC ${PROJECT_SOURCE_DIR}
 target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench springbok_evolution
   springbok_study springbok_master springbok_worker CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
-# view / render / plot run the scripts in viewer/, study its plot script in study/, of this source tree
-set_source_files_properties(tool_commands.cpp study_command.cpp PROPERTIES
+# view / render / plot run the scripts in viewer/, study its plot script in study/, report its script in
+# evolution/, of this source tree
+set_source_files_properties(tool_commands.cpp study_command.cpp report_command.cpp PROPERTIES
   COMPILE_DEFINITIONS "SPRINGBOK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(springbok main.cpp)

@@ -11,6 +11,7 @@
 
 #include "cli/evolve_progress.hpp"
 #include "cli/evolve_summary.hpp"
+#include "cli/run_file_arguments.hpp"
 #include "io/run_file.hpp"
 
 namespace springbok {
@@ -59,8 +60,15 @@ void print_text(const std::string& path, const RunRecord& r, Checkpoint checkpoi
 }
 
 int run_inspect(const InspectOptions& o) {
+  std::vector<std::string> files;
+  try {
+    files = run_files_among(o.files);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "springbok inspect: " << e.what() << "\n";
+    return 2;
+  }
   nlohmann::json all = nlohmann::json::array();
-  for (const std::string& path : o.files) {
+  for (const std::string& path : files) {
     RunRecord record;
     Checkpoint checkpoint;
     try {
@@ -85,7 +93,7 @@ void add_inspect_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<InspectOptions>();
   CLI::App* cmd = app.add_subcommand("inspect", "What run files (evolve --out) hold: config, progress, "
                                                 "best fitness per island and generation, champion");
-  cmd->add_option("files", options->files, "Run files")->required();
+  cmd->add_option("files", options->files, "Run files (their histories among them are skipped)")->required();
   cmd->add_flag("--json", options->json,
                 "Print evolve --summary's document for the run so far, with file, generations_done, complete, "
                 "written and written_by (an array for several files)");

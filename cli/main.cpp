@@ -9,6 +9,7 @@
 #include "cli/evolve_command.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/replay_command.hpp"
+#include "cli/report_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "cli/study_command.hpp"
 #include "cli/tool_commands.hpp"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   springbok::add_evolve_command(app, exit_code);
   springbok::add_inspect_command(app, exit_code);
   springbok::add_replay_command(app, exit_code);
+  springbok::add_report_command(app, exit_code);
   springbok::add_study_command(app, exit_code);
   springbok::add_audit_command(app, exit_code);
   try {

@@ -1,10 +1,5 @@
 #include "cli/study_command.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -16,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "builtin_scene.hpp"
+#include "cli/child_process.hpp"
 #include "core/scene.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_space.hpp"
@@ -48,23 +44,7 @@ struct StudyOptions {
 // Debian's python3-matplotlib. Runs it as a child and waits.
 int run_plot_script(const fs::path& dir) {
   const std::string script = (fs::path(SPRINGBOK_SOURCE_DIR) / "study" / "plot_study.py").string();
-  std::vector<std::string> words{"/usr/bin/python3", script, dir.string()};
-  std::vector<char*> argv;
-  for (std::string& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  std::cout.flush();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    std::cerr << "springbok study: cannot start the plot: " << std::strerror(errno) << "\n";
-    return 1;
-  }
-  if (pid == 0) {
-    ::execv(words[0].c_str(), argv.data());
-    std::cerr << "springbok study: cannot run " << words[0] << ": " << std::strerror(errno) << "\n";
-    ::_exit(127);
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (run_child({"/usr/bin/python3", script, dir.string()}, "springbok study") != 0) {
     std::cerr << "springbok study: the charts failed (needs Debian's python3-matplotlib: "
                  "apt-get install python3-matplotlib); the CSV files are written\n";
     return 1;

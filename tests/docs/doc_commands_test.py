@@ -94,6 +94,8 @@ COMMANDS = [
      "goes on from the 50-generation run above (~40 s)"),
     (r"^build/springbok inspect run\.h5$", "slow", "reads run.h5 of the demo's evolution"),
     (r"^build/springbok replay run\.h5$", "slow", "replays the champion of the demo's evolution"),
+    (r"^build/springbok report run\.h5 --out report$", "slow",
+     "charts of the demo's evolution and its champion's video (~60 s)"),
     (r"^launch/local\.sh 2 evolve --resume run\.h5", "slow",
      "goes on from run.h5 of the demo's evolution (~40 s)"),
     (r"simulate champion\.toml", "slow", "simulates champion.toml of the demo's evolution"),

@@ -1,0 +1,82 @@
+#include "cli/report_command.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/child_process.hpp"
+#include "cli/run_file_arguments.hpp"
+#include "io/run_file.hpp"
+
+#ifndef SPRINGBOK_SOURCE_DIR
+#error "SPRINGBOK_SOURCE_DIR must name the source tree (set in cli/CMakeLists.txt)"
+#endif
+
+namespace springbok {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReportOptions {
+  std::vector<std::string> files;
+  std::string out;
+  bool video = true;
+};
+
+// The first run's champion rendered by `springbok render` into DIR; the
+// file's name inside DIR, or "" (said why) when it could not be made.
+std::string champion_video(const std::string& run, const fs::path& dir) {
+  const std::string name = "champion.mp4";
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  std::cerr << "springbok report: rendering the champion of " << run << "\n";
+  if (run_child({self, "render", run, "--out", (dir / name).string(), "--follow"}, "springbok report") == 0)
+    return name;
+  std::cerr << "springbok report: no video (`springbok render` failed above; bash viewer/install.sh installs "
+               "what it needs); the charts are written\n";
+  return "";
+}
+
+int report(const ReportOptions& o) {
+  std::vector<std::string> runs;
+  try {
+    runs = run_files_among(o.files);
+    for (const std::string& run : runs) read_checkpoint(read_run_file(run));   // refused here, by name
+  } catch (const std::exception& e) {
+    std::cerr << "springbok report: " << e.what() << "\n";
+    return 2;
+  }
+  const fs::path dir(o.out);
+  fs::create_directories(dir);
+  const std::string video = o.video ? champion_video(runs.front(), dir) : "";
+  std::vector<std::string> words{"/usr/bin/python3",
+                                 (fs::path(SPRINGBOK_SOURCE_DIR) / "evolution" / "report_runs.py").string(),
+                                 "--out", dir.string()};
+  if (!video.empty()) words.insert(words.end(), {"--video", video});
+  words.insert(words.end(), runs.begin(), runs.end());
+  if (run_child(words, "springbok report") != 0) {
+    std::cerr << "springbok report: the charts failed (they need Debian's python3-matplotlib and python3-h5py)\n";
+    return 1;
+  }
+  std::cout << "report " << (dir / "index.html").string() << " (" << runs.size() << " run"
+            << (runs.size() == 1 ? "" : "s") << ")\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<ReportOptions>();
+  CLI::App* cmd = app.add_subcommand("report", "Charts and an index.html of run files (evolve --out): fitness, "
+                                               "every evaluation, diversity, migrations, the champion's video");
+  cmd->add_option("files", options->files, "Run files (their histories among them are skipped)")->required();
+  cmd->add_option("--out", options->out, "Folder to write the report into")->required();
+  cmd->add_flag("!--no-video", options->video, "Skip the champion's video");
+  cmd->callback([options, &exit_code] { exit_code = report(*options); });
+}
+
+}  // namespace springbok
