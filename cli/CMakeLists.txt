@@ -21,6 +21,7 @@ add_library(springbok_cli STATIC
   evolve_summary.cpp
   inspect_command.cpp
   child_process.cpp
+  source_tree.cpp
   run_file_arguments.cpp
   report_command.cpp
   replay_command.cpp
@@ -35,8 +36,8 @@ target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok
   springbok_study springbok_master springbok_worker CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # view / render / plot run the scripts in viewer/, study its plot script in study/, report its script in
-# evolution/, of this source tree
-set_source_files_properties(tool_commands.cpp study_command.cpp report_command.cpp PROPERTIES
+# evolution/, of this source tree (cli/source_tree.hpp)
+set_source_files_properties(source_tree.cpp PROPERTIES
   COMPILE_DEFINITIONS "SPRINGBOK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(springbok main.cpp)

@@ -10,11 +10,9 @@
 
 #include "cli/child_process.hpp"
 #include "cli/run_file_arguments.hpp"
+#include "cli/source_tree.hpp"
 #include "io/run_file.hpp"
 
-#ifndef SPRINGBOK_SOURCE_DIR
-#error "SPRINGBOK_SOURCE_DIR must name the source tree (set in cli/CMakeLists.txt)"
-#endif
 
 namespace springbok {
 
@@ -54,7 +52,7 @@ int report(const ReportOptions& o) {
   fs::create_directories(dir);
   const std::string video = o.video ? champion_video(runs.front(), dir) : "";
   std::vector<std::string> words{"/usr/bin/python3",
-                                 (fs::path(SPRINGBOK_SOURCE_DIR) / "evolution" / "report_runs.py").string(),
+                                 (source_tree() / "evolution" / "report_runs.py").string(),
                                  "--out", dir.string()};
   if (!video.empty()) words.insert(words.end(), {"--video", video});
   words.insert(words.end(), runs.begin(), runs.end());

@@ -12,15 +12,13 @@
 
 #include "builtin_scene.hpp"
 #include "cli/child_process.hpp"
+#include "cli/source_tree.hpp"
 #include "core/scene.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_space.hpp"
 #include "study/study_plan.hpp"
 #include "study/study_report.hpp"
 
-#ifndef SPRINGBOK_SOURCE_DIR
-#error "SPRINGBOK_SOURCE_DIR must name the source tree (set in cli/CMakeLists.txt)"
-#endif
 
 namespace springbok {
 
@@ -43,7 +41,7 @@ struct StudyOptions {
 // Debian's python, whatever python3 comes first on PATH: the charts need
 // Debian's python3-matplotlib. Runs it as a child and waits.
 int run_plot_script(const fs::path& dir) {
-  const std::string script = (fs::path(SPRINGBOK_SOURCE_DIR) / "study" / "plot_study.py").string();
+  const std::string script = (source_tree() / "study" / "plot_study.py").string();
   if (run_child({"/usr/bin/python3", script, dir.string()}, "springbok study") != 0) {
     std::cerr << "springbok study: the charts failed (needs Debian's python3-matplotlib: "
                  "apt-get install python3-matplotlib); the CSV files are written\n";
@@ -65,7 +63,7 @@ int run_study(const StudyOptions& o) {
     if (o.gaits > 0) plan.fidelity.gaits = o.gaits;
     if (wanted("fidelity")) {
       const fs::path config = o.gait_config.empty()
-                                  ? fs::path(SPRINGBOK_SOURCE_DIR) / "launch" / "configs" / "gait.toml"
+                                  ? source_tree() / "launch" / "configs" / "gait.toml"
                                   : fs::path(o.gait_config);
       const EvolutionConfig evolution = load_config(config);
       if (evolution.genome.kind != GenomeKind::gait)

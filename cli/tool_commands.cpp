@@ -14,11 +14,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/source_tree.hpp"
 #include "cli/tool_input.hpp"
 
-#ifndef SPRINGBOK_SOURCE_DIR
-#error "SPRINGBOK_SOURCE_DIR must name the source tree (set in cli/CMakeLists.txt)"
-#endif
 
 namespace springbok {
 
@@ -28,7 +26,7 @@ namespace {
 // tree this binary was built from.
 std::filesystem::path viewer_dir() {
   if (const char* dir = std::getenv("SPRINGBOK_VIEWER_DIR"); dir && *dir) return dir;
-  return std::filesystem::path(SPRINGBOK_SOURCE_DIR) / "viewer";
+  return source_tree() / "viewer";
 }
 
 // Runs `bash launch.sh TOOL ARGS...` in place of this process; returns only

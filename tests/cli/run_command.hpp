@@ -43,4 +43,14 @@ inline Outcome springbok(const std::string& args) {
   return o;
 }
 
+// launch/configs/NAME of the source tree
+inline std::string config(const std::string& name) {
+  return (std::filesystem::path(SPRINGBOK_SOURCE_DIR) / "launch" / "configs" / name).string();
+}
+
+inline std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 }  // namespace cli_test

@@ -18,16 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 using cli_test::Outcome;
+using cli_test::config;
+using cli_test::read;
 using cli_test::springbok;
-
-std::string config(const std::string& name) {
-  return (fs::path(SPRINGBOK_SOURCE_DIR) / "launch" / "configs" / name).string();
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("springbok_run_tools_" + name); }
 
