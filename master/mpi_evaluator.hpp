@@ -3,7 +3,8 @@
 // Self-scheduling: each worker holds up to `in_flight` requests (the next is
 // queued on the worker while it evaluates the current one) and gets a new one
 // as each answer comes in, so a slow worker never holds up the others. The
-// largest bodies go out first, so the generation ends on small ones.
+// largest bodies go out first, so the generation ends on small ones. Which
+// worker gets what, copies and retries: master/schedule.hpp.
 // How many candidates a request holds: master/request_size.hpp. Results are
 // matched to candidates by id: the outcome does not depend on which worker
 // answered, or when.
@@ -11,6 +12,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -21,7 +24,9 @@
 #include "evolution/evaluator.hpp"
 #include "evolution/genome_space.hpp"
 #include "master/dispatch_stats.hpp"
+#include "master/schedule.hpp"
 #include "mpi/endpoint.hpp"
+#include "proto/messages.hpp"
 
 namespace springbok::master {
 
@@ -69,9 +74,14 @@ class MpiEvaluator final : public Evaluator {
   std::size_t pack_size(const WorkerInfo& worker, std::size_t batch_size) const;
   // the batch's indices, the largest bodies first
   std::vector<std::size_t> largest_first(std::span<const Candidate> batch) const;
-  // takes an answer to a request of an earlier batch (a copy that lost the
-  // race); false when `request_id` is not one
-  bool take_late_answer(std::uint64_t request_id, int rank);
+  proto::EvaluationRequest request_for(const Assignment& a, std::span<const Candidate> batch) const;
+  // requests, then copies, to every worker that may take one
+  void send_work(std::span<const Candidate> batch);
+  // the next answer and the index of the worker that sent it
+  std::pair<std::size_t, proto::EvaluationResult> next_answer();
+  // an answer's results into `results`, as the schedule decides
+  void take(std::size_t w, const proto::EvaluationResult& answer,
+            const std::unordered_map<IndividualId, std::size_t>& index_of, std::vector<std::optional<Result>>& results);
 
   mpi::Endpoint& endpoint_;
   std::vector<WorkerInfo> workers_;
@@ -79,12 +89,9 @@ class MpiEvaluator final : public Evaluator {
   std::unique_ptr<GenomeSpace> space_;   // to size the bodies before they are sent
   std::uint64_t config_hash_ = 0;
   DispatchOptions options_;
-  std::uint64_t next_request_ = 1;
+  Schedule schedule_;
   int threads_ = 0;                      // the workers' threads, summed
   double seconds_per_candidate_ = 0.0;   // running estimate from the workers' busy times
-  // requests still out when their batch was done (copies that lost the race,
-  // or the originals they beat): request id -> worker index
-  std::unordered_map<std::uint64_t, std::size_t> late_;
   DispatchStats last_, total_;
 };
 

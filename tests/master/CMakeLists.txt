@@ -1,2 +1,3 @@
 springbok_add_test(dispatch_stats_test SOURCES dispatch_stats_test.cpp LIBS springbok_master)
 springbok_add_test(request_size_test SOURCES request_size_test.cpp LIBS springbok_master)
+springbok_add_test(schedule_test SOURCES schedule_test.cpp LIBS springbok_master)
