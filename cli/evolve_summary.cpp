@@ -14,13 +14,10 @@ nlohmann::json table_json(const MaterialTable& t) { return {{"k", t.k}, {"b", t.
 }  // namespace
 
 std::string kind_name(const GenomeConfig& g) {
-  switch (g.kind) {
-    case GenomeKind::gait: return "gait";
-    case GenomeKind::materials: return "materials";
-    case GenomeKind::morphology:
-      return g.encoding == MorphologyEncoding::spheres ? "morphology (spheres)" : "morphology (direct)";
-  }
-  return "?";
+  std::string name(name_of(g.kind));
+  if (g.kind == GenomeKind::morphology)
+    name += g.encoding == MorphologyEncoding::spheres ? " (spheres)" : " (direct)";
+  return name;
 }
 
 std::string algorithm_name(const AlgorithmConfig& a) {

@@ -133,9 +133,7 @@ void read_genome(const Errors& err, const toml::table& root, GenomeConfig& g) {
                                          "encoding", "grid", "fill", "spheres", "radius"});
   if (!t.present()) err.fail(kStartOfFile, "genome", "missing required table [genome] (it needs kind)");
   if (!t.has("kind")) err.fail(t.position(), "genome.kind", "missing required key (gait, materials or morphology)");
-  g.kind = t.choice("kind", g.kind, "value",
-                    {{"gait", GenomeKind::gait}, {"materials", GenomeKind::materials},
-                     {"morphology", GenomeKind::morphology}});
+  g.kind = t.choice("kind", g.kind, "value", std::span<const std::pair<std::string_view, GenomeKind>>(kGenomeKindNames));
   g.k = range(t, "k", g.k);
   g.b = range(t, "b", g.b);
   g.c = range(t, "c", g.c);

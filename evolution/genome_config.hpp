@@ -5,6 +5,8 @@
 #include <array>
 #include <numbers>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "core/model_spec.hpp"
 #include "evolution/gene_operators.hpp"
@@ -16,6 +18,16 @@ enum class GenomeKind {
   materials,    // a material per cell of a fixed voxel body, from an evolved table
   morphology,   // which cells of a grid are filled, and with what material
 };
+
+// Each genome kind's name in configs, run files and summaries.
+inline constexpr std::pair<std::string_view, GenomeKind> kGenomeKindNames[] = {
+    {"gait", GenomeKind::gait}, {"materials", GenomeKind::materials}, {"morphology", GenomeKind::morphology}};
+
+constexpr std::string_view name_of(GenomeKind kind) {
+  for (const auto& [name, value] : kGenomeKindNames)
+    if (value == kind) return name;
+  return "?";
+}
 
 enum class MorphologyEncoding {
   direct,    // the cell array itself

@@ -112,11 +112,7 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   write_u64(root, "config_hash", proto::config_hash(r.config), path);
   write_string(root, "config_source", r.config_source, path);
   write_string(root, "config_text", r.config_text, path);
-  write_string(root, "genome_kind",
-               r.config.genome.kind == GenomeKind::gait        ? "gait"
-               : r.config.genome.kind == GenomeKind::materials ? "materials"
-                                                               : "morphology",
-               path);
+  write_string(root, "genome_kind", std::string(name_of(r.config.genome.kind)), path);
   write_string(root, "algorithm", std::string(name_of(r.config.algorithm.name)), path);
   write_u64(root, "seed", r.config.run.seed, path);
   write_u64(root, "generation", r.archipelago.generation, path);

@@ -259,6 +259,21 @@ TEST(RunHistory, ForeignHistoriesAreRefusedByName) {
   EXPECT_THROW(read_history(text.string(), 0, islands, {}), RunFileError);
 }
 
+// a history cut short (a disk that filled, a copy that stopped) is refused by name, not misread
+TEST(RunHistory, ATornHistoryIsRefusedByName) {
+  const Runs runs = make_runs("torn");
+  const auto islands = static_cast<std::uint32_t>(runs.config.run.islands);
+  fs::resize_file(runs.record.history_file, fs::file_size(runs.record.history_file) / 2);
+  try {
+    HistoryWriter::reopen(runs.record.history_file, runs.record.run_id, islands, runs.record.history);
+    ADD_FAILURE() << "reopened a torn history";
+  } catch (const RunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("run history " + runs.record.history_file + ": "), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(read_history(runs.record.history_file, runs.record.run_id, islands, runs.record.history), RunFileError);
+}
+
 TEST(RunHistory, EveryEvaluationIsRecordedWithItsGenome) {
   const Runs runs = make_runs("evaluations");
   const auto hash = runs.record.run_id;
