@@ -8,9 +8,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
-#include <utility>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "evolution/individual.hpp"
 
 namespace springbok {
@@ -24,14 +24,10 @@ enum class Algorithm {
 };
 
 // Each algorithm's name in configs, on the command line and in summaries.
-inline constexpr std::pair<std::string_view, Algorithm> kAlgorithmNames[] = {
+inline constexpr NameTable<Algorithm> kAlgorithmNames[] = {
     {"ga", Algorithm::ga}, {"hill_climber", Algorithm::hill_climber}, {"random_search", Algorithm::random_search}};
 
-constexpr std::string_view name_of(Algorithm a) {
-  for (const auto& [name, value] : kAlgorithmNames)
-    if (value == a) return name;
-  return "?";
-}
+constexpr std::string_view name_of(Algorithm a) { return name_in(kAlgorithmNames, a); }
 
 enum class Survival {
   generational,   // the elites plus the offspring

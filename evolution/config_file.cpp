@@ -61,7 +61,7 @@ void read_run(const Errors& err, const toml::table& root, RunConfig& r) {
 void read_algorithm(const Errors& err, const toml::table& root, AlgorithmConfig& a) {
   const TableReader t = top_level_table(err, root, "algorithm",
                                         {"name", "tournament", "elitism", "crossover_rate", "mutation_rate", "survival"});
-  a.name = t.choice("name", a.name, "value", std::span<const std::pair<std::string_view, Algorithm>>(kAlgorithmNames));
+  a.name = t.choice("name", a.name, "value", std::span<const NameTable<Algorithm>>(kAlgorithmNames));
   a.tournament = t.small_integer("tournament", a.tournament);
   a.elitism = t.small_integer("elitism", a.elitism);
   a.crossover_rate = t.number("crossover_rate", a.crossover_rate);
@@ -133,7 +133,7 @@ void read_genome(const Errors& err, const toml::table& root, GenomeConfig& g) {
                                          "encoding", "grid", "fill", "spheres", "radius"});
   if (!t.present()) err.fail(kStartOfFile, "genome", "missing required table [genome] (it needs kind)");
   if (!t.has("kind")) err.fail(t.position(), "genome.kind", "missing required key (gait, materials or morphology)");
-  g.kind = t.choice("kind", g.kind, "value", std::span<const std::pair<std::string_view, GenomeKind>>(kGenomeKindNames));
+  g.kind = t.choice("kind", g.kind, "value", std::span<const NameTable<GenomeKind>>(kGenomeKindNames));
   g.k = range(t, "k", g.k);
   g.b = range(t, "b", g.b);
   g.c = range(t, "c", g.c);

@@ -6,9 +6,9 @@
 #include <numbers>
 #include <string>
 #include <string_view>
-#include <utility>
 
 #include "core/model_spec.hpp"
+#include "core/name_table.hpp"
 #include "evolution/gene_operators.hpp"
 
 namespace springbok {
@@ -20,14 +20,10 @@ enum class GenomeKind {
 };
 
 // Each genome kind's name in configs, run files and summaries.
-inline constexpr std::pair<std::string_view, GenomeKind> kGenomeKindNames[] = {
+inline constexpr NameTable<GenomeKind> kGenomeKindNames[] = {
     {"gait", GenomeKind::gait}, {"materials", GenomeKind::materials}, {"morphology", GenomeKind::morphology}};
 
-constexpr std::string_view name_of(GenomeKind kind) {
-  for (const auto& [name, value] : kGenomeKindNames)
-    if (value == kind) return name;
-  return "?";
-}
+constexpr std::string_view name_of(GenomeKind kind) { return name_in(kGenomeKindNames, kind); }
 
 enum class MorphologyEncoding {
   direct,    // the cell array itself
