@@ -1,5 +1,6 @@
 #include "cli/inspect_command.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -54,6 +55,13 @@ void print_text(const std::string& path, const RunRecord& r, Checkpoint checkpoi
     for (const IslandStats& s : g.islands)
       line += s.best.valid ? fmt::format("  {:>9.4f}", s.best.value) : fmt::format("  {:>9}", "invalid");
     std::cout << line << "\n";
+  }
+  try {
+    if (const double s = last_record_s(r.history_file, r.run_id, r.history); !std::isnan(s))
+      std::cout << fmt::format("  recording generation {} (its history rows and checkpoint) took {:.1f} ms\n",
+                               done - 1, 1e3 * s);
+  } catch (const RunFileError&) {
+    // read_checkpoint read this history already: nothing here is new
   }
   std::cout << fmt::format("  checkpoint written {} by {}\n", r.written.empty() ? "(unknown)" : r.written,
                            r.written_by.empty() ? "(unknown)" : r.written_by);

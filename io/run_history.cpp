@@ -447,6 +447,15 @@ std::vector<GenerationReport> read_history(const std::string& path, std::uint64_
   });
 }
 
+double last_record_s(const std::string& path, std::uint64_t run_id, const HistoryLength& length) {
+  return read_checked(path, run_id, length, [&](hid_t file) {
+    Hid h = checked(H5Gopen2(file, "history", H5P_DEFAULT), H5Gclose, path, "has no group history");
+    // each row holds the time of the generation before it
+    if (length.generations == 0) return std::numeric_limits<double>::quiet_NaN();
+    return read_rows<double>(h.get(), "record_s", length.generations - 1, 1, 0, path)[0];
+  });
+}
+
 std::optional<EvaluationRecord> find_evaluation(const std::string& path, std::uint64_t run_id, IndividualId id,
                                                 const HistoryLength& length) {
   return read_checked(path, run_id, length, [&](hid_t file) -> std::optional<EvaluationRecord> {

@@ -60,6 +60,11 @@ class HistoryWriter {
 std::vector<GenerationReport> read_history(const std::string& path, std::uint64_t run_id,
                                            std::uint32_t islands, const HistoryLength& length);
 
+// The seconds recording the last generation but one of the first
+// `length.generations` took (its rows and its checkpoint: the last row says
+// so); NaN when the history does not say. Throws RunFileError.
+double last_record_s(const std::string& path, std::uint64_t run_id, const HistoryLength& length);
+
 // The evaluation of individual `id` among the first `length.evaluations`;
 // nullopt when it is not there. Throws RunFileError.
 std::optional<EvaluationRecord> find_evaluation(const std::string& path, std::uint64_t run_id,

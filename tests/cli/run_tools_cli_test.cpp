@@ -52,6 +52,8 @@ TEST(InspectCli, ARunFileReadsBackAsItsSummary) {
   EXPECT_NE(text.out.find("generation 2 of 2, complete"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("champion i"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("checkpoint written 20"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("recording generation 1 (its history rows and checkpoint) took "), std::string::npos)
+      << text.out;
 
   const fs::path not_run = temp("not_a_run.h5");
   std::ofstream(not_run) << "text";
