@@ -106,11 +106,15 @@ proto::EvaluationRequest MpiEvaluator::request_for(const Assignment& a, std::spa
 }
 
 void MpiEvaluator::send_work(std::span<const Candidate> batch) {
-  for (std::size_t w = 0; w < workers_.size(); ++w)
-    while (auto a = schedule_.next_request(w, pack_size(workers_[w], batch.size()))) {
-      endpoint_.send(workers_[w].rank, proto::encode(request_for(*a, batch)));
-      ++last_.requests;
-    }
+  for (std::size_t w = 0; w < workers_.size() && schedule_.pending(); ++w)
+    while (schedule_.outstanding(w) < schedule_.in_flight_limit() && schedule_.pending())
+      if (auto a = schedule_.next_request(w, pack_size(workers_[w], batch.size()))) {
+        endpoint_.send(workers_[w].rank, proto::encode(request_for(*a, batch)));
+        ++last_.requests;
+      } else {
+        break;   // what is pending has thrown on this worker
+      }
+  if (schedule_.pending()) return;
   for (std::size_t w = 0; w < workers_.size(); ++w)
     while (auto a = schedule_.next_copy(w)) {
       endpoint_.send(workers_[w].rank, proto::encode(request_for(*a, batch)));
@@ -137,8 +141,9 @@ void MpiEvaluator::take(std::size_t w, const proto::EvaluationResult& answer,
                         std::vector<std::optional<Result>>& results) {
   const int rank = workers_[w].rank;
   std::vector<AnswerItem> items;
+  const bool late = schedule_.late(answer.request_id);   // of an earlier batch: dropped below
   for (const proto::CandidateResult& r : answer.results) {
-    if (schedule_.late(answer.request_id)) break;   // of an earlier batch: dropped below
+    if (late) break;
     const auto it = index_of.find(r.id);
     if (it == index_of.end())
       throw RankFailure(rank, "rank " + std::to_string(rank) + " answered for individual " + id_name(r.id) +

@@ -82,17 +82,19 @@ Decision Schedule::decide(std::size_t item, std::size_t w, bool threw) {
 }
 
 std::vector<Decision> Schedule::answer(std::size_t w, std::uint64_t request_id, std::span<const AnswerItem> items) {
-  const std::string unsent =
-      "rank " + std::to_string(ranks_[w]) + " answered request " + std::to_string(request_id) + ", which it was not sent";
+  const auto unsent = [&] {
+    return ScheduleError(ranks_[w], "rank " + std::to_string(ranks_[w]) + " answered request " +
+                                        std::to_string(request_id) + ", which it was not sent");
+  };
   if (const auto late = late_.find(request_id); late != late_.end()) {
-    if (late->second != w) throw ScheduleError(ranks_[w], unsent);
+    if (late->second != w) throw unsent();
     --outstanding_[w];
     late_.erase(late);
     return {};
   }
   const auto found = requests_.find(request_id);
   if (found == requests_.end() || found->second.worker != w || items.size() != found->second.items.size())
-    throw ScheduleError(ranks_[w], unsent);
+    throw unsent();
   for (const AnswerItem& a : items)
     if (std::find(found->second.items.begin(), found->second.items.end(), a.item) == found->second.items.end())
       throw ScheduleError(ranks_[w], "rank " + std::to_string(ranks_[w]) + " answered request " +
