@@ -44,7 +44,8 @@ struct Runs {
   std::string straight;
 };
 
-Runs make_runs(const std::string& name = "runs") {
+// `name` names its history file: ctest runs the cases side by side, each needs its own
+Runs make_runs(const std::string& name) {
   Runs runs;
   runs.config.run.generations = 5;
   auto space = make_genome_space(runs.config.genome, runs.config.body, runs.config.physics);
@@ -88,7 +89,7 @@ std::string error_reading(const fs::path& path) {
 }
 
 TEST(RunFile, ACheckpointReadBackContinuesTheRunExactly) {
-  const Runs runs = make_runs();
+  const Runs runs = make_runs("ACheckpointReadBackContinuesTheRunExactly");
   const fs::path path = temp("resume.h5");
   write_run_file(path.string(), runs.record);
   EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
@@ -109,7 +110,7 @@ TEST(RunFile, ACheckpointReadBackContinuesTheRunExactly) {
 }
 
 TEST(RunFile, ForeignOrDamagedFilesAreRefusedByName) {
-  const Runs runs = make_runs();
+  const Runs runs = make_runs("ForeignOrDamagedFilesAreRefusedByName");
 
   const fs::path text = temp("text.h5");
   std::ofstream(text) << "not hdf5 at all";
@@ -140,7 +141,7 @@ TEST(RunFile, ForeignOrDamagedFilesAreRefusedByName) {
 }
 
 TEST(RunFile, AFailedWriteLeavesTheLastCheckpointInPlace) {
-  const Runs runs = make_runs();
+  const Runs runs = make_runs("AFailedWriteLeavesTheLastCheckpointInPlace");
   const fs::path dir = temp("dir");
   fs::create_directories(dir);
   const fs::path path = dir / "run.h5";
@@ -167,7 +168,7 @@ std::string written_twice(const Runs& runs, const std::string& folder) {
 }
 
 TEST(RunFile, EachWriteKeepsThePreviousCheckpoint) {
-  const Runs runs = make_runs();
+  const Runs runs = make_runs("EachWriteKeepsThePreviousCheckpoint");
   const std::string path = written_twice(runs, "previous");
   EXPECT_EQ(read_run_file(path).archipelago.generation, 2u);
   EXPECT_EQ(read_run_file(previous_run_file(path)).archipelago.generation, 1u);
@@ -178,7 +179,7 @@ TEST(RunFile, EachWriteKeepsThePreviousCheckpoint) {
 }
 
 TEST(RunFile, ADamagedCheckpointFallsBackToThePreviousOneAndIsKept) {
-  const Runs runs = make_runs();
+  const Runs runs = make_runs("ADamagedCheckpointFallsBackToThePreviousOneAndIsKept");
   const std::string path = written_twice(runs, "fallback");
   damage_checkpoint(path);
 
@@ -207,7 +208,7 @@ TEST(RunFile, ADamagedCheckpointFallsBackToThePreviousOneAndIsKept) {
 
 // the run file's /history, /migrations and /evaluations are the history file's
 TEST(RunFile, ItsHistoryTablesAreLinksToTheHistoryFile) {
-  const Runs runs = make_runs();
+  const Runs runs = make_runs("ItsHistoryTablesAreLinksToTheHistoryFile");
   const fs::path path = temp("linked.h5");
   write_run_file(path.string(), runs.record);
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
