@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -99,6 +100,34 @@ inline void check(herr_t status, const std::string& path, const std::string& wha
 }
 
 // ---------------------------------------------------------------------------
+// types
+
+// The HDF5 types of a T: little-endian in the file, native in memory.
+template <class T>
+hid_t file_type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_IEEE_F64LE;
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_STD_U64LE;
+  else if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_STD_U32LE;
+  else if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_STD_U8LE;
+  else {
+    static_assert(std::is_same_v<T, std::int32_t>);
+    return H5T_STD_I32LE;
+  }
+}
+
+template <class T>
+hid_t memory_type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
+  else if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_NATIVE_UINT32;
+  else if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
+  else {
+    static_assert(std::is_same_v<T, std::int32_t>);
+    return H5T_NATIVE_INT32;
+  }
+}
+
+// ---------------------------------------------------------------------------
 // attributes
 
 inline void write_attribute(hid_t owner, const char* name, hid_t file_type, hid_t memory_type,
@@ -155,6 +184,21 @@ inline void write_double(hid_t owner, const char* name, double value, const std:
 
 inline void write_int(hid_t owner, const char* name, std::int32_t value, const std::string& path) {
   write_attribute(owner, name, H5T_STD_I32LE, H5T_NATIVE_INT32, {}, &value, path);
+}
+
+inline void write_u64(hid_t owner, const char* name, std::uint64_t value, const std::string& path) {
+  write_attribute(owner, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {}, &value, path);
+}
+
+// The number attribute `name` of `owner` as a T; nullopt when it has none or
+// it cannot be read as one.
+template <class T>
+std::optional<T> read_number_attribute(hid_t owner, const char* name) {
+  if (H5Aexists(owner, name) <= 0) return std::nullopt;
+  Hid attribute(H5Aopen(owner, name, H5P_DEFAULT), H5Aclose);
+  T value{};
+  if (attribute.get() < 0 || H5Aread(attribute.get(), memory_type<T>(), &value) < 0) return std::nullopt;
+  return value;
 }
 
 // ---------------------------------------------------------------------------

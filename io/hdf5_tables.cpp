@@ -64,7 +64,6 @@ void append_rows(hid_t owner, const char* name, hid_t memory_type, hsize_t rows,
   check(H5Dwrite(t.dataset.get(), memory_type, memory.get(), t.space.get(), H5P_DEFAULT, data), path, what);
 }
 
-
 void cut_rows(hid_t owner, const char* name, hsize_t rows, const std::string& path) {
   Opened t = open_table(owner, name, path);
   if (t.dims[0] == rows) return;

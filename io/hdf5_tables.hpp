@@ -6,37 +6,11 @@
 
 #include <cstdint>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "io/hdf5_helpers.hpp"
 
 namespace springbok::h5 {
-
-// The HDF5 types of a column of T: little-endian in the file, native in memory.
-template <class T>
-hid_t file_type() {
-  if constexpr (std::is_same_v<T, double>) return H5T_IEEE_F64LE;
-  else if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_STD_U64LE;
-  else if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_STD_U32LE;
-  else if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_STD_U8LE;
-  else {
-    static_assert(std::is_same_v<T, std::int32_t>);
-    return H5T_STD_I32LE;
-  }
-}
-
-template <class T>
-hid_t memory_type() {
-  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
-  else if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
-  else if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_NATIVE_UINT32;
-  else if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
-  else {
-    static_assert(std::is_same_v<T, std::int32_t>);
-    return H5T_NATIVE_INT32;
-  }
-}
 
 // An empty table `name` of `columns` columns per row (0: one value per row),
 // stored in chunks of `chunk_rows` rows, with a "units" attribute. Stored as

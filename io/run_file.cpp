@@ -19,20 +19,10 @@
 //     damaged checkpoint is named as such, not misread.
 #include "io/run_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cmath>
-#include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <limits>
 #include <optional>
-#include <sstream>
 #include <vector>
-
-#include <cereal/archives/portable_binary.hpp>
 
 #include "io/disk_sync.hpp"
 #include "io/hdf5_helpers.hpp"
@@ -55,10 +45,6 @@ std::string utc_now_iso8601() {
   char text[32];
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
   return text;
-}
-
-void write_u64(hid_t owner, const char* name, std::uint64_t value, const std::string& path) {
-  write_attribute(owner, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {}, &value, path);
 }
 
 Hid make_group(hid_t owner, const char* name, const std::string& path) {
@@ -92,15 +78,6 @@ void write_champion(hid_t file, const RunRecord& r, const std::string& path) {
   write_string(group.get(), "genome", r.champion_genome, path);
 }
 
-std::string encode_state(const RunRecord& r) {
-  std::ostringstream out(std::ios::binary);
-  {
-    cereal::PortableBinaryOutputArchive archive(out);
-    archive(r.config, r.archipelago);
-  }
-  return std::move(out).str();
-}
-
 void write_file(const std::string& file_path, const std::string& path, const RunRecord& r) {
   Hid file = checked(H5Fcreate(file_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path,
                      "cannot create " + file_path);
@@ -124,7 +101,7 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   link_history(root, r, path);
   write_champion(root, r, path);
 
-  const std::string state = encode_state(r);
+  const std::string state = proto::portable_bytes(r.config, r.archipelago);
   Hid group = make_group(root, "checkpoint", path);
   const std::vector<std::uint8_t> bytes(state.begin(), state.end());
   write_dataset(group.get(), "state", H5T_STD_U8LE, H5T_NATIVE_UINT8, {bytes.size()}, bytes.data(), "bytes", path);
@@ -151,13 +128,11 @@ std::string read_string(hid_t owner, const char* name, const std::string& path) 
 }
 
 template <class T>
-T read_number(hid_t owner, const char* name, hid_t memory_type, const std::string& path) {
+T read_number(hid_t owner, const char* name, const std::string& path) {
   if (!has_attribute(owner, name)) refuse(path, std::string("has no '") + name + "' attribute");
-  Hid attribute(H5Aopen(owner, name, H5P_DEFAULT), H5Aclose);
-  T value{};
-  if (H5Aread(attribute.get(), memory_type, &value) < 0)
-    refuse(path, std::string("attribute '") + name + "' is not a number");
-  return value;
+  const std::optional<T> value = read_number_attribute<T>(owner, name);
+  if (!value) refuse(path, std::string("attribute '") + name + "' is not a number");
+  return *value;
 }
 
 // Keeps `path` as `previous` (atomically replacing an older one): a hard link
@@ -237,7 +212,7 @@ RunRecord read_run_file(const std::string& path) {
   if (!has_attribute(file.get(), "format")) refuse(path, "is not a springbok run file (no 'format' attribute)");
   const std::string format = read_string(file.get(), "format", path);
   if (format != kFormat) refuse(path, "is not a springbok run file (its format is '" + format + "')");
-  const auto version = read_number<std::int32_t>(file.get(), "format_version", H5T_NATIVE_INT32, path);
+  const auto version = read_number<std::int32_t>(file.get(), "format_version", path);
   if (version != kFormatVersion)
     refuse(path, "is of run-file format version " + std::to_string(version) + "; this build reads " +
                      std::to_string(kFormatVersion));
@@ -245,7 +220,7 @@ RunRecord read_run_file(const std::string& path) {
   RunRecord r;
   r.config_source = read_string(file.get(), "config_source", path);
   r.config_text = read_string(file.get(), "config_text", path);
-  r.complete = read_number<std::int32_t>(file.get(), "complete", H5T_NATIVE_INT32, path) != 0;
+  r.complete = read_number<std::int32_t>(file.get(), "complete", path) != 0;
   if (has_attribute(file.get(), "champion_scene")) r.champion_scene = read_string(file.get(), "champion_scene", path);
   if (has_attribute(file.get(), "written")) r.written = read_string(file.get(), "written", path);
   if (has_attribute(file.get(), "springbok_version") && has_attribute(file.get(), "springbok_commit"))
@@ -260,27 +235,25 @@ RunRecord read_run_file(const std::string& path) {
   std::string state(static_cast<std::size_t>(n), '\0');
   if (n > 0 && H5Dread(dataset.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, state.data()) < 0)
     refuse(path, "checkpoint/state is unreadable (" + hdf5_reason() + ")");
-  const auto stored_hash = read_number<std::uint64_t>(dataset.get(), "fnv1a", H5T_NATIVE_UINT64, path);
+  const auto stored_hash = read_number<std::uint64_t>(dataset.get(), "fnv1a", path);
   if (proto::fnv1a(state) != stored_hash) refuse(path, "the checkpoint is damaged: its bytes do not match their checksum");
 
-  std::istringstream in(state, std::ios::binary);
   try {
-    cereal::PortableBinaryInputArchive archive(in);
-    archive(r.config, r.archipelago);
+    proto::read_portable_bytes(state, r.config, r.archipelago);
   } catch (const std::exception& e) {
     refuse(path, std::string("the checkpoint cannot be decoded: ") + e.what());
   }
-  const auto hash = read_number<std::uint64_t>(file.get(), "config_hash", H5T_NATIVE_UINT64, path);
+  const auto hash = read_number<std::uint64_t>(file.get(), "config_hash", path);
   if (hash != proto::config_hash(r.config))
     refuse(path, "the checkpoint's config does not match the file's config_hash");
-  r.run_id = read_number<std::uint64_t>(file.get(), "run_id", H5T_NATIVE_UINT64, path);
+  r.run_id = read_number<std::uint64_t>(file.get(), "run_id", path);
   const std::string history = read_string(file.get(), "history_file", path);
   r.history_file = (std::filesystem::path(path).parent_path() / history).string();
-  r.history.generations = read_number<std::uint64_t>(file.get(), "history_generations", H5T_NATIVE_UINT64, path);
-  r.history.migrations = read_number<std::uint64_t>(file.get(), "history_migrations", H5T_NATIVE_UINT64, path);
-  r.history.evaluations = read_number<std::uint64_t>(file.get(), "history_evaluations", H5T_NATIVE_UINT64, path);
-  r.history.genome_bytes = read_number<std::uint64_t>(file.get(), "history_genome_bytes", H5T_NATIVE_UINT64, path);
-  r.history.cause_bytes = read_number<std::uint64_t>(file.get(), "history_cause_bytes", H5T_NATIVE_UINT64, path);
+  r.history.generations = read_number<std::uint64_t>(file.get(), "history_generations", path);
+  r.history.migrations = read_number<std::uint64_t>(file.get(), "history_migrations", path);
+  r.history.evaluations = read_number<std::uint64_t>(file.get(), "history_evaluations", path);
+  r.history.genome_bytes = read_number<std::uint64_t>(file.get(), "history_genome_bytes", path);
+  r.history.cause_bytes = read_number<std::uint64_t>(file.get(), "history_cause_bytes", path);
   return r;
 }
 

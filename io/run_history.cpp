@@ -20,15 +20,14 @@
 #include "io/run_history.hpp"
 
 #include <filesystem>
-#include <span>
 #include <limits>
-#include <sstream>
-
-#include <cereal/archives/portable_binary.hpp>
+#include <span>
+#include <string_view>
 
 #include "io/disk_sync.hpp"
 #include "io/hdf5_tables.hpp"
 #include "io/run_file_error.hpp"
+#include "proto/codec.hpp"
 #include "proto/serialize_types.hpp"
 
 namespace springbok {
@@ -41,34 +40,35 @@ constexpr const char* kFormat = "springbok-run-history";
 constexpr std::int32_t kFormatVersion = 1;
 constexpr IndividualId kNoParent = std::numeric_limits<IndividualId>::max();
 
-enum class Kind { f64, u64, u32, u8, i32 };
-
 struct TableSpec {
   const char* name;
-  Kind kind;
+  hid_t (*type)();      // its HDF5 type in the file
   hsize_t columns;      // 0: one value per row; kPerIsland: one per island
   const char* units;    // "fit": the run's fitness unit
 };
 constexpr hsize_t kPerIsland = ~hsize_t{0};
 
+constexpr auto f64 = file_type<double>, u64 = file_type<std::uint64_t>, u32 = file_type<std::uint32_t>,
+               u8 = file_type<std::uint8_t>, i32 = file_type<std::int32_t>;
+
 const TableSpec kHistory[] = {
-    {"generation", Kind::i32, 0, "1"},        {"evaluations_total", Kind::u64, 0, "1"},
-    {"invalid_total", Kind::u64, 0, "1"},     {"champion_id", Kind::u64, 0, "id"},
-    {"champion_fitness", Kind::f64, 0, "fit"}, {"record_s", Kind::f64, 0, "s"},
-    {"best", Kind::f64, kPerIsland, "fit"},
-    {"mean", Kind::f64, kPerIsland, "fit"},   {"diversity", Kind::f64, kPerIsland, "1"},
-    {"evaluations", Kind::u64, kPerIsland, "1"}, {"invalid", Kind::u64, kPerIsland, "1"},
-    {"best_id", Kind::u64, kPerIsland, "id"}};
-const TableSpec kMigrations[] = {{"generation", Kind::u32, 0, "1"}, {"from", Kind::u32, 0, "island"},
-                                 {"to", Kind::u32, 0, "island"},    {"id", Kind::u64, 0, "id"},
-                                 {"replaced", Kind::u64, 0, "id"},  {"fitness", Kind::f64, 0, "fit"}};
+    {"generation", i32, 0, "1"},        {"evaluations_total", u64, 0, "1"},
+    {"invalid_total", u64, 0, "1"},     {"champion_id", u64, 0, "id"},
+    {"champion_fitness", f64, 0, "fit"}, {"record_s", f64, 0, "s"},
+    {"best", f64, kPerIsland, "fit"},
+    {"mean", f64, kPerIsland, "fit"},   {"diversity", f64, kPerIsland, "1"},
+    {"evaluations", u64, kPerIsland, "1"}, {"invalid", u64, kPerIsland, "1"},
+    {"best_id", u64, kPerIsland, "id"}};
+const TableSpec kMigrations[] = {{"generation", u32, 0, "1"}, {"from", u32, 0, "island"},
+                                 {"to", u32, 0, "island"},    {"id", u64, 0, "id"},
+                                 {"replaced", u64, 0, "id"},  {"fitness", f64, 0, "fit"}};
 const TableSpec kEvaluations[] = {
-    {"id", Kind::u64, 0, "id"},           {"generation", Kind::u32, 0, "1"},   {"island", Kind::u32, 0, "island"},
-    {"parents", Kind::u64, 2, "id"},      {"age", Kind::u32, 0, "generations"}, {"valid", Kind::u8, 0, "1"},
-    {"fitness", Kind::f64, 0, "fit"},     {"distance", Kind::f64, 0, "m"},     {"body_length", Kind::f64, 0, "m"},
-    {"worker", Kind::u32, 0, "rank"},     {"thread_s", Kind::f64, 0, "s"},     {"steps", Kind::u64, 0, "1"},
-    {"genome_offset", Kind::u64, 0, "byte"}, {"genome_size", Kind::u32, 0, "byte"},
-    {"cause_offset", Kind::u64, 0, "byte"},  {"cause_size", Kind::u32, 0, "byte"}};
+    {"id", u64, 0, "id"},           {"generation", u32, 0, "1"},   {"island", u32, 0, "island"},
+    {"parents", u64, 2, "id"},      {"age", u32, 0, "generations"}, {"valid", u8, 0, "1"},
+    {"fitness", f64, 0, "fit"},     {"distance", f64, 0, "m"},     {"body_length", f64, 0, "m"},
+    {"worker", u32, 0, "rank"},     {"thread_s", f64, 0, "s"},     {"steps", u64, 0, "1"},
+    {"genome_offset", u64, 0, "byte"}, {"genome_size", u32, 0, "byte"},
+    {"cause_offset", u64, 0, "byte"},  {"cause_size", u32, 0, "byte"}};
 
 // The evaluations' texts of any length, in the evaluations group: a table of
 // bytes that the offset and size columns index (variable-length HDF5 strings
@@ -77,8 +77,8 @@ struct ByteTable {
   TableSpec spec;
   std::uint64_t HistoryLength::*rows;
 };
-const ByteTable kByteTables[] = {{{"genomes", Kind::u8, 0, "byte"}, &HistoryLength::genome_bytes},
-                                 {{"causes", Kind::u8, 0, "UTF-8"}, &HistoryLength::cause_bytes}};
+const ByteTable kByteTables[] = {{{"genomes", u8, 0, "byte"}, &HistoryLength::genome_bytes},
+                                 {{"causes", u8, 0, "UTF-8"}, &HistoryLength::cause_bytes}};
 
 struct Group {
   const char* name;
@@ -91,24 +91,11 @@ const Group kGroups[] = {{"history", kHistory, &HistoryLength::generations, 128}
                          {"evaluations", kEvaluations, &HistoryLength::evaluations, 1024}};
 constexpr hsize_t kByteChunk = 1 << 16;
 
-Hid stored_type(Kind kind, const std::string& path) {
-  const auto copy = [&](hid_t type) { return checked(H5Tcopy(type), H5Tclose, path, "cannot copy a type"); };
-  switch (kind) {
-    case Kind::f64: return copy(file_type<double>());
-    case Kind::u64: return copy(file_type<std::uint64_t>());
-    case Kind::u32: return copy(file_type<std::uint32_t>());
-    case Kind::u8: return copy(file_type<std::uint8_t>());
-    case Kind::i32: return copy(file_type<std::int32_t>());
-  }
-  throw std::logic_error("stored_type: unknown kind");
-}
-
 void create_spec(hid_t group, const TableSpec& t, std::uint32_t islands, hsize_t chunk, const char* fitness_units,
                  const std::string& path) {
-  Hid type = stored_type(t.kind, path);
   const hsize_t columns = t.columns == kPerIsland ? islands : t.columns;
   const char* units = std::string(t.units) == "fit" ? fitness_units : t.units;
-  create_table(group, t.name, type.get(), columns, chunk, units, path);
+  create_table(group, t.name, t.type(), columns, chunk, units, path);
 }
 
 void create_tables(hid_t file, std::uint32_t islands, const char* fitness_units, const std::string& path) {
@@ -142,20 +129,16 @@ Hid open_history(const std::string& path, unsigned flags) {
 
 // Refuses a file that is not the history of the run `run_id`.
 void check_identity(hid_t file, std::uint64_t run_id, const std::string& path) {
-  const std::optional<std::string> format = read_text_attribute(file, "format");
-  if (format != kFormat) throw RunFileError("run history " + path + ": is not a springbok run history");
-  std::int32_t version = 0;
-  std::uint64_t hash = 0;
-  if (H5Aexists(file, "format_version") <= 0 || H5Aexists(file, "run_id") <= 0)
-    throw RunFileError("run history " + path + ": has no format_version or run_id");
-  Hid v(H5Aopen(file, "format_version", H5P_DEFAULT), H5Aclose), h(H5Aopen(file, "run_id", H5P_DEFAULT), H5Aclose);
-  H5Aread(v.get(), H5T_NATIVE_INT32, &version);
-  H5Aread(h.get(), H5T_NATIVE_UINT64, &hash);
-  if (version != kFormatVersion)
-    throw RunFileError("run history " + path + ": is of format version " + std::to_string(version) +
+  if (read_text_attribute(file, "format") != kFormat)
+    throw RunFileError("run history " + path + ": is not a springbok run history");
+  const auto version = read_number_attribute<std::int32_t>(file, "format_version");
+  const auto id = read_number_attribute<std::uint64_t>(file, "run_id");
+  if (!version || !id) throw RunFileError("run history " + path + ": has no format_version or run_id");
+  if (*version != kFormatVersion)
+    throw RunFileError("run history " + path + ": is of format version " + std::to_string(*version) +
                        "; this build reads " + std::to_string(kFormatVersion));
-  if (hash != run_id)
-    throw RunFileError("run history " + path + ": belongs to another run (run id " + std::to_string(hash) +
+  if (*id != run_id)
+    throw RunFileError("run history " + path + ": belongs to another run (run id " + std::to_string(*id) +
                        ", this run's " + std::to_string(run_id) + ")");
 }
 
@@ -167,15 +150,6 @@ void check_length(hid_t file, const HistoryLength& length, const std::string& pa
       throw RunFileError("run history " + path + ": " + group_name + "/" + name + " has " + std::to_string(have) +
                          " rows; the checkpoint needs " + std::to_string(need));
   });
-}
-
-std::string encode_genome(const Genome& genome) {
-  std::ostringstream out(std::ios::binary);
-  {
-    cereal::PortableBinaryOutputArchive archive(out);
-    archive(genome);
-  }
-  return std::move(out).str();
 }
 
 Fitness stored_fitness(double value) {
@@ -203,8 +177,8 @@ HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, std:
                      "cannot create the run history");
   write_string(file.get(), "format", kFormat, path);
   write_int(file.get(), "format_version", kFormatVersion, path);
-  write_attribute(file.get(), "run_id", H5T_STD_U64LE, H5T_NATIVE_UINT64, {}, &run_id, path);
-  write_attribute(file.get(), "islands", H5T_STD_U32LE, H5T_NATIVE_UINT32, {}, &islands, path);
+  write_u64(file.get(), "run_id", run_id, path);
+  write_attribute(file.get(), "islands", file_type<std::uint32_t>(), memory_type<std::uint32_t>(), {}, &islands, path);
   create_tables(file.get(), islands, fitness_units, path);
   if (!file.reset()) fail(path, "cannot close the run history");
   sync_to_disk(path, path);
@@ -297,7 +271,7 @@ void append_evaluations(hid_t file, const std::vector<EvaluationRecord>& records
     fitness.push_back(ind.fitness.value), distance.push_back(ind.fitness.distance);
     body_length.push_back(ind.fitness.body_length);
     worker.push_back(e.worker), thread_s.push_back(e.cost.thread_s), steps.push_back(e.cost.steps);
-    ragged(encode_genome(ind.genome), genomes, length.genome_bytes, genome_offset, genome_size);
+    ragged(proto::portable_bytes(ind.genome), genomes, length.genome_bytes, genome_offset, genome_size);
     ragged(ind.fitness.cause, causes, length.cause_bytes, cause_offset, cause_size);
   }
   append_rows(g.get(), "id", id, 0, path);
@@ -425,10 +399,8 @@ EvaluationRecord read_evaluation(hid_t g, hsize_t row, const std::string& path) 
   e.cost.steps = value("steps", std::uint64_t{});
   const auto bytes = read_rows<std::uint8_t>(g, "genomes", value("genome_offset", std::uint64_t{}),
                                              value("genome_size", std::uint32_t{}), 0, path);
-  std::istringstream in(std::string(bytes.begin(), bytes.end()), std::ios::binary);
   try {
-    cereal::PortableBinaryInputArchive archive(in);
-    archive(ind.genome);
+    proto::read_portable_bytes(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), ind.genome);
   } catch (const std::exception& error) {
     throw RunFileError("run history " + path + ": the genome of " + id_name(ind.id) + " does not decode (" +
                        error.what() + ")");

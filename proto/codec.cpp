@@ -67,13 +67,6 @@ std::uint64_t fnv1a(std::string_view bytes) {
   return hash;
 }
 
-std::uint64_t config_hash(const EvolutionConfig& config) {
-  std::ostringstream out(std::ios::binary);
-  {
-    cereal::PortableBinaryOutputArchive archive(out);
-    archive(config);
-  }
-  return fnv1a(std::move(out).str());
-}
+std::uint64_t config_hash(const EvolutionConfig& config) { return fnv1a(portable_bytes(config)); }
 
 }  // namespace springbok::proto

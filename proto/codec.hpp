@@ -37,15 +37,31 @@ std::vector<char> envelope(MessageKind kind);
 // when the envelope is not springbok's or of another protocol version.
 MessageKind peek_kind(std::span<const char> bytes, int from_rank);
 
-template <class T>
-std::vector<char> encode(const T& message) {
+// Values in cereal's portable binary archive (fixed widths, one byte order),
+// without an envelope: what messages, checkpoints and recorded genomes are made of.
+template <class... T>
+std::string portable_bytes(const T&... values) {
   std::ostringstream out(std::ios::binary);
   {
     cereal::PortableBinaryOutputArchive archive(out);
-    archive(message);
+    archive(values...);
   }
+  return std::move(out).str();
+}
+
+// Reads portable_bytes(values...) back into `values`; throws what cereal
+// throws (a std::exception) for bytes that do not decode.
+template <class... T>
+void read_portable_bytes(std::string_view bytes, T&... values) {
+  std::istringstream in(std::string(bytes), std::ios::binary);
+  cereal::PortableBinaryInputArchive archive(in);
+  archive(values...);
+}
+
+template <class T>
+std::vector<char> encode(const T& message) {
   std::vector<char> bytes = envelope(kind_of<T>());
-  const std::string body = std::move(out).str();
+  const std::string body = portable_bytes(message);
   bytes.insert(bytes.end(), body.begin(), body.end());
   return bytes;
 }
