@@ -102,13 +102,13 @@ void Archipelago::evaluate(std::vector<std::vector<Individual>>& offspring, Gene
   if (results.size() != batch.size())
     throw std::runtime_error("evaluator returned " + std::to_string(results.size()) + " results for " +
                              std::to_string(batch.size()) + " candidates");
-  std::unordered_map<IndividualId, std::pair<std::uint32_t, EvaluationCost>> where;
+  std::unordered_map<IndividualId, const Result*> answered;
   for (const Result& r : results) {
     const auto it = by_id.find(r.id);
     if (it == by_id.end()) throw std::runtime_error("evaluator returned unknown id " + id_name(r.id));
-    if (where.count(r.id)) throw std::runtime_error("evaluator returned id " + id_name(r.id) + " twice");
+    if (!answered.emplace(r.id, &r).second)
+      throw std::runtime_error("evaluator returned id " + id_name(r.id) + " twice");
     it->second->fitness = r.fitness;
-    where[r.id] = {r.worker, r.cost};
   }
 
   // in batch order, which is id order: island, then index
@@ -120,8 +120,8 @@ void Archipelago::evaluate(std::vector<std::vector<Individual>>& offspring, Gene
         champion_ = ind;
         has_champion_ = true;
       }
-      const auto& [worker, cost] = where.at(ind.id);
-      report.evaluations.push_back({ind, worker, cost});
+      const Result& r = *answered.at(ind.id);
+      report.evaluations.push_back({ind, r.worker, r.cost});
     }
 }
 
@@ -181,15 +181,19 @@ EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, 
                        const std::function<bool()>& stop) {
   Archipelago archipelago(config, space, evaluator);
   std::vector<GenerationReport> history;
+  // the observers see a generation's evaluations; the history does not hoard them
+  const auto keep = [&](GenerationReport report) {
+    if (observer) observer->on_generation(report, archipelago);
+    report.evaluations = {};
+    history.push_back(std::move(report));
+  };
   if (from) {
     if (from->history.empty() || from->history.back().generation != from->archipelago.generation)
       throw std::invalid_argument("the checkpoint's history does not end at its generation");
     archipelago.restore(from->archipelago);
     history = from->history;
   } else {
-    history.push_back(archipelago.initialize(seeds));
-    if (observer) observer->on_generation(history.back(), archipelago);
-    history.back().evaluations = {};
+    keep(archipelago.initialize(seeds));
   }
   const std::uint64_t cap = config.run.max_evaluations;
   bool stopped = false;
@@ -199,9 +203,7 @@ EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, 
       stopped = true;
       break;
     }
-    history.push_back(archipelago.step());
-    if (observer) observer->on_generation(history.back(), archipelago);
-    history.back().evaluations = {};   // the observers have had them; a long run would hoard them
+    keep(archipelago.step());
   }
   EvolutionResult result = result_so_far({archipelago.state(), std::move(history)});
   result.stopped = stopped;

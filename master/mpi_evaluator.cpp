@@ -141,15 +141,14 @@ void MpiEvaluator::take(std::size_t w, const proto::EvaluationResult& answer,
                         std::vector<std::optional<Result>>& results) {
   const int rank = workers_[w].rank;
   std::vector<AnswerItem> items;
-  const bool late = schedule_.late(answer.request_id);   // of an earlier batch: dropped below
-  for (const proto::CandidateResult& r : answer.results) {
-    if (late) break;
-    const auto it = index_of.find(r.id);
-    if (it == index_of.end())
-      throw RankFailure(rank, "rank " + std::to_string(rank) + " answered for individual " + id_name(r.id) +
-                                  ", which it was not sent");
-    items.push_back({it->second, r.status == proto::EvaluationStatus::error});
-  }
+  if (!schedule_.late(answer.request_id))   // else its candidates are of an earlier batch: dropped below
+    for (const proto::CandidateResult& r : answer.results) {
+      const auto it = index_of.find(r.id);
+      if (it == index_of.end())
+        throw RankFailure(rank, "rank " + std::to_string(rank) + " answered for individual " + id_name(r.id) +
+                                    ", which it was not sent");
+      items.push_back({it->second, r.status == proto::EvaluationStatus::error});
+    }
   std::vector<Decision> decisions;
   try {
     decisions = schedule_.answer(w, answer.request_id, items);
