@@ -1,9 +1,12 @@
 // The master's cost of handing out work, measured apart from the simulator:
 // workers answer every candidate after a fixed time (sleeping, so that many
-// more workers than cores can be emulated) and the master dispatches batches
-// as it does for a generation. Run under mpirun (docs/SCALING.md):
-//   launch/local.sh 4 ... is for springbok; this one:
+// more workers than cores can be emulated) and the master dispatches either
+// flat batches, one after another, or the GA's islands: each island breeding
+// as soon as its evaluations and migrants are in, or (--in-step) all islands
+// in step, as with a barrier at every generation. Run under mpirun
+// (docs/SCALING.md):
 //   mpirun -n R build/bench/springbok_dispatch_bench --evaluation-ms 10 --batch 96 --batches 20
+//   mpirun -n R build/bench/springbok_dispatch_bench --evaluation-ms 10 --islands 8 --per-island 30 --batches 20
 // Prints one JSON line from rank 0: master CPU per evaluation and per
 // message, worker utilisation, wall time.
 #include <chrono>
@@ -14,7 +17,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "evolution/archipelago.hpp"
 #include "evolution/config.hpp"
+#include "evolution/evolve.hpp"
 #include "evolution/genome_space.hpp"
 #include "master/mpi_evaluator.hpp"
 #include "mpi/session.hpp"
@@ -41,6 +46,29 @@ worker::BatchFunctionFactory sleeping(double seconds) {
   };
 }
 
+// `batches` flat batches of `batch` candidates, each id evaluated once
+void flat_batches(master::MpiEvaluator& evaluator, const GenomeSpace& space, std::size_t batch, int batches) {
+  std::vector<Candidate> candidates;
+  for (std::size_t i = 0; i < batch; ++i) {
+    Rng rng(RngKey{7, 0, 0, static_cast<std::uint32_t>(i), Stream::initial});
+    candidates.push_back({0, space.random(rng)});
+  }
+  for (int b = 0; b < batches; ++b) {
+    for (std::size_t i = 0; i < batch; ++i)
+      candidates[i].id = make_id(0, static_cast<std::uint32_t>(b + 1), static_cast<std::uint32_t>(i));
+    evaluator.evaluate(candidates);
+  }
+}
+
+// the GA's islands for `generations` generations after generation 0
+void islands(master::MpiEvaluator& evaluator, const EvolutionConfig& config, const GenomeSpace& space,
+             bool in_step) {
+  Archipelago archipelago(config, space, evaluator);
+  archipelago.initialize();
+  const std::uint32_t last = last_generation(config);
+  while (archipelago.generation() < last) in_step ? archipelago.step() : archipelago.next_generation(last);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,11 +76,17 @@ int main(int argc, char** argv) {
   std::size_t batch = 96;
   int batches = 10;
   double target_request_ms = 50.0;
+  int n_islands = 0;
+  int per_island = 30;
+  bool in_step = false;
   CLI::App app{"master dispatch cost with synthetic evaluations"};
   app.add_option("--evaluation-ms", evaluation_ms, "Time a worker takes per candidate");
   app.add_option("--batch", batch, "Candidates per batch (a generation)");
   app.add_option("--batches", batches, "Batches to dispatch");
   app.add_option("--target-request-ms", target_request_ms, "Pack candidates until a request takes this long");
+  app.add_option("--islands", n_islands, "Dispatch the GA's islands instead of flat batches (--batches generations)");
+  app.add_option("--per-island", per_island, "Evaluations per island and generation");
+  app.add_flag("--in-step", in_step, "Islands in step: every generation waits for the slowest island");
   CLI11_PARSE(app, argc, argv);
 
   mpi::Session session;
@@ -64,6 +98,11 @@ int main(int argc, char** argv) {
   EvolutionConfig config = default_config();
   config.genome.kind = GenomeKind::gait;
   config.body.cells = {1, 1, 1};
+  if (n_islands > 0) {
+    config.run.islands = n_islands;
+    config.run.population = per_island + config.algorithm.elitism;
+    config.run.generations = batches;
+  }
   if (session.rank() != 0) {
     worker::Options options;
     options.make_batch_function = sleeping(evaluation_ms / 1000.0);
@@ -79,22 +118,20 @@ int main(int argc, char** argv) {
   options.target_request_s = target_request_ms / 1000.0;
   master::MpiEvaluator evaluator(endpoint, workers, config, options);
   auto space = make_genome_space(config.genome, config.body, config.physics);
-  std::vector<Candidate> candidates;
-  for (std::size_t i = 0; i < batch; ++i) {
-    Rng rng(RngKey{7, 0, 0, static_cast<std::uint32_t>(i), Stream::initial});
-    candidates.push_back({make_id(0, 1, static_cast<std::uint32_t>(i)), space->random(rng)});
-  }
-  master::DispatchStats total;
-  for (int b = 0; b < batches; ++b) {
-    evaluator.evaluate(candidates);
-    total.add(evaluator.last());
-  }
+  evaluator.take_interval();   // from here on
+  if (n_islands > 0)
+    islands(evaluator, config, *space, in_step);
+  else
+    flat_batches(evaluator, *space, batch, batches);
+  const master::DispatchStats total = evaluator.take_interval();
   evaluator.stop("done");
   const double evaluations = static_cast<double>(total.evaluations);
   nlohmann::json j = {{"ranks", session.size()},
                       {"workers", workers.size()},
                       {"evaluation_ms", evaluation_ms},
-                      {"batch", batch},
+                      {"batch", n_islands > 0 ? static_cast<std::size_t>(n_islands * per_island) : batch},
+                      {"islands", n_islands},
+                      {"in_step", in_step},
                       {"batches", batches},
                       {"requests", total.requests},
                       {"candidates_per_request", evaluations / static_cast<double>(total.requests)},

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "evolution/archipelago.hpp"
+#include "evolution/evolve.hpp"
 #include "evolution/config.hpp"
 #include "evolution/genome_space.hpp"
 

@@ -23,7 +23,7 @@
 #include "cli/simd_option.hpp"
 #include "cli/stop_signal.hpp"
 #include "core/scene_writer.hpp"
-#include "evolution/archipelago.hpp"
+#include "evolution/evolve.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_space.hpp"
 #include "io/run_file.hpp"
@@ -130,7 +130,7 @@ std::string champion_scene_path(const EvolveOptions& o, RunRecord& record, const
 
 // Rank 0's part, whatever evaluates: the GA, the log, the run file, the outputs.
 int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
-          std::function<const master::DispatchStats&()> dispatch, const std::string& where) {
+          std::function<master::DispatchStats()> dispatch, const std::string& where) {
   const EvolutionConfig& config = p.record.config;
   spdlog::info("springbok evolve: {}, {}, {} islands x {}, {} generations, seed {}, {}{}", kind_name(config.genome),
                algorithm_name(config.algorithm), config.run.islands, config.run.population, config.run.generations,
@@ -205,7 +205,7 @@ int run_alone(const EvolveOptions& o) {
     const EvolutionConfig& c = p.record.config;
     const int threads = c.run.threads > 0 ? c.run.threads : omp_get_max_threads();
     master::InProcessEvaluator evaluator(*p.space, c.fitness, {.threads = c.run.threads});
-    return drive(o, p, evaluator, [&]() -> const master::DispatchStats& { return evaluator.last(); },
+    return drive(o, p, evaluator, [&] { return evaluator.take_interval(); },
                  fmt::format("in-process, {} thread{}, SIMD {}", threads, threads == 1 ? "" : "s",
                              describe_simd_target()));
   } catch (const std::exception& e) {
@@ -237,12 +237,12 @@ int run_master(const EvolveOptions& o, const mpi::Session& session) {
       threads += w.threads;
       if (std::find(targets.begin(), targets.end(), w.simd) == targets.end()) targets.push_back(w.simd);
     }
-    const int code = drive(o, p, evaluator, [&]() -> const master::DispatchStats& { return evaluator.last(); },
+    const int code = drive(o, p, evaluator, [&] { return evaluator.take_interval(); },
                            fmt::format("{} worker{}, {} threads, SIMD {}", workers.size(),
                                        workers.size() == 1 ? "" : "s", threads, fmt::join(targets, ", ")));
     const master::DispatchStats& t = evaluator.total();
     spdlog::info("master: {:.1f}% of a core while evaluating, {:.1f} us CPU per evaluation, {:.1f} us per message "
-                 "({} messages, {} requests, {} copied to idle workers at the end of a generation); "
+                 "({} messages, {} requests, {} copied to idle workers when nothing was pending); "
                  "worker threads {:.1f}% busy simulating",
                  t.wall_s > 0 ? 100 * t.master_cpu_s / t.wall_s : 0.0,
                  t.evaluations ? 1e6 * t.master_cpu_s / t.evaluations : 0.0,

@@ -20,11 +20,11 @@ std::string duration_text(double seconds) {
   return buffer;
 }
 
-ProgressLog::ProgressLog(const EvolutionConfig& config, std::function<const master::DispatchStats&()> dispatch)
+ProgressLog::ProgressLog(const EvolutionConfig& config, std::function<master::DispatchStats()> dispatch)
     : config_(config), dispatch_(std::move(dispatch)), unit_(config.fitness.per_body_length ? "BL" : "m") {}
 
 void ProgressLog::on_generation(const GenerationReport& report, const Archipelago&) {
-  const master::DispatchStats& d = dispatch_();
+  const master::DispatchStats d = dispatch_();
   if (report.generation > 0) stepping_s_ += d.wall_s, ++stepped_;
   const int total = config_.run.generations;
   const double per_generation = stepped_ > 0 ? stepping_s_ / stepped_ : d.wall_s;

@@ -6,7 +6,7 @@
 
 #include <functional>
 
-#include "evolution/archipelago.hpp"
+#include "evolution/evolve.hpp"
 #include "evolution/config.hpp"
 #include "master/dispatch_stats.hpp"
 
@@ -15,13 +15,13 @@ namespace springbok {
 class ProgressLog final : public GenerationObserver {
  public:
   // `dispatch` gives the statistics of the generation's evaluation batch.
-  ProgressLog(const EvolutionConfig& config, std::function<const master::DispatchStats&()> dispatch);
+  ProgressLog(const EvolutionConfig& config, std::function<master::DispatchStats()> dispatch);
 
   void on_generation(const GenerationReport& report, const Archipelago& archipelago) override;
 
  private:
   const EvolutionConfig& config_;
-  std::function<const master::DispatchStats&()> dispatch_;
+  std::function<master::DispatchStats()> dispatch_;
   const char* unit_;
   double stepping_s_ = 0.0;
   std::uint32_t stepped_ = 0;

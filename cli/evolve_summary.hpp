@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "evolution/archipelago.hpp"
+#include "evolution/evolve.hpp"
 #include "evolution/config.hpp"
 
 namespace springbok {

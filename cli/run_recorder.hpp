@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "evolution/archipelago.hpp"
+#include "evolution/evolve.hpp"
 #include "io/run_file.hpp"
 
 namespace springbok {

@@ -20,6 +20,7 @@ add_library(springbok_evolution
   algorithm.cpp
   migration.cpp
   archipelago.cpp
+  evolve.cpp
   config.cpp
   toml_reader.cpp
   config_file.cpp

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <unordered_map>
+#include <string>
 #include <utility>
 
 #include "evolution/algorithm.hpp"
@@ -21,17 +21,36 @@ double mean_pairwise_distance(const std::vector<Individual>& population, const G
   return pairs == 0 ? 0.0 : sum / static_cast<double>(pairs);
 }
 
+// an island's batch at a generation, as the evaluator tags it
+std::uint64_t batch_tag(std::uint32_t island, std::uint32_t generation) {
+  return (static_cast<std::uint64_t>(generation) << 32) | island;
+}
+
+IslandStats island_stats(const Island& island, const std::vector<EvaluationRecord>& evaluations,
+                         const GenomeSpace& space) {
+  const auto& population = island.population;
+  IslandStats s;
+  s.island = island.index;
+  s.best_id = population.front().id;
+  s.best = population.front().fitness;
+  double sum = 0.0;
+  std::size_t valid = 0;
+  for (const auto& m : population)
+    if (m.fitness.valid) sum += m.fitness.value, ++valid;
+  if (valid > 0) s.mean = sum / static_cast<double>(valid);
+  s.diversity = mean_pairwise_distance(population, space);
+  s.evaluations = evaluations.size();
+  s.invalid = static_cast<std::uint64_t>(std::count_if(
+      evaluations.begin(), evaluations.end(), [](const EvaluationRecord& e) { return !e.individual.fitness.valid; }));
+  return s;
+}
+
 }  // namespace
 
 Archipelago::Archipelago(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator)
     : config_(config), space_(space), evaluator_(evaluator) {
   if (auto problem = validate(config))
     throw std::invalid_argument(problem->field + ": " + problem->problem);
-}
-
-std::uint64_t Archipelago::evaluations_per_generation() const {
-  return static_cast<std::uint64_t>(config_.run.islands) *
-         offspring_count(config_.algorithm, static_cast<std::size_t>(config_.run.population));
 }
 
 GenerationReport Archipelago::initialize(std::span<const Genome> seeds) {
@@ -45,109 +64,162 @@ GenerationReport Archipelago::initialize(std::span<const Genome> seeds) {
       throw std::invalid_argument("seed genome " + std::to_string(s) + ": " + problem);
 
   // generation 0 is the islands' "offspring": every member is new
-  std::vector<std::vector<Individual>> members(n_islands);
+  runs_.assign(n_islands, IslandRun{});
+  unreported_.clear();
+  last_ = 0;
   for (std::uint32_t i = 0; i < n_islands; ++i) {
-    members[i] = initial_population(i, population, space_, config_.run.seed);
+    std::vector<Individual> members = initial_population(i, population, space_, config_.run.seed);
     for (std::size_t m = 0; m < population; ++m)
-      if (const std::size_t s = i * population + m; s < seeds.size()) members[i][m].genome = seeds[s];
+      if (const std::size_t s = i * population + m; s < seeds.size()) members[m].genome = seeds[s];
+    runs_[i].island.index = i;
+    submit(i, 0, std::move(members));
   }
-  GenerationReport report;
-  evaluate(members, report);
-  islands_.assign(n_islands, Island{});
-  for (std::uint32_t i = 0; i < n_islands; ++i) {
-    islands_[i].index = i;
-    islands_[i].population = members[i];
-    sort_by_rank(islands_[i].population);
-  }
-  generation_ = 0;
-  finish(report, members);
-  return report;
+  return wait_for(0);
 }
 
-GenerationReport Archipelago::step() {
-  if (islands_.empty()) throw std::logic_error("Archipelago::step before initialize");
-  if (generation_ >= kMaxGenerations) throw std::length_error("too many generations for the id space");
-  ++generation_;
-  GenerationReport report;
-
-  // 1. every island breeds
-  std::vector<std::vector<Individual>> offspring(islands_.size());
-  for (std::size_t i = 0; i < islands_.size(); ++i)
-    offspring[i] = make_offspring(islands_[i], generation_, config_.algorithm, space_, config_.run.seed);
-
-  // 2. one evaluation batch for all islands
-  evaluate(offspring, report);
-
-  // 3. survival; the offspring are kept (copied) for the report's counts
-  for (std::size_t i = 0; i < islands_.size(); ++i) survive(islands_[i], offspring[i], config_.algorithm);
-
-  // 4. migration
-  report.migrations = migrate(islands_, generation_, config_.migration, config_.run.seed);
-
-  finish(report, offspring);
-  return report;
+GenerationReport Archipelago::next_generation(std::uint32_t last) {
+  if (runs_.empty()) throw std::logic_error("Archipelago::next_generation before initialize");
+  if (last <= generation_ || last > kMaxGenerations)
+    throw std::length_error("Archipelago::next_generation: no generation left to make up to " + std::to_string(last));
+  last_ = last;
+  return wait_for(generation_ + 1);
 }
 
-void Archipelago::evaluate(std::vector<std::vector<Individual>>& offspring, GenerationReport& report) {
+Archipelago::Unreported& Archipelago::unreported(std::uint32_t generation) {
+  Unreported& u = unreported_[generation];
+  if (u.parts.empty()) {
+    u.parts.resize(runs_.size());
+    u.emigrants.resize(runs_.size());
+  }
+  return u;
+}
+
+void Archipelago::submit(std::uint32_t island, std::uint32_t generation, std::vector<Individual> offspring) {
+  IslandRun& run = runs_[island];
   std::vector<Candidate> batch;
-  std::unordered_map<IndividualId, Individual*> by_id;
-  for (auto& island : offspring)
-    for (auto& ind : island) {
-      batch.push_back({ind.id, ind.genome});
-      by_id.emplace(ind.id, &ind);
-    }
-  const std::vector<Result> results = evaluator_.evaluate(batch);
+  batch.reserve(offspring.size());
+  for (const Individual& ind : offspring) batch.push_back({ind.id, ind.genome});
+  run.offspring = std::move(offspring);
+  run.making = generation;
+  run.phase = Phase::evaluating;
+  evaluator_.submit(batch_tag(island, generation), std::move(batch));
+}
 
-  // reassemble by id: exactly one result per candidate
-  if (results.size() != batch.size())
-    throw std::runtime_error("evaluator returned " + std::to_string(results.size()) + " results for " +
-                             std::to_string(batch.size()) + " candidates");
-  std::unordered_map<IndividualId, const Result*> answered;
-  for (const Result& r : results) {
-    const auto it = by_id.find(r.id);
-    if (it == by_id.end()) throw std::runtime_error("evaluator returned unknown id " + id_name(r.id));
-    if (!answered.emplace(r.id, &r).second)
-      throw std::runtime_error("evaluator returned id " + id_name(r.id) + " twice");
-    it->second->fitness = r.fitness;
+void Archipelago::take(DoneBatch done) {
+  const auto island = static_cast<std::uint32_t>(done.tag & 0xffffffffu);
+  const auto generation = static_cast<std::uint32_t>(done.tag >> 32);
+  if (island >= runs_.size() || runs_[island].phase != Phase::evaluating || runs_[island].making != generation)
+    throw std::runtime_error("evaluator returned batch " + std::to_string(done.tag) + ", which is not in flight");
+  IslandRun& run = runs_[island];
+  std::vector<IndividualId> ids;
+  for (const Individual& ind : run.offspring) ids.push_back(ind.id);
+  const std::vector<Result> results = match_results(ids, std::move(done.results));
+
+  IslandPart part;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    run.offspring[k].fitness = results[k].fitness;
+    part.evaluations.push_back({run.offspring[k], results[k].worker, results[k].cost});
   }
+  if (generation == 0) {
+    run.island.population = std::move(run.offspring);
+    sort_by_rank(run.island.population);
+  } else {
+    survive(run.island, std::move(run.offspring), config_.algorithm);
+  }
+  run.offspring = {};
+  Unreported& u = unreported(generation);
+  if (migrates_at(generation, config_.migration))
+    u.emigrants[island] = choose_emigrants(run.island, config_.migration, config_.run.seed, generation);
+  u.parts[island] = std::move(part);
+  run.phase = Phase::survived;
+}
 
-  // in batch order, which is id order: island, then index
-  for (const auto& island : offspring)
-    for (const auto& ind : island) {
+bool Archipelago::owed_migrants_in(std::uint32_t island) const {
+  const std::uint32_t g = runs_[island].making;
+  if (!migrates_at(g, config_.migration)) return true;
+  const auto from = sources(config_.migration.topology, island, static_cast<std::uint32_t>(runs_.size()),
+                            config_.run.seed, g);
+  const Unreported& u = unreported_.at(g);
+  return std::all_of(from.begin(), from.end(), [&](std::uint32_t s) { return u.emigrants[s].has_value(); });
+}
+
+void Archipelago::advance() {
+  const auto n = static_cast<std::uint32_t>(runs_.size());
+  // finish: an island that survived takes the migrants it is owed, once all are in
+  for (std::uint32_t i = 0; i < n; ++i) {
+    IslandRun& run = runs_[i];
+    if (run.phase != Phase::survived || !owed_migrants_in(i)) continue;
+    const std::uint32_t g = run.making;
+    Unreported& u = unreported_.at(g);
+    if (migrates_at(g, config_.migration)) {
+      std::vector<Emigration> arrivals;
+      for (const std::uint32_t s : sources(config_.migration.topology, i, n, config_.run.seed, g))
+        arrivals.push_back({s, *u.emigrants[s]});
+      u.parts[i]->arrivals = receive(run.island, arrivals, config_.migration, config_.run.seed, g);
+    }
+    u.parts[i]->island = run.island;
+    ++u.finished;
+    run.finished = g;
+    run.phase = Phase::idle;
+  }
+  // breed: the next generation of every idle island, within bounds
+  for (std::uint32_t i = 0; i < n; ++i) {
+    IslandRun& run = runs_[i];
+    const std::uint32_t g = run.finished + 1;
+    if (run.phase != Phase::idle || g > last_ || g > generation_ + kLookAhead) continue;
+    submit(i, g, make_offspring(run.island, g, config_.algorithm, space_, config_.run.seed));
+  }
+}
+
+GenerationReport Archipelago::wait_for(std::uint32_t generation) {
+  for (;;) {
+    advance();
+    const auto u = unreported_.find(generation);
+    if (u != unreported_.end() && u->second.finished == runs_.size()) return report(generation);
+    take(evaluator_.next_done());
+  }
+}
+
+GenerationReport Archipelago::report(std::uint32_t generation) {
+  Unreported u = std::move(unreported_.at(generation));
+  unreported_.erase(generation);
+  GenerationReport report;
+  report.generation = generation;
+  islands_.clear();
+  for (auto& part : u.parts) {
+    for (const EvaluationRecord& e : part->evaluations) {
       ++evaluations_;
-      if (!ind.fitness.valid) ++invalid_;
-      if (!has_champion_ || ranks_above(ind, champion_)) {
-        champion_ = ind;
+      if (!e.individual.fitness.valid) ++invalid_;
+      if (!has_champion_ || ranks_above(e.individual, champion_)) {
+        champion_ = e.individual;
         has_champion_ = true;
       }
-      const Result& r = *answered.at(ind.id);
-      report.evaluations.push_back({ind, r.worker, r.cost});
     }
-}
-
-void Archipelago::finish(GenerationReport& report, const std::vector<std::vector<Individual>>& offspring) {
-  report.generation = generation_;
-  for (std::size_t i = 0; i < islands_.size(); ++i) {
-    const auto& population = islands_[i].population;
-    IslandStats s;
-    s.island = islands_[i].index;
-    s.best_id = population.front().id;
-    s.best = population.front().fitness;
-    double sum = 0.0;
-    std::size_t valid = 0;
-    for (const auto& m : population)
-      if (m.fitness.valid) sum += m.fitness.value, ++valid;
-    if (valid > 0) s.mean = sum / static_cast<double>(valid);
-    s.diversity = mean_pairwise_distance(population, space_);
-    s.evaluations = offspring[i].size();
-    s.invalid = static_cast<std::uint64_t>(std::count_if(
-        offspring[i].begin(), offspring[i].end(), [](const Individual& ind) { return !ind.fitness.valid; }));
-    report.islands.push_back(s);
+    report.islands.push_back(island_stats(part->island, part->evaluations, space_));
+    report.evaluations.insert(report.evaluations.end(), std::make_move_iterator(part->evaluations.begin()),
+                              std::make_move_iterator(part->evaluations.end()));
+    report.migrations.insert(report.migrations.end(), part->arrivals.begin(), part->arrivals.end());
+    islands_.push_back(std::move(part->island));
   }
+  generation_ = generation;
   report.evaluations_total = evaluations_;
   report.invalid_total = invalid_;
   report.champion_id = champion_.id;
   report.champion = champion_.fitness;
+  return report;
+}
+
+Archipelago::IslandRun Archipelago::island_at(const Island& island, std::uint32_t generation) {
+  IslandRun run;
+  run.island = island;
+  run.finished = generation;
+  return run;
+}
+
+void Archipelago::abandon() {
+  evaluator_.abandon();
+  unreported_.clear();
+  for (std::size_t i = 0; i < runs_.size(); ++i) runs_[i] = island_at(islands_[i], generation_);
 }
 
 ArchipelagoState Archipelago::state() const {
@@ -174,53 +246,9 @@ void Archipelago::restore(ArchipelagoState state) {
   generation_ = state.generation;
   evaluations_ = state.evaluations;
   invalid_ = state.invalid;
-}
-
-EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
-                       GenerationObserver* observer, std::span<const Genome> seeds, const Checkpoint* from,
-                       const std::function<bool()>& stop) {
-  Archipelago archipelago(config, space, evaluator);
-  std::vector<GenerationReport> history;
-  // the observers see a generation's evaluations; the history does not hoard them
-  const auto keep = [&](GenerationReport report) {
-    if (observer) observer->on_generation(report, archipelago);
-    report.evaluations = {};
-    history.push_back(std::move(report));
-  };
-  if (from) {
-    if (from->history.empty() || from->history.back().generation != from->archipelago.generation)
-      throw std::invalid_argument("the checkpoint's history does not end at its generation");
-    archipelago.restore(from->archipelago);
-    history = from->history;
-  } else {
-    keep(archipelago.initialize(seeds));
-  }
-  const std::uint64_t cap = config.run.max_evaluations;
-  bool stopped = false;
-  while (archipelago.generation() < static_cast<std::uint32_t>(config.run.generations)) {
-    if (cap > 0 && archipelago.evaluations() + archipelago.evaluations_per_generation() > cap) break;
-    if (stop && stop()) {
-      stopped = true;
-      break;
-    }
-    keep(archipelago.step());
-  }
-  EvolutionResult result = result_so_far({archipelago.state(), std::move(history)});
-  result.stopped = stopped;
-  return result;
-}
-
-EvolutionResult result_so_far(Checkpoint checkpoint) {
-  if (checkpoint.history.empty()) throw std::invalid_argument("the checkpoint has no generation");
-  EvolutionResult result;
-  result.invalid = checkpoint.history.back().invalid_total;
-  result.history = std::move(checkpoint.history);
-  for (const GenerationReport& g : result.history)
-    result.migrations.insert(result.migrations.end(), g.migrations.begin(), g.migrations.end());
-  result.champion = std::move(checkpoint.archipelago.champion);
-  result.islands = std::move(checkpoint.archipelago.islands);
-  result.evaluations = checkpoint.archipelago.evaluations;
-  return result;
+  unreported_.clear();
+  runs_.clear();
+  for (const Island& island : islands_) runs_.push_back(island_at(island, generation_));
 }
 
 }  // namespace springbok

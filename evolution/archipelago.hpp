@@ -1,15 +1,15 @@
-// The island model, driven generation by generation: every island breeds, all
-// offspring are evaluated in one batch, every island selects its survivors,
-// then migrants move when due. Pure and deterministic: the run depends only on
-// the config, the seed and the evaluator's results, never on timing or on how
-// the evaluator orders its answers.
+// The island model. Each island breeds its next generation as soon as its own
+// evaluations and the migrants it is owed are in, so the evaluator always has
+// work while any island has; generation g is reported once every island has
+// made it. Pure and deterministic: the run depends only on the config, the
+// seed and the evaluator's results, never on timing, on how the evaluator
+// orders its answers, nor on how far islands run ahead of each other.
 #pragma once
 
 #include <cstdint>
-#include <functional>
+#include <map>
 #include <optional>
 #include <span>
-#include <string>
 #include <vector>
 
 #include "evolution/config.hpp"
@@ -52,9 +52,10 @@ struct GenerationReport {
   Fitness champion;
 };
 
-// Everything an archipelago holds between generations: with the config, enough
-// to continue the run exactly as if it had not stopped (the random streams are
-// keyed by seed, island, generation and individual, so they hold no state).
+// Everything an archipelago holds at a reported generation: with the config,
+// enough to continue the run exactly as if it had not stopped (the random
+// streams are keyed by seed, island, generation and individual, so they hold
+// no state).
 struct ArchipelagoState {
   std::vector<Island> islands;
   Individual champion;
@@ -65,77 +66,81 @@ struct ArchipelagoState {
 
 class Archipelago {
  public:
+  // How many generations an island may run ahead of the last report: enough
+  // to keep the evaluator busy while the slowest island finishes, few enough
+  // to bound what the islands ahead hold.
+  static constexpr std::uint32_t kLookAhead = 8;
+
   // The config, space and evaluator must outlive the archipelago.
   Archipelago(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator);
 
-  // Generation 0: random genomes, except that `seeds` (valid genomes, checked)
-  // take the first places of island 0, then of island 1, and so on.
+  // Generation 0, reported: random genomes, except that `seeds` (valid
+  // genomes, checked) take the first places of island 0, then of island 1,
+  // and so on.
   GenerationReport initialize(std::span<const Genome> seeds = {});
 
-  // One generation on every island; initialize() first.
-  GenerationReport step();
+  // The next generation's report, once every island has made it; meanwhile
+  // the islands breed on up to generation `last` (and kLookAhead past the
+  // report). initialize() or restore() first.
+  GenerationReport next_generation(std::uint32_t last);
+  // The next generation with the islands in step: none runs ahead.
+  GenerationReport step() { return next_generation(generation_ + 1); }
+  // Drops what the islands made past the last report (a run that stops there).
+  void abandon();
 
+  // All as of the last report.
   std::uint32_t generation() const { return generation_; }
   std::uint64_t evaluations() const { return evaluations_; }
-  std::uint64_t evaluations_per_generation() const;
   const std::vector<Island>& islands() const { return islands_; }
   const Individual& champion() const { return champion_; }
-
   ArchipelagoState state() const;
   // Continues from a state taken from an archipelago of the same config;
   // throws std::invalid_argument when its islands do not fit the config.
   void restore(ArchipelagoState state);
 
  private:
-  // evaluates every island's offspring as one batch and stores each result by id
-  void evaluate(std::vector<std::vector<Individual>>& offspring, GenerationReport& report);
-  void finish(GenerationReport& report, const std::vector<std::vector<Individual>>& offspring);
+  enum class Phase { idle, evaluating, survived };   // survived: waiting for the migrants it is owed
+  // One island as it runs ahead of the reports.
+  struct IslandRun {
+    Island island;                       // as of generation `finished`
+    std::uint32_t finished = 0;
+    std::uint32_t making = 0;            // the generation of `offspring`
+    std::vector<Individual> offspring;
+    Phase phase = Phase::idle;
+  };
+  // What one island made at a generation, for that generation's report.
+  struct IslandPart {
+    std::vector<EvaluationRecord> evaluations;   // in id order
+    std::vector<MigrationRecord> arrivals;
+    Island island;                               // after survival and arrivals
+  };
+  struct Unreported {
+    std::vector<std::optional<IslandPart>> parts;                    // by island
+    std::vector<std::optional<std::vector<Individual>>> emigrants;   // by island, at a migration
+    std::size_t finished = 0;
+  };
+
+  static IslandRun island_at(const Island& island, std::uint32_t generation);   // idle, as of `generation`
+  Unreported& unreported(std::uint32_t generation);
+  void submit(std::uint32_t island, std::uint32_t generation, std::vector<Individual> offspring);
+  void take(DoneBatch done);          // an island's evaluations in: it survives
+  bool owed_migrants_in(std::uint32_t island) const;
+  void advance();                     // islands finish and breed as far as they may
+  GenerationReport wait_for(std::uint32_t generation);
+  GenerationReport report(std::uint32_t generation);
 
   const EvolutionConfig& config_;
   const GenomeSpace& space_;
   Evaluator& evaluator_;
+  std::vector<IslandRun> runs_;
+  std::map<std::uint32_t, Unreported> unreported_;
+  std::uint32_t last_ = 0;            // islands breed up to this generation
+  // as of the last report
   std::vector<Island> islands_;
   Individual champion_;
   bool has_champion_ = false;
   std::uint32_t generation_ = 0;
   std::uint64_t evaluations_ = 0, invalid_ = 0;
 };
-
-// A run stopped after a generation: the archipelago and every report so far
-// (without their evaluations).
-struct Checkpoint {
-  ArchipelagoState archipelago;
-  std::vector<GenerationReport> history;   // generation 0 first
-};
-
-struct EvolutionResult {
-  std::vector<GenerationReport> history;   // generation 0 first, without their evaluations
-  std::vector<MigrationRecord> migrations; // every generation's, in order
-  Individual champion;
-  std::vector<Island> islands;             // the final populations
-  std::uint64_t evaluations = 0, invalid = 0;
-  bool stopped = false;                    // ended early because `stop` said so
-};
-
-// What a run stopped at `checkpoint` has produced so far, as evolve() would
-// have returned it then.
-EvolutionResult result_so_far(Checkpoint checkpoint);
-
-class GenerationObserver {
- public:
-  virtual ~GenerationObserver() = default;
-  virtual void on_generation(const GenerationReport& report, const Archipelago& archipelago) = 0;
-};
-
-// The whole run: generation 0, then up to generation config.run.generations,
-// stopping early before a generation that would take the evaluations past
-// config.run.max_evaluations. From a checkpoint, the run goes on from the
-// checkpoint's generation (the observer sees only the new ones) and the
-// result's history starts with the checkpoint's. `stop`, asked before each
-// generation after the first, ends the run there when it returns true (a
-// signal to stop, say): the generation in flight is finished, not lost.
-EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
-                       GenerationObserver* observer = nullptr, std::span<const Genome> seeds = {},
-                       const Checkpoint* from = nullptr, const std::function<bool()>& stop = {});
 
 }  // namespace springbok

@@ -14,21 +14,6 @@ constexpr std::uint32_t kDestinationDraw = 0;
 constexpr std::uint32_t kEmigrantDraw = 1;
 constexpr std::uint32_t kReplacementDraw = 2;
 
-std::vector<Individual> choose_emigrants(const Island& island, const MigrationConfig& config,
-                                         std::uint64_t seed, std::uint32_t generation) {
-  const auto& population = island.population;   // sorted by rank
-  const auto n = std::min<std::size_t>(static_cast<std::size_t>(config.migrants), population.size());
-  if (config.emigrants == EmigrantPolicy::best)
-    return {population.begin(), population.begin() + static_cast<std::ptrdiff_t>(n)};
-  std::vector<std::size_t> order(population.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  Rng rng({seed, island.index, generation, kEmigrantDraw, Stream::migration});
-  shuffle(order, rng);
-  std::vector<Individual> chosen;
-  for (std::size_t i = 0; i < n; ++i) chosen.push_back(population[order[i]]);
-  return chosen;
-}
-
 // the worst resident (not an arrival of this migration); population.size() when none is left
 std::size_t worst_resident(const std::vector<Individual>& population, const std::vector<bool>& arrived) {
   std::size_t w = population.size();
@@ -70,41 +55,73 @@ std::vector<std::uint32_t> destinations(Topology topology, std::uint32_t from, s
   return to;
 }
 
+bool migrates_at(std::uint32_t generation, const MigrationConfig& config) {
+  return config.every > 0 && generation > 0 && generation % static_cast<std::uint32_t>(config.every) == 0;
+}
+
+std::vector<std::uint32_t> sources(Topology topology, std::uint32_t to, std::uint32_t islands, std::uint64_t seed,
+                                   std::uint32_t generation) {
+  std::vector<std::uint32_t> from;
+  for (std::uint32_t i = 0; i < islands; ++i) {
+    const auto d = destinations(topology, i, islands, seed, generation);
+    if (std::find(d.begin(), d.end(), to) != d.end()) from.push_back(i);
+  }
+  return from;
+}
+
+std::vector<Individual> choose_emigrants(const Island& island, const MigrationConfig& config,
+                                         std::uint64_t seed, std::uint32_t generation) {
+  const auto& population = island.population;   // sorted by rank
+  const auto n = std::min<std::size_t>(static_cast<std::size_t>(config.migrants), population.size());
+  if (config.emigrants == EmigrantPolicy::best)
+    return {population.begin(), population.begin() + static_cast<std::ptrdiff_t>(n)};
+  std::vector<std::size_t> order(population.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  Rng rng({seed, island.index, generation, kEmigrantDraw, Stream::migration});
+  shuffle(order, rng);
+  std::vector<Individual> chosen;
+  for (std::size_t i = 0; i < n; ++i) chosen.push_back(population[order[i]]);
+  return chosen;
+}
+
+std::vector<MigrationRecord> receive(Island& island, std::span<const Emigration> arrivals,
+                                     const MigrationConfig& config, std::uint64_t seed, std::uint32_t generation) {
+  std::vector<MigrationRecord> records;
+  auto& population = island.population;
+  std::vector<bool> arrived(population.size(), false);   // arrivals never replace each other
+  Rng replace_rng({seed, island.index, generation, kReplacementDraw, Stream::migration});
+  for (const Emigration& e : arrivals)
+    for (const Individual& migrant : e.migrants) {
+      const bool present = std::any_of(population.begin(), population.end(),
+                                        [&](const Individual& m) { return m.id == migrant.id; });
+      if (present) continue;
+      const std::size_t slot = config.replace == ReplacementPolicy::random ? random_resident(arrived, replace_rng)
+                                                                           : worst_resident(population, arrived);
+      if (slot == population.size()) continue;   // every place already taken by an arrival
+      if (config.replace == ReplacementPolicy::if_better && !ranks_above(migrant, population[slot])) continue;
+      records.push_back({generation, e.from, island.index, migrant.id, migrant.fitness, population[slot].id});
+      population[slot] = migrant;
+      arrived[slot] = true;
+    }
+  sort_by_rank(population);
+  return records;
+}
+
 std::vector<MigrationRecord> migrate(std::vector<Island>& islands, std::uint32_t generation,
                                      const MigrationConfig& config, std::uint64_t seed) {
   std::vector<MigrationRecord> records;
-  if (config.every <= 0 || generation % static_cast<std::uint32_t>(config.every) != 0) return records;
+  if (!migrates_at(generation, config)) return records;
   const auto n = static_cast<std::uint32_t>(islands.size());
-
   // 1. every island's emigrants, before anyone arrives
   std::vector<std::vector<Individual>> emigrants(n);
   for (std::uint32_t i = 0; i < n; ++i) emigrants[i] = choose_emigrants(islands[i], config, seed, generation);
-
   // 2. arrivals, destination by destination, sources in island order
-  std::vector<std::vector<std::uint32_t>> sources(n);
-  for (std::uint32_t from = 0; from < n; ++from)
-    for (const std::uint32_t to : destinations(config.topology, from, n, seed, generation))
-      sources[to].push_back(from);
   for (std::uint32_t to = 0; to < n; ++to) {
-    auto& population = islands[to].population;
-    std::vector<bool> arrived(population.size(), false);   // arrivals never replace each other
-    Rng replace_rng({seed, to, generation, kReplacementDraw, Stream::migration});
-    std::sort(sources[to].begin(), sources[to].end());
-    for (const std::uint32_t from : sources[to])
-      for (const Individual& migrant : emigrants[from]) {
-        const bool present = std::any_of(population.begin(), population.end(),
-                                          [&](const Individual& m) { return m.id == migrant.id; });
-        if (present) continue;
-        const std::size_t slot = config.replace == ReplacementPolicy::random
-                                     ? random_resident(arrived, replace_rng)
-                                     : worst_resident(population, arrived);
-        if (slot == population.size()) continue;   // every place already taken by an arrival
-        if (config.replace == ReplacementPolicy::if_better && !ranks_above(migrant, population[slot])) continue;
-        records.push_back({generation, from, to, migrant.id, migrant.fitness, population[slot].id});
-        population[slot] = migrant;
-        arrived[slot] = true;
-      }
-    sort_by_rank(population);
+    std::vector<Emigration> arrivals;
+    for (const std::uint32_t from : sources(config.topology, to, n, seed, generation))
+      arrivals.push_back({from, emigrants[from]});
+    const auto moved = receive(islands[to], arrivals, config, seed, generation);
+    records.insert(records.end(), moved.begin(), moved.end());
   }
   return records;
 }

@@ -1,11 +1,14 @@
 // Migration between islands: every `every` generations each island sends
 // copies of some members along the topology; each arrival replaces a member of
-// the destination by the replacement policy. As in pagmo, emigrants are chosen
-// from every island before any arrives, so the order in which islands are
-// visited does not matter. Every move is recorded.
+// the destination by the replacement policy. As in pagmo, an island's
+// emigrants are chosen when it has survived, before any migrant arrives, and
+// an island takes its arrivals in the order of their sources: so islands that
+// advance on their own (evolution/archipelago.hpp) migrate exactly as if they
+// moved in step. Every move is recorded.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "evolution/individual.hpp"
@@ -49,11 +52,34 @@ struct MigrationRecord {
 std::vector<std::uint32_t> destinations(Topology topology, std::uint32_t from, std::uint32_t islands,
                                         std::uint64_t seed, std::uint32_t generation);
 
-// Migrates when generation is a multiple of config.every; returns the moves
-// made. Arrivals replace residents only, never each other, so k migrants
-// replace the k worst residents under `worst`. A migrant whose id the
-// destination already holds is not sent (it would only duplicate itself), and
-// one refused by if_better is not recorded. Populations stay sorted by rank.
+// Whether migrants move at the end of `generation`: a multiple of `every`,
+// never generation 0.
+bool migrates_at(std::uint32_t generation, const MigrationConfig& config);
+
+// The islands that send to `to` at `generation`, in island order.
+std::vector<std::uint32_t> sources(Topology topology, std::uint32_t to, std::uint32_t islands, std::uint64_t seed,
+                                   std::uint32_t generation);
+
+// What `island` sends each of its destinations at `generation`.
+std::vector<Individual> choose_emigrants(const Island& island, const MigrationConfig& config, std::uint64_t seed,
+                                         std::uint32_t generation);
+
+// One source's emigrants.
+struct Emigration {
+  std::uint32_t from = 0;
+  std::vector<Individual> migrants;
+};
+
+// The arrivals into `island` at `generation`, sources in island order; returns
+// the moves made. Arrivals replace residents only, never each other, so k
+// migrants replace the k worst residents under `worst`. A migrant whose id
+// the island already holds is not taken (it would only duplicate itself), and
+// one refused by if_better is not recorded. The population stays sorted by rank.
+std::vector<MigrationRecord> receive(Island& island, std::span<const Emigration> arrivals,
+                                     const MigrationConfig& config, std::uint64_t seed, std::uint32_t generation);
+
+// Migrates every island when migrates_at(generation); returns the moves
+// made, destination by destination.
 std::vector<MigrationRecord> migrate(std::vector<Island>& islands, std::uint32_t generation,
                                      const MigrationConfig& config, std::uint64_t seed);
 

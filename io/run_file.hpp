@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "evolution/archipelago.hpp"
+#include "evolution/evolve.hpp"
 #include "evolution/config.hpp"
 #include "io/run_file_error.hpp"
 #include "io/run_history.hpp"

@@ -1,5 +1,5 @@
-// What the master measures of the work it hands out, per generation and in
-// total: the evaluation times the workers report, how busy their threads were,
+// What the master measures of the work it hands out, over a span of time (the
+// time between two generations' reports, or the whole run): the evaluation times the workers report, how busy their threads were,
 // and the master's own CPU time per evaluation and per message.
 #pragma once
 
@@ -15,9 +15,9 @@ struct DispatchStats {
   std::uint64_t requests = 0;        // messages with genomes sent
   std::uint64_t messages = 0;        // all messages sent and received
   std::uint64_t retries = 0;         // candidates sent again after an error result
-  std::uint64_t copies = 0;          // requests copied to an idle worker at the end of a batch
+  std::uint64_t copies = 0;          // requests copied to an idle worker when nothing was pending
   std::uint64_t errors = 0;          // candidates that threw on every attempt
-  double wall_s = 0.0;               // from the first request out to the last result in
+  double wall_s = 0.0;               // the span's length
   // thread-seconds spent simulating, summed over the evaluations (EvaluationCost)
   double thread_busy_s = 0.0;
   double master_cpu_s = 0.0;         // the master process's CPU time over the same span

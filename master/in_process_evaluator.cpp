@@ -2,7 +2,6 @@
 
 #include <omp.h>
 
-#include <chrono>
 
 namespace springbok::master {
 
@@ -12,16 +11,23 @@ InProcessEvaluator::InProcessEvaluator(const GenomeSpace& space, const FitnessCo
       threads_(options.threads > 0 ? options.threads : omp_get_max_threads()) {}
 
 std::vector<Result> InProcessEvaluator::evaluate(std::span<const Candidate> batch) {
-  const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = process_cpu_seconds();
   std::vector<Result> results = local_.evaluate(batch);
-  last_ = {};
-  last_.evaluations = results.size();
-  last_.threads = threads_;
-  for (const Result& r : results) last_.add_evaluation(r.cost);
-  last_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  last_.master_cpu_s = process_cpu_seconds() - cpu_start;
+  interval_.evaluations += results.size();
+  for (const Result& r : results) interval_.add_evaluation(r.cost);
   return results;
+}
+
+DispatchStats InProcessEvaluator::take_interval() {
+  const auto now = std::chrono::steady_clock::now();
+  const double cpu = process_cpu_seconds();
+  DispatchStats d = std::move(interval_);
+  d.threads = threads_;
+  d.wall_s = std::chrono::duration<double>(now - interval_start_).count();
+  d.master_cpu_s = cpu - interval_cpu_start_;
+  interval_ = {};
+  interval_start_ = now;
+  interval_cpu_start_ = cpu;
+  return d;
 }
 
 }  // namespace springbok::master

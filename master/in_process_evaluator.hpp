@@ -3,6 +3,8 @@
 // here, with the same statistics for the log.
 #pragma once
 
+#include <chrono>
+
 #include "evolution/evaluator.hpp"
 #include "master/dispatch_stats.hpp"
 
@@ -14,12 +16,16 @@ class InProcessEvaluator final : public Evaluator {
 
   std::vector<Result> evaluate(std::span<const Candidate> batch) override;
 
-  const DispatchStats& last() const { return last_; }
+  // What it simulated since the last call (or since it was made), over the
+  // wall time since then.
+  DispatchStats take_interval();
 
  private:
   LocalEvaluator local_;
   int threads_ = 1;  // the threads it simulates on
-  DispatchStats last_;
+  DispatchStats interval_;
+  std::chrono::steady_clock::time_point interval_start_ = std::chrono::steady_clock::now();
+  double interval_cpu_start_ = process_cpu_seconds();
 };
 
 }  // namespace springbok::master

@@ -66,61 +66,67 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
         w.threads = std::max(1, r.threads), w.host = r.host, w.simd = r.simd, w.lanes = lanes_of(r.simd);
     ++ready;
   }
-  total_.workers = last_.workers = static_cast<int>(workers_.size());
+  total_.workers = static_cast<int>(workers_.size());
   for (const WorkerInfo& w : workers_) threads_ += w.threads;
   total_.threads = threads_;
+  interval_start_ = std::chrono::steady_clock::now();
+  interval_cpu_start_ = process_cpu_seconds();
+  interval_traffic_start_ = endpoint_.traffic();
 }
 
-std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker, std::size_t batch_size) const {
+std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker) const {
   return request_size({workers_.size(), options_.in_flight, options_.target_request_s, seconds_per_candidate_},
-                      worker.threads, worker.lanes, batch_size);
+                      worker.threads, worker.lanes, slots_.size());
 }
 
-std::vector<std::size_t> MpiEvaluator::largest_first(std::span<const Candidate> batch) const {
+std::vector<IndividualId> MpiEvaluator::largest_first(std::span<const Candidate> batch) const {
   // every robot of a run is simulated for the same time: a step's cost is its cost
-  std::vector<std::pair<double, std::size_t>> sized;  // (cost, index)
-  for (std::size_t i = 0; i < batch.size(); ++i) {
+  std::vector<std::pair<double, IndividualId>> sized;  // (cost, id)
+  for (const Candidate& c : batch) {
     double size = 0;
     try {
-      const ModelSpec spec = space_->decode(batch[i].genome);
+      const ModelSpec spec = space_->decode(c.genome);
       size = step_cost(spec.springs.size(), spec.masses.size());
     } catch (const std::exception&) {
       // the worker will say what is wrong with it
     }
-    sized.push_back({size, i});
+    sized.push_back({size, c.id});
   }
   std::stable_sort(sized.begin(), sized.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<std::size_t> order;
-  for (const auto& [size, i] : sized) order.push_back(i);
+  std::vector<IndividualId> order;
+  for (const auto& [size, id] : sized) order.push_back(id);
   return order;
 }
 
-proto::EvaluationRequest MpiEvaluator::request_for(const Assignment& a, std::span<const Candidate> batch) const {
+proto::EvaluationRequest MpiEvaluator::request_for(const Assignment& a) const {
   proto::EvaluationRequest request;
   request.config_hash = config_hash_;
   request.request_id = a.request_id;
   request.kind = config_.genome.kind;
   request.fitness = config_.fitness;
-  for (const std::size_t i : a.items) request.candidates.push_back({batch[i].id, batch[i].genome});
+  for (const IndividualId id : a.ids) {
+    const Slot& slot = slots_.at(id);
+    request.candidates.push_back({id, batches_.at(slot.tag).candidates[slot.index].genome});
+  }
   return request;
 }
 
-void MpiEvaluator::send_work(std::span<const Candidate> batch) {
+void MpiEvaluator::send(std::size_t w, const Assignment& a) {
+  endpoint_.send(workers_[w].rank, proto::encode(request_for(a)));
+  ++interval_.requests;
+  if (a.copy) ++interval_.copies;
+}
+
+void MpiEvaluator::send_work() {
   for (std::size_t w = 0; w < workers_.size() && schedule_.pending(); ++w)
     while (schedule_.outstanding(w) < schedule_.in_flight_limit() && schedule_.pending())
-      if (auto a = schedule_.next_request(w, pack_size(workers_[w], batch.size()))) {
-        endpoint_.send(workers_[w].rank, proto::encode(request_for(*a, batch)));
-        ++last_.requests;
-      } else {
+      if (auto a = schedule_.next_request(w, pack_size(workers_[w])))
+        send(w, *a);
+      else
         break;   // what is pending has thrown on this worker
-      }
   if (schedule_.pending()) return;
   for (std::size_t w = 0; w < workers_.size(); ++w)
-    while (auto a = schedule_.next_copy(w)) {
-      endpoint_.send(workers_[w].rank, proto::encode(request_for(*a, batch)));
-      ++last_.requests;
-      ++last_.copies;
-    }
+    while (auto a = schedule_.next_copy(w)) send(w, *a);
 }
 
 std::pair<std::size_t, proto::EvaluationResult> MpiEvaluator::next_answer() {
@@ -136,100 +142,127 @@ std::pair<std::size_t, proto::EvaluationResult> MpiEvaluator::next_answer() {
   }
 }
 
-void MpiEvaluator::take(std::size_t w, const proto::EvaluationResult& answer,
-                        const std::unordered_map<IndividualId, std::size_t>& index_of,
-                        std::vector<std::optional<Result>>& results) {
+void MpiEvaluator::settle(const Slot& slot, Result result) {
+  Batch& batch = batches_.at(slot.tag);
+  const IndividualId id = result.id;
+  batch.results[slot.index] = std::move(result);
+  --batch.unsettled;
+  ++interval_.evaluations;
+  slots_.erase(id);   // last: `slot` may be the entry itself
+}
+
+void MpiEvaluator::take(std::size_t w, const proto::EvaluationResult& answer) {
   const int rank = workers_[w].rank;
   std::vector<AnswerItem> items;
-  if (!schedule_.late(answer.request_id))   // else its candidates are of an earlier batch: dropped below
-    for (const proto::CandidateResult& r : answer.results) {
-      const auto it = index_of.find(r.id);
-      if (it == index_of.end())
-        throw RankFailure(rank, "rank " + std::to_string(rank) + " answered for individual " + id_name(r.id) +
-                                    ", which it was not sent");
-      items.push_back({it->second, r.status == proto::EvaluationStatus::error});
-    }
-  std::vector<Decision> decisions;
+  for (const proto::CandidateResult& r : answer.results)
+    items.push_back({r.id, r.status == proto::EvaluationStatus::error});
+  std::vector<Decided> decisions;
   try {
     decisions = schedule_.answer(w, answer.request_id, items);
   } catch (const ScheduleError& e) {
     throw RankFailure(e.rank(), e.what());
   }
-  if (decisions.empty()) return;   // a late answer
-  if (!answer.results.empty()) {
+  const bool late = std::all_of(decisions.begin(), decisions.end(),
+                                [](const Decided& d) { return d.decision == Decision::superseded; });
+  if (!late && !answer.results.empty()) {
     // a running mean, weighted to the recent: evaluation times drift as bodies evolve
     const double per = answer.busy_s / static_cast<double>(answer.results.size());
     seconds_per_candidate_ = seconds_per_candidate_ > 0 ? 0.8 * seconds_per_candidate_ + 0.2 * per : per;
   }
   for (std::size_t k = 0; k < decisions.size(); ++k) {
     const proto::CandidateResult& r = answer.results[k];
-    const std::size_t i = items[k].item;
-    switch (decisions[k]) {
+    switch (decisions[k].decision) {
       case Decision::superseded:
       case Decision::waiting: break;
       case Decision::retried:
         spdlog::warn("evaluating {} threw on rank {}: {}; retrying on another worker", id_name(r.id), rank, r.cause);
-        ++last_.retries;
+        ++interval_.retries;
         break;
       case Decision::gave_up:
         spdlog::error("evaluating {} threw on ranks {}: {}; it counts as invalid", id_name(r.id),
-                      ranks_text(schedule_.failed_on(i)), r.cause);
-        ++last_.errors;
-        results[i] = Result{r.id, Fitness::invalid("evaluation threw on rank " + std::to_string(rank) + ": " + r.cause),
-                            {}, static_cast<std::uint32_t>(rank)};
+                      ranks_text(decisions[k].threw_on), r.cause);
+        ++interval_.errors;
+        settle(slots_.at(r.id), Result{r.id, Fitness::invalid("evaluation threw on rank " + std::to_string(rank) + ": " + r.cause),
+                                       {}, static_cast<std::uint32_t>(rank)});
         break;
-      case Decision::settled:
-        results[i] = Result{r.id, r.fitness, {r.steps, r.thread_s, r.lanes, r.lane_fill}, static_cast<std::uint32_t>(rank)};
-        last_.add_evaluation(results[i]->cost);
+      case Decision::settled: {
+        const EvaluationCost cost{r.steps, r.thread_s, r.lanes, r.lane_fill};
+        interval_.add_evaluation(cost);
+        settle(slots_.at(r.id), Result{r.id, r.fitness, cost, static_cast<std::uint32_t>(rank)});
         break;
+      }
     }
+  }
+}
+
+void MpiEvaluator::submit(std::uint64_t tag, std::vector<Candidate> batch) {
+  if (batches_.count(tag) > 0) throw std::logic_error("MpiEvaluator::submit: batch " + std::to_string(tag) + " is in flight");
+  const std::vector<IndividualId> order = largest_first(batch);
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    if (!slots_.emplace(batch[i].id, Slot{tag, i}).second)
+      throw std::logic_error("MpiEvaluator::submit: candidate " + id_name(batch[i].id) + " is in flight");
+  schedule_.add(order);
+  Batch& b = batches_[tag];
+  b.unsettled = batch.size();
+  b.results.resize(batch.size());
+  b.candidates = std::move(batch);
+  send_work();
+}
+
+DoneBatch MpiEvaluator::next_done() {
+  for (;;) {
+    for (auto it = batches_.begin(); it != batches_.end(); ++it)
+      if (it->second.unsettled == 0) {
+        DoneBatch done{it->first, {}};
+        for (auto& r : it->second.results) done.results.push_back(std::move(*r));
+        batches_.erase(it);
+        return done;
+      }
+    if (batches_.empty()) throw std::logic_error("MpiEvaluator::next_done with no batch submitted");
+    send_work();
+    if (!schedule_.in_flight()) throw std::logic_error("candidates are pending but no worker may take them");
+    const auto [w, answer] = next_answer();
+    take(w, answer);
   }
 }
 
 std::vector<Result> MpiEvaluator::evaluate(std::span<const Candidate> batch) {
-  const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = process_cpu_seconds();
-  const mpi::TrafficCounters traffic_start = endpoint_.traffic();
-  last_ = {};
-  last_.workers = static_cast<int>(workers_.size());
-  last_.threads = threads_;
+  if (!batches_.empty()) throw std::logic_error("MpiEvaluator::evaluate while batches are in flight");
+  submit(0, {batch.begin(), batch.end()});
+  return next_done().results;
+}
 
-  const std::size_t n = batch.size();
-  std::vector<std::optional<Result>> results(n);
-  std::unordered_map<IndividualId, std::size_t> index_of;
-  for (std::size_t i = 0; i < n; ++i) index_of.emplace(batch[i].id, i);
-  schedule_.begin(n, largest_first(batch));
-  while (!schedule_.settled()) {
-    send_work(batch);
-    if (!schedule_.in_flight()) throw std::logic_error("candidates are pending but no worker may take them");
-    const auto [w, answer] = next_answer();
-    take(w, answer, index_of, results);
-  }
-  // what is still out was copied and answered by another worker: its answer
-  // comes later and is dropped then
-  schedule_.end();
+void MpiEvaluator::abandon() {
+  // what is out is answered later, and dropped then
+  schedule_.abandon();
+  batches_.clear();
+  slots_.clear();
+}
 
-  last_.evaluations = n;
-  last_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  last_.master_cpu_s = process_cpu_seconds() - cpu_start;
-  last_.messages = (endpoint_.traffic().sent - traffic_start.sent) +
-                   (endpoint_.traffic().received - traffic_start.received);
-  total_.add(last_);
-  std::vector<Result> out;
-  out.reserve(n);
-  for (auto& r : results) out.push_back(std::move(*r));
-  return out;
+DispatchStats MpiEvaluator::take_interval() {
+  const auto now = std::chrono::steady_clock::now();
+  const double cpu = process_cpu_seconds();
+  const mpi::TrafficCounters& traffic = endpoint_.traffic();
+  DispatchStats d = std::move(interval_);
+  d.workers = static_cast<int>(workers_.size());
+  d.threads = threads_;
+  d.wall_s = std::chrono::duration<double>(now - interval_start_).count();
+  d.master_cpu_s = cpu - interval_cpu_start_;
+  d.messages = (traffic.sent - interval_traffic_start_.sent) + (traffic.received - interval_traffic_start_.received);
+  total_.add(d);
+  interval_ = {};
+  interval_start_ = now;
+  interval_cpu_start_ = cpu;
+  interval_traffic_start_ = traffic;
+  return d;
 }
 
 void MpiEvaluator::stop(const std::string& reason) {
   // drain: every worker answers what it holds before it is told to stop
-  while (schedule_.has_late()) {
+  abandon();
+  while (schedule_.in_flight()) {
     const auto [w, answer] = next_answer();
-    try {
-      if (!schedule_.answer(w, answer.request_id, {}).empty()) throw std::logic_error("an answer in flight at stop");
-    } catch (const ScheduleError& e) {
-      throw RankFailure(e.rank(), e.what());
-    }
+    take(w, answer);
   }
   const std::vector<char> message = proto::encode(proto::Stop{reason});
   for (const WorkerInfo& w : workers_) endpoint_.send(w.rank, message);

@@ -1,16 +1,19 @@
-// The master's side of distributed evaluation: an Evaluator that hands a
-// generation's candidates to the worker ranks and collects their results.
-// Self-scheduling: each worker holds up to `in_flight` requests (the next is
-// queued on the worker while it evaluates the current one) and gets a new one
-// as each answer comes in, so a slow worker never holds up the others. The
-// largest bodies go out first, so the generation ends on small ones. Which
-// worker gets what, copies and retries: master/schedule.hpp.
+// The master's side of distributed evaluation: an Evaluator that hands the
+// islands' batches to the worker ranks as they are submitted and collects
+// their results; any worker takes work from any batch. Self-scheduling: each
+// worker holds up to `in_flight` requests (the next is queued on the worker
+// while it evaluates the current one) and gets a new one as each answer comes
+// in, so a slow worker never holds up the others. Within a batch the largest
+// bodies go out first, so it ends on small ones. Which worker gets what,
+// copies and retries: master/schedule.hpp.
 // How many candidates a request holds: master/request_size.hpp. Results are
 // matched to candidates by id: the outcome does not depend on which worker
 // answered, or when.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -61,27 +64,45 @@ class MpiEvaluator final : public Evaluator {
   MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, const EvolutionConfig& config,
                const DispatchOptions& options = {});
 
+  // One batch on its own; nothing else may be in flight.
   std::vector<Result> evaluate(std::span<const Candidate> batch) override;
+  // Sends work out at once; next_done() returns batches as their last result comes in.
+  void submit(std::uint64_t tag, std::vector<Candidate> batch) override;
+  DoneBatch next_done() override;
+  void abandon() override;
 
-  // Tells every worker to stop; nothing is outstanding between evaluate() calls.
+  // Tells every worker to stop, once each has answered what it holds.
   void stop(const std::string& reason);
 
-  const DispatchStats& last() const { return last_; }     // of the last evaluate()
+  // What the workers did since the last call (or since they were set up),
+  // over the wall time since then; added to total().
+  DispatchStats take_interval();
   const DispatchStats& total() const { return total_; }
   const std::vector<WorkerInfo>& workers() const { return workers_; }
 
  private:
-  std::size_t pack_size(const WorkerInfo& worker, std::size_t batch_size) const;
-  // the batch's indices, the largest bodies first
-  std::vector<std::size_t> largest_first(std::span<const Candidate> batch) const;
-  proto::EvaluationRequest request_for(const Assignment& a, std::span<const Candidate> batch) const;
+  struct Batch {
+    std::vector<Candidate> candidates;
+    std::vector<std::optional<Result>> results;
+    std::size_t unsettled = 0;
+  };
+  struct Slot {            // where an unsettled candidate is
+    std::uint64_t tag = 0;
+    std::size_t index = 0;
+  };
+
+  std::size_t pack_size(const WorkerInfo& worker) const;
+  // the batch's ids, the largest bodies first
+  std::vector<IndividualId> largest_first(std::span<const Candidate> batch) const;
+  proto::EvaluationRequest request_for(const Assignment& a) const;
+  void send(std::size_t w, const Assignment& a);
   // requests, then copies, to every worker that may take one
-  void send_work(std::span<const Candidate> batch);
+  void send_work();
   // the next answer and the index of the worker that sent it
   std::pair<std::size_t, proto::EvaluationResult> next_answer();
-  // an answer's results into `results`, as the schedule decides
-  void take(std::size_t w, const proto::EvaluationResult& answer,
-            const std::unordered_map<IndividualId, std::size_t>& index_of, std::vector<std::optional<Result>>& results);
+  // an answer's results into their batches, as the schedule decides
+  void take(std::size_t w, const proto::EvaluationResult& answer);
+  void settle(const Slot& slot, Result result);
 
   mpi::Endpoint& endpoint_;
   std::vector<WorkerInfo> workers_;
@@ -92,7 +113,12 @@ class MpiEvaluator final : public Evaluator {
   Schedule schedule_;
   int threads_ = 0;                      // the workers' threads, summed
   double seconds_per_candidate_ = 0.0;   // running estimate from the workers' busy times
-  DispatchStats last_, total_;
+  std::map<std::uint64_t, Batch> batches_;               // submitted, not yet handed back
+  std::unordered_map<IndividualId, Slot> slots_;         // their unsettled candidates
+  DispatchStats interval_, total_;
+  std::chrono::steady_clock::time_point interval_start_;
+  double interval_cpu_start_ = 0.0;
+  mpi::TrafficCounters interval_traffic_start_;
 };
 
 }  // namespace springbok::master

@@ -10,22 +10,22 @@ Schedule::Schedule(std::vector<int> ranks, int in_flight, int max_attempts)
       max_attempts_(std::max(1, std::min<int>(max_attempts, static_cast<int>(ranks_.size())))),
       outstanding_(ranks_.size(), 0) {}
 
-void Schedule::begin(std::size_t count, std::span<const std::size_t> order) {
-  if (!settled()) throw std::logic_error("Schedule::begin before the last batch settled");
-  candidates_.assign(count, Candidate{});
-  unsettled_ = count;
-  pending_.assign(order.begin(), order.end());
+void Schedule::add(std::span<const IndividualId> ids) {
+  for (const IndividualId id : ids)
+    if (!candidates_.emplace(id, Candidate{}).second)
+      throw std::logic_error("Schedule::add: candidate " + id_name(id) + " is held already");
+  pending_.insert(pending_.end(), ids.begin(), ids.end());
 }
 
-bool Schedule::threw_on(std::size_t item, std::size_t w) const {
-  const auto& tried = candidates_[item].failed_on;
+bool Schedule::threw_on(IndividualId id, std::size_t w) const {
+  const auto& tried = candidates_.at(id).failed_on;
   return std::find(tried.begin(), tried.end(), ranks_[w]) != tried.end();
 }
 
 Assignment Schedule::send(std::size_t w, Request request, bool copy) {
-  Assignment a{next_request_++, request.items, copy};
+  Assignment a{next_request_++, request.ids, copy};
   ++outstanding_[w];
-  for (const std::size_t i : request.items) ++candidates_[i].copies;
+  for (const IndividualId id : request.ids) ++candidates_.at(id).copies;
   requests_.emplace(a.request_id, std::move(request));
   return a;
 }
@@ -33,17 +33,17 @@ Assignment Schedule::send(std::size_t w, Request request, bool copy) {
 std::optional<Assignment> Schedule::next_request(std::size_t w, std::size_t size) {
   if (outstanding_[w] >= in_flight_) return std::nullopt;
   Request request{w, {}, false};
-  for (auto it = pending_.begin(); it != pending_.end() && request.items.size() < size;) {
-    const bool retry = !candidates_[*it].failed_on.empty();
-    if ((retry && !request.items.empty()) || threw_on(*it, w)) {
+  for (auto it = pending_.begin(); it != pending_.end() && request.ids.size() < size;) {
+    const bool retry = !candidates_.at(*it).failed_on.empty();
+    if ((retry && !request.ids.empty()) || threw_on(*it, w)) {
       ++it;
       continue;
     }
-    request.items.push_back(*it);
+    request.ids.push_back(*it);
     it = pending_.erase(it);
     if (retry) break;
   }
-  if (request.items.empty()) return std::nullopt;
+  if (request.ids.empty()) return std::nullopt;
   return send(w, std::move(request), false);
 }
 
@@ -57,58 +57,73 @@ std::optional<Assignment> Schedule::next_copy(std::size_t w) {
     Request& original = requests_.at(oldest);
     original.copied = true;
     Request copy{w, {}, true};
-    for (const std::size_t i : original.items)
-      if (!candidates_[i].settled && !threw_on(i, w)) copy.items.push_back(i);
-    if (!copy.items.empty()) return send(w, std::move(copy), true);
+    for (const IndividualId id : original.ids)
+      if (!candidates_.at(id).settled && !threw_on(id, w)) copy.ids.push_back(id);
+    if (!copy.ids.empty()) return send(w, std::move(copy), true);
     // nothing of it left to copy: look at the next
   }
 }
 
-Decision Schedule::decide(std::size_t item, std::size_t w, bool threw) {
-  Candidate& c = candidates_[item];
-  --c.copies;
-  if (c.settled) return Decision::superseded;
-  if (threw) {
-    c.failed_on.push_back(ranks_[w]);
-    if (c.copies > 0) return Decision::waiting;
-    if (static_cast<int>(c.failed_on.size()) < max_attempts_) {
-      pending_.push_front(item);
-      return Decision::retried;
-    }
-  }
-  c.settled = true;
-  --unsettled_;
-  return threw ? Decision::gave_up : Decision::settled;
+bool Schedule::late(std::uint64_t request_id) const {
+  const auto found = requests_.find(request_id);
+  if (found == requests_.end()) return false;
+  return std::all_of(found->second.ids.begin(), found->second.ids.end(),
+                     [&](IndividualId id) { return candidates_.at(id).settled; });
 }
 
-std::vector<Decision> Schedule::answer(std::size_t w, std::uint64_t request_id, std::span<const AnswerItem> items) {
-  const auto unsent = [&] {
-    return ScheduleError(ranks_[w], "rank " + std::to_string(ranks_[w]) + " answered request " +
-                                        std::to_string(request_id) + ", which it was not sent");
-  };
-  if (const auto late = late_.find(request_id); late != late_.end()) {
-    if (late->second != w) throw unsent();
-    --outstanding_[w];
-    late_.erase(late);
-    return {};
+Decided Schedule::decide(IndividualId id, std::size_t w, bool threw) {
+  const auto found = candidates_.find(id);
+  Candidate& c = found->second;
+  --c.copies;
+  Decided d{Decision::superseded, {}};
+  if (!c.settled) {
+    if (threw) c.failed_on.push_back(ranks_[w]);
+    if (threw && c.copies > 0) return {Decision::waiting, {}};
+    if (threw && static_cast<int>(c.failed_on.size()) < max_attempts_) {
+      pending_.push_front(id);
+      return {Decision::retried, c.failed_on};
+    }
+    c.settled = true;
+    d = threw ? Decided{Decision::gave_up, c.failed_on} : Decided{Decision::settled, {}};
   }
+  if (c.copies == 0) candidates_.erase(found);
+  return d;
+}
+
+std::vector<Decided> Schedule::answer(std::size_t w, std::uint64_t request_id, std::span<const AnswerItem> items) {
+  const std::string rank = std::to_string(ranks_[w]);
   const auto found = requests_.find(request_id);
-  if (found == requests_.end() || found->second.worker != w || items.size() != found->second.items.size())
-    throw unsent();
+  if (found == requests_.end() || found->second.worker != w)
+    throw ScheduleError(ranks_[w], "rank " + rank + " answered request " + std::to_string(request_id) +
+                                       ", which it was not sent");
+  const std::vector<IndividualId>& held = found->second.ids;
+  if (items.size() != held.size())
+    throw ScheduleError(ranks_[w], "rank " + rank + " answered request " + std::to_string(request_id) + " with " +
+                                       std::to_string(items.size()) + " results for " +
+                                       std::to_string(held.size()) + " candidates");
   for (const AnswerItem& a : items)
-    if (std::find(found->second.items.begin(), found->second.items.end(), a.item) == found->second.items.end())
-      throw ScheduleError(ranks_[w], "rank " + std::to_string(ranks_[w]) + " answered request " +
-                                         std::to_string(request_id) + " for a candidate it did not hold");
+    if (std::find(held.begin(), held.end(), a.id) == held.end())
+      throw ScheduleError(ranks_[w], "rank " + rank + " answered for individual " + id_name(a.id) +
+                                         ", which it was not sent in request " + std::to_string(request_id));
+  std::vector<IndividualId> answered;
+  for (const AnswerItem& a : items) answered.push_back(a.id);
+  std::vector<IndividualId> sent = held;
+  std::sort(answered.begin(), answered.end());
+  std::sort(sent.begin(), sent.end());
+  if (answered != sent)
+    throw ScheduleError(ranks_[w], "rank " + rank + " answered request " + std::to_string(request_id) +
+                                       " for a candidate twice");
   requests_.erase(found);
   --outstanding_[w];
-  std::vector<Decision> decisions;
-  for (const AnswerItem& a : items) decisions.push_back(decide(a.item, w, a.threw));
+  std::vector<Decided> decisions;
+  for (const AnswerItem& a : items) decisions.push_back(decide(a.id, w, a.threw));
   return decisions;
 }
 
-void Schedule::end() {
-  for (const auto& [id, request] : requests_) late_.emplace(id, request.worker);
-  requests_.clear();
+void Schedule::abandon() {
+  for (const IndividualId id : pending_) candidates_.erase(id);
+  pending_.clear();
+  for (auto& [id, c] : candidates_) c.settled = true;
 }
 
 }  // namespace springbok::master

@@ -1,14 +1,17 @@
 // Which worker evaluates which candidate, as a state machine apart from MPI:
 // the master's MpiEvaluator sends what it says and feeds it what comes back.
+// Candidates are added batch by batch while earlier ones are still out, so a
+// worker never waits for a generation to end while another has work.
 //
 // A candidate is pending (waiting for a worker), out (held by one request or,
 // once copied, two), or settled (its result is in, or it threw on every try).
 // A request is in flight until its answer comes in; one still out when the
 // candidates it holds have settled (a copy that lost the race, or the
 // original a copy beat) is late, and its answer is dropped when it comes.
-// Events, one function each: a request is sent (next_request), a copy of
-// another worker's request is sent (next_copy), an answer comes in (answer;
-// a late one is dropped there, an error is retried there).
+// Events, one function each: candidates are added (add), a request is sent
+// (next_request), a copy of another worker's request is sent (next_copy), an
+// answer comes in (answer; a late one is dropped there, an error is retried
+// there).
 #pragma once
 
 #include <cstddef>
@@ -38,13 +41,13 @@ class ScheduleError : public std::runtime_error {
 
 struct Assignment {
   std::uint64_t request_id = 0;
-  std::vector<std::size_t> items;   // the candidates it holds (indices given to add())
+  std::vector<IndividualId> ids;   // the candidates it holds
   bool copy = false;
 };
 
 // One candidate's part of an answer.
 struct AnswerItem {
-  std::size_t item = 0;
+  IndividualId id = 0;
   bool threw = false;   // the evaluation threw on the worker (else it has a result)
 };
 
@@ -57,15 +60,20 @@ enum class Decision {
   gave_up,      // it threw on `max_attempts` workers: it counts as invalid
 };
 
+struct Decided {
+  Decision decision = Decision::settled;
+  std::vector<int> threw_on;   // retried or gave up: the ranks it threw on so far
+};
+
 class Schedule {
  public:
   // `ranks`: the workers' ranks; each holds up to `in_flight` requests; a
   // candidate that throws is tried on up to `max_attempts` different workers.
   Schedule(std::vector<int> ranks, int in_flight, int max_attempts);
 
-  // A new batch of `count` candidates (items 0 .. count-1), sent in the order
-  // `order` gives; the previous batch must be settled.
-  void begin(std::size_t count, std::span<const std::size_t> order);
+  // Candidates added: pending behind those already pending, in the order
+  // given. Throws std::logic_error for an id the schedule still holds.
+  void add(std::span<const IndividualId> ids);
 
   // Request sent: up to `size` pending candidates for worker `w`, when it may
   // hold another request and one is pending that it has not thrown on. A
@@ -74,29 +82,26 @@ class Schedule {
   // threw on.
   std::optional<Assignment> next_request(std::size_t w, std::size_t size);
 
-  // Copy sent: at the end of a batch (nothing pending) an idle worker `w`
-  // takes a copy of the oldest request another worker holds; whichever
-  // answers first counts (evaluations are deterministic). nullopt when there
-  // is none to copy.
+  // Copy sent: when nothing is pending, an idle worker `w` takes a copy of the
+  // oldest request another worker holds; whichever answers first counts
+  // (evaluations are deterministic). nullopt when there is none to copy.
   std::optional<Assignment> next_copy(std::size_t w);
 
-  // Answer in, from worker `w` (rank `rank`) to `request_id`: the decision
-  // for each of its items, in their order; empty for a late answer (dropped).
-  // Throws ScheduleError when it does not fit what was sent.
-  std::vector<Decision> answer(std::size_t w, std::uint64_t request_id, std::span<const AnswerItem> items);
+  // Answer in, from worker `w` to `request_id`: the decision for each of its
+  // items, in their order; every item superseded for a late answer. Throws
+  // ScheduleError when it does not fit what was sent.
+  std::vector<Decided> answer(std::size_t w, std::uint64_t request_id, std::span<const AnswerItem> items);
 
-  // Every candidate of the batch settled; its requests still out are late from here on.
-  bool settled() const { return unsettled_ == 0; }
-  void end();
+  // The candidates no longer wanted (the run stops): the pending ones are
+  // dropped, and the answers of those out will be superseded.
+  void abandon();
 
   bool pending() const { return !pending_.empty(); }
   bool in_flight() const { return !requests_.empty(); }
   int outstanding(std::size_t w) const { return outstanding_[w]; }
   int in_flight_limit() const { return in_flight_; }
-  bool has_late() const { return !late_.empty(); }
-  // an answer to it is late: its candidates belong to an earlier batch
-  bool late(std::uint64_t request_id) const { return late_.count(request_id) > 0; }
-  const std::vector<int>& failed_on(std::size_t item) const { return candidates_[item].failed_on; }
+  // an answer to it is late: every candidate it holds has settled
+  bool late(std::uint64_t request_id) const;
 
  private:
   struct Candidate {
@@ -106,22 +111,21 @@ class Schedule {
   };
   struct Request {
     std::size_t worker = 0;
-    std::vector<std::size_t> items;
+    std::vector<IndividualId> ids;
     bool copied = false;             // a copy went to an idle worker (or this is one)
   };
 
-  bool threw_on(std::size_t item, std::size_t w) const;
+  bool threw_on(IndividualId id, std::size_t w) const;
   Assignment send(std::size_t w, Request request, bool copy);
-  Decision decide(std::size_t item, std::size_t w, bool threw);
+  Decided decide(IndividualId id, std::size_t w, bool threw);
 
   std::vector<int> ranks_;
   int in_flight_, max_attempts_;
   std::uint64_t next_request_ = 1;
-  std::vector<Candidate> candidates_;
-  std::size_t unsettled_ = 0;
-  std::deque<std::size_t> pending_;
-  std::unordered_map<std::uint64_t, Request> requests_;
-  std::unordered_map<std::uint64_t, std::size_t> late_;   // request id -> worker
+  // held until settled and out of every request
+  std::unordered_map<IndividualId, Candidate> candidates_;
+  std::deque<IndividualId> pending_;
+  std::unordered_map<std::uint64_t, Request> requests_;    // in flight, late ones included
   std::vector<int> outstanding_;                           // requests held, late ones included
 };
 

@@ -1,16 +1,19 @@
 // The island GA as a whole: the same config and seed give the same run; the
 // thread count changes nothing; results are matched by id whatever order the
-// evaluator answers in; a planted diverging genome is counted invalid while the
+// evaluator answers in, and islands that run ahead of each other (their
+// batches answered in random order) make the same run as islands in step,
+// under every topology; a planted diverging genome is counted invalid while the
 // run goes on; on a rugged toy fitness the GA finds the optimum that random
 // search misses at the same budget.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <iostream>
+#include <random>
 #include <set>
 
 #include "core/primitives.hpp"
-#include "evolution/archipelago.hpp"
+#include "evolution/evolve.hpp"
 #include "evolution/gait_space.hpp"
 #include "evolution/genome_space.hpp"
 #include "fixtures.hpp"
@@ -71,7 +74,9 @@ TEST(Archipelago, RecordsIdsParentsAndCounts) {
       const Individual& ind = r.evaluations[e].individual;
       EXPECT_EQ(split_id(ind.id).generation, r.generation);
       EXPECT_EQ(ind.parents.empty(), r.generation == 0) << id_name(ind.id);
-      if (e > 0) EXPECT_LT(r.evaluations[e - 1].individual.id, ind.id);
+      if (e > 0) {
+        EXPECT_LT(r.evaluations[e - 1].individual.id, ind.id);
+      }
       EXPECT_GT(r.evaluations[e].cost.steps, 0u);
     }
     reported += r.evaluations.size();
@@ -277,6 +282,52 @@ TEST(ToyProblem, AfpoKeepsThePopulationAndAges) {
   EXPECT_TRUE(young);
   EXPECT_TRUE(old);
   EXPECT_EQ(evaluator.calls, 11);   // one batch per generation, all islands together
+}
+
+// Hands back one submitted batch at a time, drawn at random, evaluated alone:
+// islands whose batches come back early run ahead of the others, as with
+// workers of uneven speed.
+class OutOfOrderEvaluator final : public Evaluator {
+ public:
+  OutOfOrderEvaluator(Evaluator& inner, std::uint64_t seed) : inner_(inner), draw_(seed) {}
+  std::vector<Result> evaluate(std::span<const Candidate> batch) override { return inner_.evaluate(batch); }
+  void submit(std::uint64_t tag, std::vector<Candidate> batch) override {
+    kept_.emplace_back(tag, std::move(batch));
+    std::uint32_t lowest = ~0u, highest = 0;
+    for (const auto& [t, b] : kept_) lowest = std::min(lowest, generation_of(t)), highest = std::max(highest, generation_of(t));
+    widest_spread = std::max(widest_spread, highest - lowest);
+  }
+  DoneBatch next_done() override {
+    const std::size_t pick = std::uniform_int_distribution<std::size_t>(0, kept_.size() - 1)(draw_);
+    auto [tag, batch] = std::move(kept_[pick]);
+    kept_.erase(kept_.begin() + static_cast<std::ptrdiff_t>(pick));
+    return {tag, inner_.evaluate(batch)};
+  }
+  void abandon() override { kept_.clear(); }
+
+  std::uint32_t widest_spread = 0;   // generations between the islands most apart in flight
+
+ private:
+  static std::uint32_t generation_of(std::uint64_t tag) { return static_cast<std::uint32_t>(tag >> 32); }
+  Evaluator& inner_;
+  std::mt19937_64 draw_;
+  std::vector<std::pair<std::uint64_t, std::vector<Candidate>>> kept_;
+};
+
+TEST(ToyProblem, IslandsRunningAheadMakeTheSameRunAsIslandsInStep) {
+  for (const Topology topology : {Topology::ring, Topology::fully_connected, Topology::random}) {
+    Toy t = toy(Algorithm::ga, 3);
+    t.config.run.max_evaluations = 0;
+    t.config.run.generations = 30;
+    t.config.migration.every = 3;
+    t.config.migration.topology = topology;
+    test::ToyEvaluator toy_evaluator(t.config.genome);
+    const std::string in_step = test::fingerprint(evolve(t.config, *t.space, toy_evaluator));
+    OutOfOrderEvaluator shuffled(toy_evaluator, 11);
+    EXPECT_EQ(in_step, test::fingerprint(evolve(t.config, *t.space, shuffled)));
+    EXPECT_GE(shuffled.widest_spread, 2u) << "islands did not run ahead: the test shows nothing";
+    EXPECT_LE(shuffled.widest_spread, Archipelago::kLookAhead);
+  }
 }
 
 TEST(ToyProblem, MaxEvaluationsStopsBeforeTheBudgetIsPassed) {

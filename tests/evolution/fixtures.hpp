@@ -12,7 +12,7 @@
 
 #include "core/model_spec.hpp"
 #include "core/primitives.hpp"
-#include "evolution/archipelago.hpp"
+#include "evolution/evolve.hpp"
 #include "evolution/config.hpp"
 #include "evolution/evaluator.hpp"
 #include "evolution/genome.hpp"
