@@ -29,17 +29,21 @@ namespace {
 
 using namespace springbok;
 
-// answers each candidate after `seconds`, with a fitness made from its id
+// answers each candidate after `seconds`, with a fitness made from its id; the
+// time it reports is the time it slept (a sleep overruns on a loaded machine,
+// and that is the worker's time, not the master's)
 worker::BatchFunctionFactory sleeping(double seconds) {
   return [seconds](const EvolutionConfig&, int) -> worker::BatchFunction {
     return [seconds](std::span<const Candidate> batch) {
       std::vector<Result> out;
       for (const Candidate& c : batch) {
+        const auto start = std::chrono::steady_clock::now();
         if (seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+        const double slept = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         Fitness f;
         f.valid = true;
         f.value = static_cast<double>(c.id % 1000);
-        out.push_back({c.id, f, {1, seconds}});
+        out.push_back({c.id, f, {1, slept}});
       }
       return out;
     };

@@ -44,7 +44,8 @@ class Evaluator {
   virtual std::vector<Result> evaluate(std::span<const Candidate> batch) = 0;
 
   // Batches in flight side by side, each under the caller's `tag` (distinct
-  // among those submitted and not yet done). By default a batch is kept until
+  // among those submitted and not yet done; where an evaluator has the
+  // choice, it serves the batch of the lowest tag first). By default a batch is kept until
   // next_done(), which evaluates every batch kept as one (side by side in
   // this process) and hands them back one by one, in the order submitted; an
   // evaluator with workers of its own overrides both and starts at once.

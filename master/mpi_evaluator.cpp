@@ -201,7 +201,7 @@ void MpiEvaluator::submit(std::uint64_t tag, std::vector<Candidate> batch) {
   for (std::size_t i = 0; i < batch.size(); ++i)
     if (!slots_.emplace(batch[i].id, Slot{tag, i}).second)
       throw std::logic_error("MpiEvaluator::submit: candidate " + id_name(batch[i].id) + " is in flight");
-  schedule_.add(order);
+  schedule_.add(order, tag);   // the lowest tag first: the islands behind catch up
   Batch& b = batches_[tag];
   b.unsettled = batch.size();
   b.results.resize(batch.size());

@@ -1,6 +1,7 @@
 #include "master/schedule.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 namespace springbok::master {
 
@@ -10,11 +11,13 @@ Schedule::Schedule(std::vector<int> ranks, int in_flight, int max_attempts)
       max_attempts_(std::max(1, std::min<int>(max_attempts, static_cast<int>(ranks_.size())))),
       outstanding_(ranks_.size(), 0) {}
 
-void Schedule::add(std::span<const IndividualId> ids) {
+void Schedule::add(std::span<const IndividualId> ids, std::uint64_t priority) {
   for (const IndividualId id : ids)
-    if (!candidates_.emplace(id, Candidate{}).second)
+    if (!candidates_.emplace(id, Candidate{priority, false, 0, {}}).second)
       throw std::logic_error("Schedule::add: candidate " + id_name(id) + " is held already");
-  pending_.insert(pending_.end(), ids.begin(), ids.end());
+  auto at = pending_.end();
+  while (at != pending_.begin() && candidates_.at(*std::prev(at)).priority > priority) --at;
+  pending_.insert(at, ids.begin(), ids.end());
 }
 
 bool Schedule::threw_on(IndividualId id, std::size_t w) const {

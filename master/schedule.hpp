@@ -71,9 +71,10 @@ class Schedule {
   // candidate that throws is tried on up to `max_attempts` different workers.
   Schedule(std::vector<int> ranks, int in_flight, int max_attempts);
 
-  // Candidates added: pending behind those already pending, in the order
-  // given. Throws std::logic_error for an id the schedule still holds.
-  void add(std::span<const IndividualId> ids);
+  // Candidates added, pending in the order given: behind those pending of the
+  // same or a lower `priority` (lower goes first), ahead of the others.
+  // Throws std::logic_error for an id the schedule still holds.
+  void add(std::span<const IndividualId> ids, std::uint64_t priority = 0);
 
   // Request sent: up to `size` pending candidates for worker `w`, when it may
   // hold another request and one is pending that it has not thrown on. A
@@ -105,6 +106,7 @@ class Schedule {
 
  private:
   struct Candidate {
+    std::uint64_t priority = 0;
     bool settled = false;
     int copies = 0;                  // requests in flight holding it
     std::vector<int> failed_on;      // ranks it threw on

@@ -85,6 +85,7 @@ COMMANDS = [
      "cross-builds the core for aarch64 and runs its tests under QEMU (minutes)"),
     (r"^build/springbok bench( --json)?\b", "slow", "a benchmark (~90 s; one target ~50 s)"),
     (r"^build/springbok_benchmarks", "slow", "Google Benchmark over every row (minutes)"),
+    (r"bench/dispatch_islands\.sh", "slow", "nine dispatch-bench runs a worker count (~1 min each)"),
     (r"\bbench\.json\b", "slow", "reads bench.json of `build/springbok bench --json`"),
     (r"study --threads 2 --out accuracy", "slow",
      "the whole accuracy study (~40 s; 3.5 min on a loaded machine)"),

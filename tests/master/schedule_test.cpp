@@ -1,6 +1,6 @@
 // The dispatch schedule's events, without MPI: requests fill each worker up to
 // its limit in the order given, and candidates added while others are out
-// queue behind them; a candidate that throws is retried alone, never on a
+// queue behind them, unless their priority puts them ahead; a candidate that throws is retried alone, never on a
 // worker it threw on, and counts as invalid after its last try; when nothing
 // is pending an idle worker copies the oldest request, the first answer
 // counts and the other is dropped, late or not; an answer that does not fit
@@ -47,6 +47,19 @@ TEST(Schedule, RequestsFillEachWorkerUpToItsLimitInTheOrderGiven) {
   EXPECT_FALSE(s.in_flight());
   s.add(std::vector<IndividualId>{13});   // settled and out of every request: free again
   EXPECT_TRUE(s.pending());
+}
+
+TEST(Schedule, ALowerPriorityNumberGoesFirst) {
+  Schedule s({1}, 3, 1);
+  s.add(std::vector<IndividualId>{30, 31}, 3);
+  s.add(std::vector<IndividualId>{10}, 1);
+  s.add(std::vector<IndividualId>{32}, 3);
+  s.add(std::vector<IndividualId>{11}, 1);
+  const auto a = s.next_request(0, 2), b = s.next_request(0, 2), c = s.next_request(0, 2);
+  ASSERT_TRUE(a && b && c);
+  EXPECT_EQ(a->ids, (std::vector<IndividualId>{10, 11}));
+  EXPECT_EQ(b->ids, (std::vector<IndividualId>{30, 31}));
+  EXPECT_EQ(c->ids, (std::vector<IndividualId>{32}));
 }
 
 TEST(Schedule, AThrownCandidateIsRetriedAloneElsewhereThenGivenUp) {
