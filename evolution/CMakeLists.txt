@@ -21,6 +21,7 @@ add_library(springbok_evolution
   migration.cpp
   archipelago.cpp
   evolve.cpp
+  migrant_exchange.cpp
   config.cpp
   toml_reader.cpp
   config_file.cpp

@@ -21,7 +21,8 @@ double mean_pairwise_distance(const std::vector<Individual>& population, const G
   return pairs == 0 ? 0.0 : sum / static_cast<double>(pairs);
 }
 
-// an island's batch at a generation, as the evaluator tags it
+// an island's batch at a generation, as the evaluator tags it: the evaluator
+// serves the lowest tag first, so the islands behind catch up
 std::uint64_t batch_tag(std::uint32_t island, std::uint32_t generation) {
   return (static_cast<std::uint64_t>(generation) << 32) | island;
 }
@@ -47,10 +48,15 @@ IslandStats island_stats(const Island& island, const std::vector<EvaluationRecor
 
 }  // namespace
 
-Archipelago::Archipelago(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator)
-    : config_(config), space_(space), evaluator_(evaluator) {
+Archipelago::Archipelago(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
+                         IslandGroup group, MigrantExchange* exchange)
+    : config_(config), space_(space), evaluator_(evaluator), exchange_(exchange) {
   if (auto problem = validate(config))
     throw std::invalid_argument(problem->field + ": " + problem->problem);
+  const auto n = static_cast<std::uint32_t>(config.run.islands);
+  if (const std::string problem = check_group(group, n); !problem.empty()) throw std::invalid_argument(problem);
+  if (group.count > 1 && !exchange) throw std::invalid_argument("a run split into groups needs a migrant exchange");
+  range_ = islands_of(group, n);
 }
 
 GenerationReport Archipelago::initialize(std::span<const Genome> seeds) {
@@ -67,11 +73,11 @@ GenerationReport Archipelago::initialize(std::span<const Genome> seeds) {
   runs_.assign(n_islands, IslandRun{});
   unreported_.clear();
   last_ = 0;
-  for (std::uint32_t i = 0; i < n_islands; ++i) {
+  for (std::uint32_t i = 0; i < n_islands; ++i) runs_[i].island.index = i;
+  for (std::uint32_t i = range_.first; i < range_.end; ++i) {
     std::vector<Individual> members = initial_population(i, population, space_, config_.run.seed);
     for (std::size_t m = 0; m < population; ++m)
       if (const std::size_t s = i * population + m; s < seeds.size()) members[m].genome = seeds[s];
-    runs_[i].island.index = i;
     submit(i, 0, std::move(members));
   }
   return wait_for(0);
@@ -108,7 +114,7 @@ void Archipelago::submit(std::uint32_t island, std::uint32_t generation, std::ve
 void Archipelago::take(DoneBatch done) {
   const auto island = static_cast<std::uint32_t>(done.tag & 0xffffffffu);
   const auto generation = static_cast<std::uint32_t>(done.tag >> 32);
-  if (island >= runs_.size() || runs_[island].phase != Phase::evaluating || runs_[island].making != generation)
+  if (!range_.contains(island) || runs_[island].phase != Phase::evaluating || runs_[island].making != generation)
     throw std::runtime_error("evaluator returned batch " + std::to_string(done.tag) + ", which is not in flight");
   IslandRun& run = runs_[island];
   std::vector<IndividualId> ids;
@@ -128,25 +134,46 @@ void Archipelago::take(DoneBatch done) {
   }
   run.offspring = {};
   Unreported& u = unreported(generation);
-  if (migrates_at(generation, config_.migration))
+  if (migrates_at(generation, config_.migration)) {
     u.emigrants[island] = choose_emigrants(run.island, config_.migration, config_.run.seed, generation);
+    const auto to = destinations(config_.migration.topology, island, static_cast<std::uint32_t>(runs_.size()),
+                                 config_.run.seed, generation);
+    if (std::any_of(to.begin(), to.end(), [&](std::uint32_t d) { return !range_.contains(d); }))
+      exchange_->post(island, generation, *u.emigrants[island]);
+  }
   u.parts[island] = std::move(part);
   run.phase = Phase::survived;
 }
 
-bool Archipelago::owed_migrants_in(std::uint32_t island) const {
+const std::optional<std::vector<Individual>>& Archipelago::emigrants_of(std::uint32_t source,
+                                                                        std::uint32_t generation) {
+  auto& emigrants = unreported_.at(generation).emigrants[source];
+  if (!emigrants && !range_.contains(source)) {
+    emigrants = exchange_->fetch(source, generation);
+    // asynchronous: what has not come by now is not waited for
+    if (!emigrants && !exchange_->waits()) emigrants.emplace();
+  }
+  return emigrants;
+}
+
+bool Archipelago::owed_migrants_in(std::uint32_t island) {
   const std::uint32_t g = runs_[island].making;
   if (!migrates_at(g, config_.migration)) return true;
   const auto from = sources(config_.migration.topology, island, static_cast<std::uint32_t>(runs_.size()),
                             config_.run.seed, g);
-  const Unreported& u = unreported_.at(g);
-  return std::all_of(from.begin(), from.end(), [&](std::uint32_t s) { return u.emigrants[s].has_value(); });
+  return std::all_of(from.begin(), from.end(), [&](std::uint32_t s) { return emigrants_of(s, g).has_value(); });
+}
+
+bool Archipelago::evaluating() const {
+  for (std::uint32_t i = range_.first; i < range_.end; ++i)
+    if (runs_[i].phase == Phase::evaluating) return true;
+  return false;
 }
 
 void Archipelago::advance() {
   const auto n = static_cast<std::uint32_t>(runs_.size());
   // finish: an island that survived takes the migrants it is owed, once all are in
-  for (std::uint32_t i = 0; i < n; ++i) {
+  for (std::uint32_t i = range_.first; i < range_.end; ++i) {
     IslandRun& run = runs_[i];
     if (run.phase != Phase::survived || !owed_migrants_in(i)) continue;
     const std::uint32_t g = run.making;
@@ -163,7 +190,7 @@ void Archipelago::advance() {
     run.phase = Phase::idle;
   }
   // breed: the next generation of every idle island, within bounds
-  for (std::uint32_t i = 0; i < n; ++i) {
+  for (std::uint32_t i = range_.first; i < range_.end; ++i) {
     IslandRun& run = runs_[i];
     const std::uint32_t g = run.finished + 1;
     if (run.phase != Phase::idle || g > last_ || g > generation_ + kLookAhead) continue;
@@ -175,8 +202,13 @@ GenerationReport Archipelago::wait_for(std::uint32_t generation) {
   for (;;) {
     advance();
     const auto u = unreported_.find(generation);
-    if (u != unreported_.end() && u->second.finished == runs_.size()) return report(generation);
-    take(evaluator_.next_done());
+    if (u != unreported_.end() && u->second.finished == range_.size()) return report(generation);
+    if (evaluating())
+      take(evaluator_.next_done());
+    else if (exchange_)
+      exchange_->idle();   // every island waits for migrants from another job
+    else
+      throw std::logic_error("Archipelago: islands wait for migrants no one sends");
   }
 }
 
@@ -186,7 +218,8 @@ GenerationReport Archipelago::report(std::uint32_t generation) {
   GenerationReport report;
   report.generation = generation;
   islands_.clear();
-  for (auto& part : u.parts) {
+  for (std::uint32_t i = range_.first; i < range_.end; ++i) {
+    auto& part = u.parts[i];
     for (const EvaluationRecord& e : part->evaluations) {
       ++evaluations_;
       if (!e.individual.fitness.valid) ++invalid_;
@@ -219,7 +252,7 @@ Archipelago::IslandRun Archipelago::island_at(const Island& island, std::uint32_
 void Archipelago::abandon() {
   evaluator_.abandon();
   unreported_.clear();
-  for (std::size_t i = 0; i < runs_.size(); ++i) runs_[i] = island_at(islands_[i], generation_);
+  for (std::uint32_t i = range_.first; i < range_.end; ++i) runs_[i] = island_at(islands_[i - range_.first], generation_);
 }
 
 ArchipelagoState Archipelago::state() const {
@@ -227,13 +260,14 @@ ArchipelagoState Archipelago::state() const {
 }
 
 void Archipelago::restore(ArchipelagoState state) {
-  if (state.islands.size() != static_cast<std::size_t>(config_.run.islands))
-    throw std::invalid_argument("the state has " + std::to_string(state.islands.size()) +
-                                " islands, the config " + std::to_string(config_.run.islands));
-  for (std::size_t i = 0; i < state.islands.size(); ++i) {
-    const Island& island = state.islands[i];
-    if (island.index != i || island.population.empty())
-      throw std::invalid_argument("island " + std::to_string(i) + " of the state is malformed");
+  if (state.islands.size() != range_.size())
+    throw std::invalid_argument("the state has " + std::to_string(state.islands.size()) + " islands, the " +
+                                (range_.size() == static_cast<std::uint32_t>(config_.run.islands) ? "config " : "group ") +
+                                std::to_string(range_.size()));
+  for (std::size_t k = 0; k < state.islands.size(); ++k) {
+    const Island& island = state.islands[k];
+    if (island.index != range_.first + k || island.population.empty())
+      throw std::invalid_argument("island " + std::to_string(range_.first + k) + " of the state is malformed");
     for (const Individual& ind : island.population)
       if (auto problem = space_.check(ind.genome); !problem.empty())
         throw std::invalid_argument("individual " + id_name(ind.id) + " of the state: " + problem);
@@ -247,8 +281,9 @@ void Archipelago::restore(ArchipelagoState state) {
   evaluations_ = state.evaluations;
   invalid_ = state.invalid;
   unreported_.clear();
-  runs_.clear();
-  for (const Island& island : islands_) runs_.push_back(island_at(island, generation_));
+  runs_.assign(static_cast<std::size_t>(config_.run.islands), IslandRun{});
+  for (std::uint32_t i = 0; i < runs_.size(); ++i) runs_[i].island.index = i;
+  for (const Island& island : islands_) runs_[island.index] = island_at(island, generation_);
 }
 
 }  // namespace springbok

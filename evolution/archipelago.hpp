@@ -1,7 +1,9 @@
 // The island model. Each island breeds its next generation as soon as its own
 // evaluations and the migrants it is owed are in, so the evaluator always has
 // work while any island has; generation g is reported once every island has
-// made it. Pure and deterministic: the run depends only on the config, the
+// made it. A run split over several jobs evolves one group of the islands
+// here, the migrants to and from the others' going through a MigrantExchange
+// (evolution/migrant_exchange.hpp); its reports and state are its group's. Pure and deterministic: the run depends only on the config, the
 // seed and the evaluator's results, never on timing, on how the evaluator
 // orders its answers, nor on how far islands run ahead of each other.
 #pragma once
@@ -15,6 +17,7 @@
 #include "evolution/config.hpp"
 #include "evolution/evaluator.hpp"
 #include "evolution/individual.hpp"
+#include "evolution/migrant_exchange.hpp"
 #include "evolution/migration.hpp"
 
 namespace springbok {
@@ -71,8 +74,10 @@ class Archipelago {
   // to bound what the islands ahead hold.
   static constexpr std::uint32_t kLookAhead = 8;
 
-  // The config, space and evaluator must outlive the archipelago.
-  Archipelago(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator);
+  // The config, space, evaluator and exchange must outlive the archipelago;
+  // a group of more than one needs an exchange.
+  Archipelago(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
+              IslandGroup group = {}, MigrantExchange* exchange = nullptr);
 
   // Generation 0, reported: random genomes, except that `seeds` (valid
   // genomes, checked) take the first places of island 0, then of island 1,
@@ -88,7 +93,8 @@ class Archipelago {
   // Drops what the islands made past the last report (a run that stops there).
   void abandon();
 
-  // All as of the last report.
+  // All as of the last report; islands() are the group's.
+  const IslandRange& range() const { return range_; }
   std::uint32_t generation() const { return generation_; }
   std::uint64_t evaluations() const { return evaluations_; }
   const std::vector<Island>& islands() const { return islands_; }
@@ -124,7 +130,10 @@ class Archipelago {
   Unreported& unreported(std::uint32_t generation);
   void submit(std::uint32_t island, std::uint32_t generation, std::vector<Individual> offspring);
   void take(DoneBatch done);          // an island's evaluations in: it survives
-  bool owed_migrants_in(std::uint32_t island) const;
+  // the emigrants of `source` at `generation`, fetched from the exchange for another job's island
+  const std::optional<std::vector<Individual>>& emigrants_of(std::uint32_t source, std::uint32_t generation);
+  bool owed_migrants_in(std::uint32_t island);
+  bool evaluating() const;
   void advance();                     // islands finish and breed as far as they may
   GenerationReport wait_for(std::uint32_t generation);
   GenerationReport report(std::uint32_t generation);
@@ -132,11 +141,13 @@ class Archipelago {
   const EvolutionConfig& config_;
   const GenomeSpace& space_;
   Evaluator& evaluator_;
-  std::vector<IslandRun> runs_;
+  IslandRange range_;
+  MigrantExchange* exchange_;
+  std::vector<IslandRun> runs_;            // by island; the group's only are used
   std::map<std::uint32_t, Unreported> unreported_;
   std::uint32_t last_ = 0;            // islands breed up to this generation
   // as of the last report
-  std::vector<Island> islands_;
+  std::vector<Island> islands_;            // the group's, first to last
   Individual champion_;
   bool has_champion_ = false;
   std::uint32_t generation_ = 0;

@@ -20,8 +20,8 @@ std::uint32_t last_generation(const EvolutionConfig& config) {
 
 EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
                        GenerationObserver* observer, std::span<const Genome> seeds, const Checkpoint* from,
-                       const std::function<bool()>& stop) {
-  Archipelago archipelago(config, space, evaluator);
+                       const std::function<bool()>& stop, const SplitRun& split) {
+  Archipelago archipelago(config, space, evaluator, split.group, split.exchange);
   std::vector<GenerationReport> history;
   // the observers see a generation's evaluations; the history does not hoard them
   const auto keep = [&](GenerationReport report) {

@@ -43,7 +43,13 @@ class GenerationObserver {
   virtual void on_generation(const GenerationReport& report, const Archipelago& archipelago) = 0;
 };
 
-// The whole run: generation 0, then up to last_generation(config). From a
+// One job's share of a run split over several (evolution/migrant_exchange.hpp).
+struct SplitRun {
+  IslandGroup group;
+  MigrantExchange* exchange = nullptr;   // needed for more than one group
+};
+
+// The whole run (or `split`'s group of it): generation 0, then up to last_generation(config). From a
 // checkpoint, the run goes on from the checkpoint's generation (the observer
 // sees only the new ones) and the result's history starts with the
 // checkpoint's. `stop`, asked after each report but the last, ends the run
@@ -52,6 +58,7 @@ class GenerationObserver {
 // past it is dropped.
 EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
                        GenerationObserver* observer = nullptr, std::span<const Genome> seeds = {},
-                       const Checkpoint* from = nullptr, const std::function<bool()>& stop = {});
+                       const Checkpoint* from = nullptr, const std::function<bool()>& stop = {},
+                       const SplitRun& split = {});
 
 }  // namespace springbok

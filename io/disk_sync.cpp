@@ -19,4 +19,28 @@ void sync_to_disk(const std::filesystem::path& path, const std::string& owner) {
                              ")");
 }
 
+void replace_durably(const std::string& path, const std::function<void(const std::string& temporary)>& write,
+                     const std::function<void()>& before_rename) {
+  namespace fs = std::filesystem;
+  const std::string temporary = path + ".tmp";
+  try {
+    write(temporary);
+    sync_to_disk(temporary, path);
+    if (before_rename) before_rename();
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
+  }
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if (error) {
+    const std::string reason = error.message();
+    fs::remove(temporary, error);
+    throw std::runtime_error(path + ": cannot rename " + temporary + " into place (" + reason + ")");
+  }
+  // the rename is durable once the folder's entries are
+  sync_to_disk(fs::absolute(path).parent_path(), path);
+}
+
 }  // namespace springbok

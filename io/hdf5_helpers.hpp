@@ -201,6 +201,24 @@ std::optional<T> read_number_attribute(hid_t owner, const char* name) {
   return value;
 }
 
+// The text, or number, attribute a reader needs: `refuse(what)`, which
+// throws, is called when it is missing or of another type.
+template <class Refuse>
+std::string required_text(hid_t owner, const char* name, Refuse&& refuse) {
+  if (H5Aexists(owner, name) <= 0) refuse(std::string("has no '") + name + "' attribute");
+  std::optional<std::string> value = read_text_attribute(owner, name);
+  if (!value) refuse(std::string("attribute '") + name + "' is not a text");
+  return *value;
+}
+
+template <class T, class Refuse>
+T required_number(hid_t owner, const char* name, Refuse&& refuse) {
+  if (H5Aexists(owner, name) <= 0) refuse(std::string("has no '") + name + "' attribute");
+  const std::optional<T> value = read_number_attribute<T>(owner, name);
+  if (!value) refuse(std::string("attribute '") + name + "' is not a number");
+  return *value;
+}
+
 // ---------------------------------------------------------------------------
 // datasets
 

@@ -24,6 +24,7 @@
 #include <optional>
 #include <vector>
 
+#include "io/checked_bytes.hpp"
 #include "io/disk_sync.hpp"
 #include "io/hdf5_helpers.hpp"
 #include "proto/codec.hpp"
@@ -101,13 +102,9 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   link_history(root, r, path);
   write_champion(root, r, path);
 
-  const std::string state = proto::portable_bytes(r.config, r.archipelago);
   Hid group = make_group(root, "checkpoint", path);
-  const std::vector<std::uint8_t> bytes(state.begin(), state.end());
-  write_dataset(group.get(), "state", H5T_STD_U8LE, H5T_NATIVE_UINT8, {bytes.size()}, bytes.data(), "bytes", path);
-  Hid dataset = checked(H5Dopen2(group.get(), "state", H5P_DEFAULT), H5Dclose, path, "cannot reopen state");
-  write_u64(dataset.get(), "fnv1a", proto::fnv1a(state), path);
-  write_string(dataset.get(), "encoding", "cereal portable binary: config, archipelago state", path);
+  write_checked_bytes(group.get(), "state", proto::portable_bytes(r.config, r.archipelago),
+                      "cereal portable binary: config, archipelago state", path);
   if (!file.reset()) fail(path, "cannot close " + file_path);
 }
 
@@ -121,18 +118,12 @@ void write_file(const std::string& file_path, const std::string& path, const Run
 bool has_attribute(hid_t owner, const char* name) { return H5Aexists(owner, name) > 0; }
 
 std::string read_string(hid_t owner, const char* name, const std::string& path) {
-  if (!has_attribute(owner, name)) refuse(path, std::string("has no '") + name + "' attribute");
-  std::optional<std::string> value = read_text_attribute(owner, name);
-  if (!value) refuse(path, std::string("attribute '") + name + "' is not a text");
-  return *value;
+  return required_text(owner, name, [&](const std::string& what) { refuse(path, what); });
 }
 
 template <class T>
 T read_number(hid_t owner, const char* name, const std::string& path) {
-  if (!has_attribute(owner, name)) refuse(path, std::string("has no '") + name + "' attribute");
-  const std::optional<T> value = read_number_attribute<T>(owner, name);
-  if (!value) refuse(path, std::string("attribute '") + name + "' is not a number");
-  return *value;
+  return required_number<T>(owner, name, [&](const std::string& what) { refuse(path, what); });
 }
 
 // Keeps `path` as `previous` (atomically replacing an older one): a hard link
@@ -153,29 +144,15 @@ std::string previous_run_file(const std::string& path) { return path + ".prev"; 
 
 void write_run_file(const std::string& path, const RunRecord& record) {
   namespace fs = std::filesystem;
-  const std::string temporary = path + ".tmp";
-  try {
-    write_file(temporary, path, record);
-    sync_to_disk(temporary, path);
-    if (fs::exists(path)) keep_as_previous(path, previous_run_file(path));
-  } catch (const fs::filesystem_error& e) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw std::runtime_error(path + ": cannot keep the previous checkpoint (" + e.code().message() + ")");
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw;
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) {
-    const std::string reason = error.message();
-    fs::remove(temporary, error);
-    throw std::runtime_error(path + ": cannot rename " + temporary + " into place (" + reason + ")");
-  }
-  // the renames are durable once the folder's entries are
-  sync_to_disk(fs::absolute(path).parent_path(), path);
+  replace_durably(
+      path, [&](const std::string& temporary) { write_file(temporary, path, record); },
+      [&] {
+        try {
+          if (fs::exists(path)) keep_as_previous(path, previous_run_file(path));
+        } catch (const fs::filesystem_error& e) {
+          throw std::runtime_error(path + ": cannot keep the previous checkpoint (" + e.code().message() + ")");
+        }
+      });
 }
 
 LatestRun read_latest_run_file(const std::string& path) {
@@ -227,19 +204,12 @@ RunRecord read_run_file(const std::string& path) {
     r.written_by = "springbok " + read_string(file.get(), "springbok_version", path) + " (" +
                    read_string(file.get(), "springbok_commit", path) + ")";
 
-  Hid dataset(H5Dopen2(file.get(), "checkpoint/state", H5P_DEFAULT), H5Dclose);
-  if (dataset.get() < 0) refuse(path, "has no checkpoint (/checkpoint/state)");
-  Hid space(H5Dget_space(dataset.get()), H5Sclose);
-  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
-  if (n < 0) refuse(path, "checkpoint/state is unreadable");
-  std::string state(static_cast<std::size_t>(n), '\0');
-  if (n > 0 && H5Dread(dataset.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, state.data()) < 0)
-    refuse(path, "checkpoint/state is unreadable (" + hdf5_reason() + ")");
-  const auto stored_hash = read_number<std::uint64_t>(dataset.get(), "fnv1a", path);
-  if (proto::fnv1a(state) != stored_hash) refuse(path, "the checkpoint is damaged: its bytes do not match their checksum");
+  const CheckedBytes state = read_checked_bytes(file.get(), "checkpoint/state");
+  if (state.damaged) refuse(path, "the checkpoint is damaged: " + state.problem);
+  if (!state.problem.empty()) refuse(path, state.problem);
 
   try {
-    proto::read_portable_bytes(state, r.config, r.archipelago);
+    proto::read_portable_bytes(state.bytes, r.config, r.archipelago);
   } catch (const std::exception& e) {
     refuse(path, std::string("the checkpoint cannot be decoded: ") + e.what());
   }
