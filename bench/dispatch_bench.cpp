@@ -70,7 +70,11 @@ void islands(master::MpiEvaluator& evaluator, const EvolutionConfig& config, con
   Archipelago archipelago(config, space, evaluator);
   archipelago.initialize();
   const std::uint32_t last = last_generation(config);
-  while (archipelago.generation() < last) in_step ? archipelago.step() : archipelago.next_generation(last);
+  while (archipelago.generation() < last)
+    if (in_step)
+      archipelago.step();
+    else
+      archipelago.next_generation(last);
 }
 
 }  // namespace

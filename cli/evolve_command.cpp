@@ -26,6 +26,7 @@
 #include "evolution/evolve.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_space.hpp"
+#include "io/migrant_files.hpp"
 #include "io/run_file.hpp"
 #include "master/in_process_evaluator.hpp"
 #include "master/mpi_evaluator.hpp"
@@ -67,6 +68,50 @@ void apply_overrides(const EvolveOptions& o, EvolutionConfig& c, bool resuming) 
                    problem->problem);
 }
 
+// "G/J" -> group G of J
+IslandGroup parse_group(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    std::size_t used = 0, used_count = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    const unsigned long index = std::stoul(text.substr(0, slash), &used);
+    const unsigned long count = std::stoul(text.substr(slash + 1), &used_count);
+    if (used != slash || used_count != text.size() - slash - 1 || text[0] == '-' || text[slash + 1] == '-')
+      throw std::invalid_argument("trailing text");
+    return {static_cast<std::uint32_t>(std::min<unsigned long>(index, kMaxIslands)),
+            static_cast<std::uint32_t>(std::min<unsigned long>(count, kMaxIslands))};
+  } catch (const std::logic_error&) {
+    throw BadInput("--group: '" + text + "' is not G/J (group G of J, G from 0), e.g. 0/2");
+  }
+}
+
+// A split run's job: its group and migrant folder from the command line, or,
+// for a resumed run, from its run file (the command line may only repeat them).
+void apply_group(const EvolveOptions& o, RunRecord& record, bool resuming) {
+  const auto islands = static_cast<std::uint32_t>(record.config.run.islands);
+  if (o.group.empty()) {
+    if (!o.migrants.empty() || o.async_migration) throw BadInput("--migrants and --async-migration go with --group");
+    return;
+  }
+  const IslandGroup group = parse_group(o.group);
+  if (const std::string problem = check_group(group, islands); !problem.empty()) throw BadInput("--group: " + problem);
+  if (group.count > 1 && o.migrants.empty()) throw BadInput("--group needs --migrants FOLDER, shared by the jobs");
+  if (resuming) {
+    namespace fs = std::filesystem;
+    std::error_code ignored;
+    if (group.index != record.group.index || group.count != record.group.count ||
+        (!o.migrants.empty() && !fs::equivalent(o.migrants, record.migrants, ignored)) ||
+        o.async_migration == record.migrants_wait)
+      throw BadInput("--group, --migrants and --async-migration cannot change a run being resumed (" + o.resume +
+                     " is group " + std::to_string(record.group.index) + "/" + std::to_string(record.group.count) +
+                     (record.migrants.empty() ? "" : ", migrants in " + record.migrants) + ")");
+    return;
+  }
+  record.group = group;
+  record.migrants = o.migrants;
+  record.migrants_wait = !o.async_migration;
+}
+
 // What the run starts from: a config file, or a run file to continue.
 struct Prepared {
   RunRecord record;                    // config, its source and text; the checkpoint when resuming
@@ -106,6 +151,7 @@ Prepared prepare(const EvolveOptions& o) {
     apply_overrides(o, p.record.config, false);
     p.record.run_id = proto::config_hash(p.record.config);
   }
+  apply_group(o, p.record, p.resuming);
   p.space = make_genome_space(p.record.config.genome, p.record.config.body, p.record.config.physics);
   return p;
 }
@@ -126,6 +172,19 @@ std::string champion_scene_path(const EvolveOptions& o, RunRecord& record, const
   if (path.empty() && !record.champion_scene.empty()) path = (folder / record.champion_scene).lexically_normal().string();
   if (!run_file.empty()) record.champion_scene = path.empty() ? "" : fs::absolute(path).lexically_relative(folder).string();
   return path;
+}
+
+// A split run's exchange with the other jobs; none for a whole run.
+std::unique_ptr<MigrantFolder> open_migrants(const RunRecord& record) {
+  if (record.group.count <= 1) return nullptr;
+  const IslandRange range = islands_of(record);
+  spdlog::info("group {} of {}: islands {} to {} of {}; migrants through {} ({})", record.group.index,
+               record.group.count, range.first, range.end - 1, record.config.run.islands, record.migrants,
+               record.migrants_wait ? "deterministic: waiting for those owed" : "asynchronous: never waiting");
+  return std::make_unique<MigrantFolder>(record.migrants, record.run_id, record.migrants_wait,
+                                         [](const std::string& file) {
+                                           spdlog::info("waiting for another job's migrants: {}", file);
+                                         });
 }
 
 // Rank 0's part, whatever evaluates: the GA, the log, the run file, the outputs.
@@ -157,10 +216,12 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
 
   // the first signal ends the run after the generation in flight, which can take minutes: say so at once
   const StopOnSignal signals("the run stops when the generation in flight ends; a second signal stops it now");
+  const std::unique_ptr<MigrantFolder> migrants = open_migrants(p.record);
   const auto start = std::chrono::steady_clock::now();
   const EvolutionResult result = evolve(config, *p.space, evaluator, &observers, {},
                                         p.resuming ? &p.checkpoint : nullptr,
-                                        [&] { return signals.requested().load(); });
+                                        [&] { return signals.requested().load(); },
+                                        {p.record.group, migrants.get()});
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (recorder) {
     recorder->finish(!result.stopped);
@@ -300,6 +361,12 @@ void add_evolve_command(CLI::App& app, int& exit_code, worker::BatchFunctionFact
                   "rewrites the one it wrote before)");
   cmd->add_option("--out", options->out, "Write the run file (history and checkpoint, HDF5)");
   add_simd_option(cmd, options->simd);
+  cmd->add_option("--group", options->group,
+                  "Evolve group G of J (G/J, from 0) of the islands: one job of a run split over J jobs");
+  cmd->add_option("--migrants", options->migrants,
+                  "With --group: the folder the jobs share for their migrants (created when missing)");
+  cmd->add_flag("--async-migration", options->async_migration,
+                "With --group: take the migrants that have come and never wait (not reproducible)");
   cmd->add_option("--checkpoint-every", options->checkpoint_every,
                   "Generations between checkpoints in the run file (default 1)")
       ->check(CLI::PositiveNumber);

@@ -1,8 +1,11 @@
 // `springbok evolve --config CONFIG.toml [--seed S] [--generations G]
 //  [--summary FILE.json] [--champion-scene FILE.toml] [--algorithm A]
-//  [--max-evaluations N] [--threads N] [--out RUN.h5 [--checkpoint-every N]]`
+//  [--max-evaluations N] [--threads N] [--out RUN.h5 [--checkpoint-every N]]
+//  [--group G/J --migrants FOLDER [--async-migration]]`
 // and `springbok evolve --resume RUN.h5 [--generations G] ...`. Under mpirun
-// with several ranks, rank 0 runs the GA and the others evaluate.
+// with several ranks, rank 0 runs the GA and the others evaluate. With
+// --group, the job evolves group G of J of the islands, the migrants to and
+// from the other jobs going through FOLDER (evolution/migrant_exchange.hpp).
 #pragma once
 
 #include <cstdint>
@@ -33,6 +36,9 @@ struct EvolveOptions {
   std::string summary;                   // JSON summary, empty for none
   std::string champion_scene;            // the champion as a scene file, empty for none
   std::string simd;                      // SIMD target (--simd); empty: the default
+  std::string group;                     // "G/J": group G (0 .. J-1) of a run split over J jobs
+  std::string migrants;                  // the folder the jobs of a split run share
+  bool async_migration = false;          // take what migrants have come, never wait
 };
 
 // Exit codes: 0 done, 1 an error while running (e.g. the summary cannot be

@@ -1,5 +1,6 @@
 #include "cli/inspect_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -9,10 +10,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <spdlog/fmt/fmt.h>
+#include <spdlog/fmt/ranges.h>
 
 #include "cli/evolve_progress.hpp"
 #include "cli/evolve_summary.hpp"
 #include "cli/run_file_arguments.hpp"
+#include "evolution/merge_groups.hpp"
 #include "io/run_file.hpp"
 
 namespace springbok {
@@ -24,28 +27,101 @@ struct InspectOptions {
   bool json = false;
 };
 
-nlohmann::json inspect_json(const std::string& path, const RunRecord& r, Checkpoint checkpoint) {
-  nlohmann::json j = evolve_summary_json(r.config, result_so_far(std::move(checkpoint)));
-  j["file"] = path;
+// One run as read back: a run file, or the run files of every job of a split
+// run, merged (evolution/merge_groups.hpp).
+struct Inspected {
+  std::vector<std::string> files;
+  std::vector<RunRecord> records;   // in group order
+  EvolutionResult result;
+  bool complete = true;
+};
+
+Inspected read_one(const std::string& path) {
+  Inspected run;
+  run.files = {path};
+  run.records.push_back(read_run_file(path));
+  run.result = result_so_far(read_checkpoint(run.records[0]));
+  run.complete = run.records[0].complete;
+  return run;
+}
+
+// The files in order, each a run, except that those of one split run (the
+// same run id, a group count above 1) make one, at the place of its first.
+std::vector<Inspected> read_runs(const std::vector<std::string>& files) {
+  std::vector<Inspected> runs;
+  std::vector<std::vector<Inspected>> split;   // parallel to runs: the groups read so far
+  for (const std::string& path : files) {
+    Inspected one = read_one(path);
+    const RunRecord& r = one.records[0];
+    const auto same_run = std::find_if(runs.begin(), runs.end(), [&](const Inspected& x) {
+      return r.group.count > 1 && x.records[0].run_id == r.run_id && x.records[0].group.count == r.group.count;
+    });
+    if (same_run == runs.end()) {
+      runs.push_back(one);
+      split.push_back({std::move(one)});
+    } else {
+      split[static_cast<std::size_t>(same_run - runs.begin())].push_back(std::move(one));
+    }
+  }
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const IslandGroup group = runs[k].records[0].group;
+    if (group.count <= 1) continue;
+    std::vector<Inspected> parts = std::move(split[k]);
+    std::sort(parts.begin(), parts.end(),
+              [](const Inspected& a, const Inspected& b) { return a.records[0].group.index < b.records[0].group.index; });
+    for (std::uint32_t g = 0; g < group.count; ++g)
+      if (g >= parts.size() || parts[g].records[0].group.index != g)
+        throw std::invalid_argument(runs[k].files[0] + " is group " + std::to_string(group.index) + " of " +
+                                    std::to_string(group.count) + " of a split run: give the run file of every group (" +
+                                    (g < parts.size() && parts[g].records[0].group.index < g ? "group " + std::to_string(g - 1) + " is given twice"
+                                                                                              : "group " + std::to_string(g) + " is missing") + ")");
+    Inspected merged;
+    std::vector<EvolutionResult> results;
+    for (Inspected& part : parts) {
+      merged.files.push_back(part.files[0]);
+      merged.records.push_back(part.records[0]);
+      merged.complete = merged.complete && part.complete;
+      results.push_back(std::move(part.result));
+    }
+    merged.result = merge_groups(std::move(results), static_cast<std::uint32_t>(merged.records[0].config.run.islands));
+    runs[k] = std::move(merged);
+  }
+  return runs;
+}
+
+nlohmann::json inspect_json(const Inspected& run) {
+  const RunRecord& r = run.records[0];
+  nlohmann::json j = evolve_summary_json(r.config, run.result);
+  if (run.files.size() == 1) {
+    j["file"] = run.files[0];
+    j["written"] = r.written;
+    j["written_by"] = r.written_by;
+  } else {
+    j["files"] = run.files;
+    j["written"] = nlohmann::json::array();
+    j["written_by"] = nlohmann::json::array();
+    for (const RunRecord& part : run.records) j["written"].push_back(part.written), j["written_by"].push_back(part.written_by);
+  }
   j["config_source"] = r.config_source;
-  j["generations_done"] = r.archipelago.generation;
-  j["complete"] = r.complete;
-  j["written"] = r.written;
-  j["written_by"] = r.written_by;
+  j["generations_done"] = run.result.history.back().generation;
+  j["complete"] = run.complete;
   return j;
 }
 
-void print_text(const std::string& path, const RunRecord& r, Checkpoint checkpoint) {
+void print_text(const Inspected& run) {
+  const RunRecord& r = run.records[0];
   const EvolutionConfig& c = r.config;
-  const EvolutionResult so_far = result_so_far(std::move(checkpoint));
+  const EvolutionResult& so_far = run.result;
   const char* unit = fitness_unit(c.fitness);
-  const std::uint32_t done = r.archipelago.generation;
-  std::cout << fmt::format("{}: {}, {}, {} islands x {}, seed {}, config {}\n", path, kind_name(c.genome),
+  const std::uint32_t done = so_far.history.back().generation;
+  const std::string files = fmt::format("{}", fmt::join(run.files, " "));
+  std::cout << fmt::format("{}: {}, {}, {} islands x {}, seed {}, config {}\n", files, kind_name(c.genome),
                            algorithm_name(c.algorithm), c.run.islands, c.run.population, c.run.seed,
                            r.config_source.empty() ? "(none)" : r.config_source);
+  if (run.files.size() > 1)
+    std::cout << fmt::format("  a run split over {} jobs, migrants through {}\n", run.files.size(), r.migrants);
   std::cout << fmt::format("  generation {} of {}, {}\n", done, c.run.generations,
-                           r.complete ? "complete"
-                                      : "not complete: go on with springbok evolve --resume " + path);
+                           run.complete ? "complete" : "not complete: go on with springbok evolve --resume " + files);
   std::cout << fmt::format("  evaluations {} ({} invalid)\n", so_far.evaluations, so_far.invalid);
   std::cout << "  champion " << id_name(so_far.champion.id) << ": " << fitness_text(so_far.champion.fitness, unit)
             << "\n";
@@ -56,41 +132,35 @@ void print_text(const std::string& path, const RunRecord& r, Checkpoint checkpoi
       line += s.best.valid ? fmt::format("  {:>9.4f}", s.best.value) : fmt::format("  {:>9}", "invalid");
     std::cout << line << "\n";
   }
-  try {
-    if (const double s = last_record_s(r.history_file, r.run_id, r.history); !std::isnan(s))
-      std::cout << fmt::format("  recording generation {} (its history rows and checkpoint) took {:.1f} ms\n",
-                               done - 1, 1e3 * s);
-  } catch (const RunFileError&) {
-    // read_checkpoint read this history already: nothing here is new
+  for (std::size_t k = 0; k < run.records.size(); ++k) {
+    const RunRecord& part = run.records[k];
+    const std::string of = run.files.size() > 1 ? " of " + run.files[k] : "";
+    try {
+      if (const double s = last_record_s(part.history_file, part.run_id, part.history); !std::isnan(s))
+        std::cout << fmt::format("  recording generation {}{} (its history rows and checkpoint) took {:.1f} ms\n",
+                                 done - 1, of, 1e3 * s);
+    } catch (const RunFileError&) {
+      // read_checkpoint read this history already: nothing here is new
+    }
+    std::cout << fmt::format("  checkpoint{} written {} by {}\n", of, part.written.empty() ? "(unknown)" : part.written,
+                             part.written_by.empty() ? "(unknown)" : part.written_by);
   }
-  std::cout << fmt::format("  checkpoint written {} by {}\n", r.written.empty() ? "(unknown)" : r.written,
-                           r.written_by.empty() ? "(unknown)" : r.written_by);
 }
 
 int run_inspect(const InspectOptions& o) {
-  std::vector<std::string> files;
+  std::vector<Inspected> runs;
   try {
-    files = run_files_among(o.files);
-  } catch (const std::invalid_argument& e) {
+    runs = read_runs(run_files_among(o.files));
+  } catch (const std::exception& e) {   // RunFileError, or files that do not make a run
     std::cerr << "springbok inspect: " << e.what() << "\n";
     return 2;
   }
   nlohmann::json all = nlohmann::json::array();
-  for (const std::string& path : files) {
-    RunRecord record;
-    Checkpoint checkpoint;
-    try {
-      record = read_run_file(path);
-      checkpoint = read_checkpoint(record);
-    } catch (const RunFileError& e) {
-      std::cerr << "springbok inspect: " << e.what() << "\n";
-      return 2;
-    }
+  for (const Inspected& run : runs)
     if (o.json)
-      all.push_back(inspect_json(path, record, std::move(checkpoint)));
+      all.push_back(inspect_json(run));
     else
-      print_text(path, record, std::move(checkpoint));
-  }
+      print_text(run);
   if (o.json) std::cout << (all.size() == 1 ? all[0] : all).dump(2) << "\n";
   return 0;
 }

@@ -15,7 +15,7 @@ namespace {
 HistoryWriter open_history(const std::string& path, const RunRecord& record) {
   namespace fs = std::filesystem;
   const std::string target = history_file_of(path);
-  const auto islands = static_cast<std::uint32_t>(record.config.run.islands);
+  const IslandRange islands = islands_of(record);
   if (record.history.generations == 0)
     return HistoryWriter::create(target, record.run_id, islands, fitness_unit(record.config.fitness));
   std::error_code ignored;

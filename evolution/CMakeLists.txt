@@ -22,6 +22,7 @@ add_library(springbok_evolution
   archipelago.cpp
   evolve.cpp
   migrant_exchange.cpp
+  merge_groups.cpp
   config.cpp
   toml_reader.cpp
   config_file.cpp

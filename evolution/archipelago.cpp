@@ -80,15 +80,15 @@ GenerationReport Archipelago::initialize(std::span<const Genome> seeds) {
       if (const std::size_t s = i * population + m; s < seeds.size()) members[m].genome = seeds[s];
     submit(i, 0, std::move(members));
   }
-  return wait_for(0);
+  return *wait_for(0);
 }
 
-GenerationReport Archipelago::next_generation(std::uint32_t last) {
+std::optional<GenerationReport> Archipelago::next_generation(std::uint32_t last, const std::function<bool()>& stop) {
   if (runs_.empty()) throw std::logic_error("Archipelago::next_generation before initialize");
   if (last <= generation_ || last > kMaxGenerations)
     throw std::length_error("Archipelago::next_generation: no generation left to make up to " + std::to_string(last));
   last_ = last;
-  return wait_for(generation_ + 1);
+  return wait_for(generation_ + 1, stop);
 }
 
 Archipelago::Unreported& Archipelago::unreported(std::uint32_t generation) {
@@ -198,15 +198,17 @@ void Archipelago::advance() {
   }
 }
 
-GenerationReport Archipelago::wait_for(std::uint32_t generation) {
+std::optional<GenerationReport> Archipelago::wait_for(std::uint32_t generation, const std::function<bool()>& stop) {
   for (;;) {
     advance();
     const auto u = unreported_.find(generation);
     if (u != unreported_.end() && u->second.finished == range_.size()) return report(generation);
     if (evaluating())
       take(evaluator_.next_done());
+    else if (exchange_ && stop && stop())
+      return std::nullopt;   // waiting for another job that may not come back soon
     else if (exchange_)
-      exchange_->idle();   // every island waits for migrants from another job
+      exchange_->idle();     // every island waits for migrants from another job
     else
       throw std::logic_error("Archipelago: islands wait for migrants no one sends");
   }

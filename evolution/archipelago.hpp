@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <span>
@@ -86,10 +87,11 @@ class Archipelago {
 
   // The next generation's report, once every island has made it; meanwhile
   // the islands breed on up to generation `last` (and kLookAhead past the
-  // report). initialize() or restore() first.
-  GenerationReport next_generation(std::uint32_t last);
+  // report). nullopt when `stop` returned true while every island waited for
+  // another job's migrants (then abandon()). initialize() or restore() first.
+  std::optional<GenerationReport> next_generation(std::uint32_t last, const std::function<bool()>& stop = {});
   // The next generation with the islands in step: none runs ahead.
-  GenerationReport step() { return next_generation(generation_ + 1); }
+  GenerationReport step() { return *next_generation(generation_ + 1); }
   // Drops what the islands made past the last report (a run that stops there).
   void abandon();
 
@@ -135,7 +137,7 @@ class Archipelago {
   bool owed_migrants_in(std::uint32_t island);
   bool evaluating() const;
   void advance();                     // islands finish and breed as far as they may
-  GenerationReport wait_for(std::uint32_t generation);
+  std::optional<GenerationReport> wait_for(std::uint32_t generation, const std::function<bool()>& stop = {});
   GenerationReport report(std::uint32_t generation);
 
   const EvolutionConfig& config_;

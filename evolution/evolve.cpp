@@ -1,5 +1,6 @@
 #include "evolution/evolve.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -45,7 +46,13 @@ EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, 
       stopped = true;
       break;
     }
-    keep(archipelago.next_generation(last));
+    std::optional<GenerationReport> report = archipelago.next_generation(last, stop);
+    if (!report) {
+      archipelago.abandon();
+      stopped = true;
+      break;
+    }
+    keep(std::move(*report));
   }
   EvolutionResult result = result_so_far({archipelago.state(), std::move(history)});
   result.stopped = stopped;

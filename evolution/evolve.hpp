@@ -52,10 +52,10 @@ struct SplitRun {
 // The whole run (or `split`'s group of it): generation 0, then up to last_generation(config). From a
 // checkpoint, the run goes on from the checkpoint's generation (the observer
 // sees only the new ones) and the result's history starts with the
-// checkpoint's. `stop`, asked after each report but the last, ends the run
-// there when it returns true (a signal to stop, say): the generation in
-// flight when it was raised is the one just reported, and what islands made
-// past it is dropped.
+// checkpoint's. `stop`, asked after each report but the last (and while the
+// job waits for another's migrants), ends the run at the last report when it
+// returns true (a signal to stop, say): the generation in flight when it was
+// raised is the one just reported, and what islands made past it is dropped.
 EvolutionResult evolve(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
                        GenerationObserver* observer = nullptr, std::span<const Genome> seeds = {},
                        const Checkpoint* from = nullptr, const std::function<bool()>& stop = {},

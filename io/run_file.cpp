@@ -6,6 +6,10 @@
 //     champion_scene (where the run writes its champion's scene, relative to the
 //     file's folder; "" for none), written (UTC, ISO 8601), and the
 //     build that wrote it: springbok_version, _commit, _build_type, _compiler, _simd
+//   group_index, group_count: a split run's job (0 and 1 for a whole run);
+//     migrants: the folder of migrant files it shares with the others,
+//     relative to this file's folder ("" for a whole run); migration:
+//     "deterministic" or "asynchronous"
 //   history_file: the run history's file name, in this file's folder;
 //     history_generations, history_migrations, history_evaluations,
 //     history_genome_bytes, history_cause_bytes (uint64): the rows of it this
@@ -97,6 +101,12 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   write_u64(root, "evaluations", r.archipelago.evaluations, path);
   write_int(root, "complete", r.complete ? 1 : 0, path);
   write_string(root, "champion_scene", r.champion_scene, path);
+  write_u64(root, "group_index", r.group.index, path);
+  write_u64(root, "group_count", r.group.count, path);
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  write_string(root, "migrants",
+               r.migrants.empty() ? "" : std::filesystem::absolute(r.migrants).lexically_relative(folder).string(), path);
+  write_string(root, "migration", r.migrants_wait ? "deterministic" : "asynchronous", path);
   write_string(root, "written", utc_now_iso8601(), path);
   write_build_attributes(root, path);
   link_history(root, r, path);
@@ -141,6 +151,10 @@ void keep_as_previous(const std::string& path, const std::string& previous) {
 }  // namespace
 
 std::string previous_run_file(const std::string& path) { return path + ".prev"; }
+
+IslandRange islands_of(const RunRecord& record) {
+  return islands_of(record.group, static_cast<std::uint32_t>(record.config.run.islands));
+}
 
 void write_run_file(const std::string& path, const RunRecord& record) {
   namespace fs = std::filesystem;
@@ -217,6 +231,17 @@ RunRecord read_run_file(const std::string& path) {
   if (hash != proto::config_hash(r.config))
     refuse(path, "the checkpoint's config does not match the file's config_hash");
   r.run_id = read_number<std::uint64_t>(file.get(), "run_id", path);
+  r.group.index = static_cast<std::uint32_t>(read_number<std::uint64_t>(file.get(), "group_index", path));
+  r.group.count = static_cast<std::uint32_t>(read_number<std::uint64_t>(file.get(), "group_count", path));
+  if (const std::string problem = check_group(r.group, static_cast<std::uint32_t>(r.config.run.islands));
+      !problem.empty())
+    refuse(path, problem);
+  const std::string migrants = read_string(file.get(), "migrants", path);
+  if (!migrants.empty()) r.migrants = (std::filesystem::path(path).parent_path() / migrants).lexically_normal().string();
+  const std::string migration = read_string(file.get(), "migration", path);
+  if (migration != "deterministic" && migration != "asynchronous")
+    refuse(path, "its migration is '" + migration + "' (deterministic or asynchronous)");
+  r.migrants_wait = migration == "deterministic";
   const std::string history = read_string(file.get(), "history_file", path);
   r.history_file = (std::filesystem::path(path).parent_path() / history).string();
   r.history.generations = read_number<std::uint64_t>(file.get(), "history_generations", path);
@@ -229,8 +254,7 @@ RunRecord read_run_file(const std::string& path) {
 
 Checkpoint read_checkpoint(const RunRecord& record) {
   Checkpoint checkpoint{record.archipelago,
-                        read_history(record.history_file, record.run_id,
-                                     static_cast<std::uint32_t>(record.config.run.islands), record.history)};
+                        read_history(record.history_file, record.run_id, islands_of(record), record.history)};
   if (checkpoint.history.empty() || checkpoint.history.back().generation != record.archipelago.generation)
     throw RunFileError("run history " + record.history_file + ": its " + std::to_string(checkpoint.history.size()) +
                        " generations do not end at the checkpoint's generation " +

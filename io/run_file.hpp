@@ -35,10 +35,20 @@ struct RunRecord {
   // read back as the path the run file names
   std::string history_file;
   bool complete = false;        // the run reached its last generation
+  // a split run's job: its group, and the folder of migrant files
+  // (io/migrant_files.hpp) it shares with the others, relative to the run
+  // file's folder when written, read back as a path; migrants_wait: the
+  // jobs wait for the migrants they are owed (deterministic)
+  IslandGroup group;
+  std::string migrants;
+  bool migrants_wait = true;
   // read back only (write_run_file sets them): when the file was written, UTC
   // ISO 8601, and by which build ("springbok VERSION (COMMIT)")
   std::string written, written_by;
 };
+
+// The islands a run file's checkpoint and history hold: all, or its group's.
+IslandRange islands_of(const RunRecord& record);
 
 void write_run_file(const std::string& path, const RunRecord& record);
 

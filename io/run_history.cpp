@@ -1,7 +1,9 @@
 // On-disk layout (G generations, I islands, M migrations, E evaluations, B
 // bytes of genomes), every table growing along its rows:
 //   root attributes: format = "springbok-run-history", format_version = 1,
-//     run_id (of the run it belongs to: io/run_file.hpp), islands
+//     run_id (of the run it belongs to: io/run_file.hpp), islands (I),
+//     first_island (of a split run's group: its columns are islands
+//     first_island .. first_island + I - 1; 0 for a whole run)
 //   /history/generation (G) int32, evaluations_total (G) uint64, invalid_total (G) uint64,
 //     champion_id (G) uint64, champion_fitness (G), record_s (G): the seconds
 //     recording the generation before took (its rows and checkpoint), NaN for
@@ -167,8 +169,9 @@ std::string history_file_of(const std::string& run_file) {
   return p.string() + ".history.h5";
 }
 
-HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, std::uint32_t islands,
+HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, IslandRange range,
                                     const char* fitness_units) {
+  const std::uint32_t islands = range.size();
   QuietErrors quiet;
   // the library's oldest format that holds these tables: the newer ones mark
   // a file open for writing in it, and a writer killed mid-append would leave
@@ -179,13 +182,15 @@ HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, std:
   write_int(file.get(), "format_version", kFormatVersion, path);
   write_u64(file.get(), "run_id", run_id, path);
   write_attribute(file.get(), "islands", file_type<std::uint32_t>(), memory_type<std::uint32_t>(), {}, &islands, path);
+  write_attribute(file.get(), "first_island", file_type<std::uint32_t>(), memory_type<std::uint32_t>(), {},
+                  &range.first, path);
   create_tables(file.get(), islands, fitness_units, path);
   if (!file.reset()) fail(path, "cannot close the run history");
   sync_to_disk(path, path);
-  return HistoryWriter(std::move(path), islands, {});
+  return HistoryWriter(std::move(path), range, {});
 }
 
-HistoryWriter HistoryWriter::reopen(std::string path, std::uint64_t run_id, std::uint32_t islands,
+HistoryWriter HistoryWriter::reopen(std::string path, std::uint64_t run_id, IslandRange islands,
                                     HistoryLength keep) {
   QuietErrors quiet;
   Hid file = open_history(path, H5F_ACC_RDWR);
@@ -200,9 +205,10 @@ HistoryWriter HistoryWriter::reopen(std::string path, std::uint64_t run_id, std:
 
 namespace {
 
-void append_generation(hid_t file, const GenerationReport& r, double previous_record_s, std::uint32_t islands,
+void append_generation(hid_t file, const GenerationReport& r, double previous_record_s, IslandRange range,
                        const std::string& path) {
   Hid g = checked(H5Gopen2(file, "history", H5P_DEFAULT), H5Gclose, path, "has no group history");
+  const std::uint32_t islands = range.size();
   if (r.islands.size() != islands) fail(path, "a generation of " + std::to_string(r.islands.size()) + " islands");
   std::vector<double> best, mean, diversity;
   std::vector<std::uint64_t> evaluations, invalid, best_id;
@@ -330,7 +336,8 @@ auto read_checked(const std::string& path, std::uint64_t run_id, const HistoryLe
   }
 }
 
-std::vector<GenerationReport> read_generations(hid_t file, hsize_t G, hsize_t I, const std::string& path) {
+std::vector<GenerationReport> read_generations(hid_t file, hsize_t G, IslandRange range, const std::string& path) {
+  const hsize_t I = range.size();
   Hid h = checked(H5Gopen2(file, "history", H5P_DEFAULT), H5Gclose, path, "has no group history");
   const auto column = [&]<class T>(const char* name, T, hsize_t columns) {
     return read_rows<T>(h.get(), name, 0, G, columns, path);
@@ -352,7 +359,7 @@ std::vector<GenerationReport> read_generations(hid_t file, hsize_t G, hsize_t I,
     for (hsize_t i = 0; i < I; ++i) {
       const hsize_t k = g * I + i;
       IslandStats s;
-      s.island = static_cast<std::uint32_t>(i), s.best_id = best_id[k], s.best = stored_fitness(best[k]);
+      s.island = range.first + static_cast<std::uint32_t>(i), s.best_id = best_id[k], s.best = stored_fitness(best[k]);
       if (!std::isnan(mean[k])) s.mean = mean[k];
       s.diversity = diversity[k], s.evaluations = evaluations[k], s.invalid = invalid[k];
       r.islands.push_back(s);
@@ -410,7 +417,7 @@ EvaluationRecord read_evaluation(hid_t g, hsize_t row, const std::string& path) 
 
 }  // namespace
 
-std::vector<GenerationReport> read_history(const std::string& path, std::uint64_t run_id, std::uint32_t islands,
+std::vector<GenerationReport> read_history(const std::string& path, std::uint64_t run_id, IslandRange islands,
                                            const HistoryLength& length) {
   return read_checked(path, run_id, length, [&](hid_t file) {
     std::vector<GenerationReport> reports = read_generations(file, length.generations, islands, path);

@@ -29,12 +29,12 @@ std::string history_file_of(const std::string& run_file);
 class HistoryWriter {
  public:
   // A new, empty history at `path` (replacing any) for the run `run_id`
-  // (RunRecord::run_id) of `islands` islands.
-  static HistoryWriter create(std::string path, std::uint64_t run_id, std::uint32_t islands,
+  // (RunRecord::run_id) of `islands` (all, or a split run's group).
+  static HistoryWriter create(std::string path, std::uint64_t run_id, IslandRange islands,
                               const char* fitness_units);
   // The history at `path`, cut back to `keep`. Throws RunFileError when it is
   // not this run's history or is shorter than `keep`.
-  static HistoryWriter reopen(std::string path, std::uint64_t run_id, std::uint32_t islands,
+  static HistoryWriter reopen(std::string path, std::uint64_t run_id, IslandRange islands,
                               HistoryLength keep);
 
   // Appends one generation's rows, then flushes the file to the disk.
@@ -46,11 +46,11 @@ class HistoryWriter {
   const HistoryLength& length() const { return length_; }
 
  private:
-  HistoryWriter(std::string path, std::uint32_t islands, HistoryLength length)
+  HistoryWriter(std::string path, IslandRange islands, HistoryLength length)
       : path_(std::move(path)), islands_(islands), length_(length) {}
 
   std::string path_;
-  std::uint32_t islands_;
+  IslandRange islands_;
   HistoryLength length_;
 };
 
@@ -58,7 +58,7 @@ class HistoryWriter {
 // their migrations but without their evaluations; fitnesses carry their
 // values only. Throws RunFileError.
 std::vector<GenerationReport> read_history(const std::string& path, std::uint64_t run_id,
-                                           std::uint32_t islands, const HistoryLength& length);
+                                           IslandRange islands, const HistoryLength& length);
 
 // The seconds recording the last generation but one of the first
 // `length.generations` took (its rows and its checkpoint: the last row says

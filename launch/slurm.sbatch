@@ -48,23 +48,7 @@ export OMP_WAIT_POLICY=passive
 
 echo "springbok: job $SLURM_JOB_ID (restart ${SLURM_RESTART_COUNT:-0}), $SLURM_NTASKS tasks on" \
   "$SLURM_JOB_NUM_NODES nodes, $OMP_NUM_THREADS threads each: evolve ${run_args[*]} $*"
-# srun starts the tasks with the cluster's PMI and passes signals on to them;
-# --cpu-bind=cores keeps each task on its own cores (mpirun users:
-# --map-by node:PE=$OMP_NUM_THREADS, and SIGUSR1 to mpirun to stop a run)
-srun_pid=
-trap '[ -n "$srun_pid" ] && kill -USR1 "$srun_pid" 2>/dev/null || true' USR1 TERM
-srun --cpu-bind=cores "$exe" evolve "${run_args[@]}" --checkpoint-every 1 "$@" &
-srun_pid=$!
-# a trapped signal ends `wait` early: wait again until srun itself has ended
+source "$root/launch/slurm_run.sh"
 code=0
-while :; do
-  wait "$srun_pid" && code=0 || code=$?
-  kill -0 "$srun_pid" 2>/dev/null || break
-done
-
-if [ "$code" -eq 75 ] && [ "${SPRINGBOK_REQUEUE:-yes}" != no ]; then
-  echo "springbok: stopped at a checkpoint; requeueing job $SLURM_JOB_ID to go on from it"
-  scontrol requeue "$SLURM_JOB_ID"
-  exit 0
-fi
+springbok_srun_and_requeue "$SLURM_JOB_ID" "$exe" "${run_args[@]}" "$@" || code=$?
 exit "$code"

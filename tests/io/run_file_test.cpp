@@ -59,7 +59,7 @@ Runs make_runs(const std::string& name) {
   recorder.record.history_file = temp(name + ".history.h5").string();
   recorder.record.run_id = proto::config_hash(runs.config);
   recorder.history = HistoryWriter::create(recorder.record.history_file, recorder.record.run_id,
-                                           static_cast<std::uint32_t>(runs.config.run.islands), "m");
+                                           islands_of(recorder.record), "m");
   evolve(runs.config, *space, evaluator, &recorder);
   runs.record = recorder.record;
   return runs;
@@ -230,7 +230,7 @@ TEST(RunFile, ItsHistoryTablesAreLinksToTheHistoryFile) {
 TEST(RunHistory, ReopeningCutsItBackToTheCheckpoint) {
   const Runs runs = make_runs("cut");
   const auto hash = runs.record.run_id;
-  const auto islands = static_cast<std::uint32_t>(runs.config.run.islands);
+  const IslandRange islands = islands_of(runs.record);
   HistoryWriter::reopen(runs.record.history_file, hash, islands, runs.record.history);
   HistoryLength all = runs.record.history;
   all.generations = 6;
@@ -247,7 +247,7 @@ TEST(RunHistory, ReopeningCutsItBackToTheCheckpoint) {
 
 TEST(RunHistory, ForeignHistoriesAreRefusedByName) {
   const Runs runs = make_runs("foreign");
-  const auto islands = static_cast<std::uint32_t>(runs.config.run.islands);
+  const IslandRange islands = islands_of(runs.record);
   try {
     HistoryWriter::reopen(runs.record.history_file, runs.record.run_id + 1, islands, runs.record.history);
     ADD_FAILURE() << "reopened another run's history";
@@ -263,7 +263,7 @@ TEST(RunHistory, ForeignHistoriesAreRefusedByName) {
 // a history cut short (a disk that filled, a copy that stopped) is refused by name, not misread
 TEST(RunHistory, ATornHistoryIsRefusedByName) {
   const Runs runs = make_runs("torn");
-  const auto islands = static_cast<std::uint32_t>(runs.config.run.islands);
+  const IslandRange islands = islands_of(runs.record);
   fs::resize_file(runs.record.history_file, fs::file_size(runs.record.history_file) / 2);
   try {
     HistoryWriter::reopen(runs.record.history_file, runs.record.run_id, islands, runs.record.history);

@@ -3,7 +3,7 @@ add_executable(mpi_fault_runner fault_runner.cpp)
 target_link_libraries(mpi_fault_runner PRIVATE springbok_cli)
 
 foreach(case determinism_gait determinism_morphology two_ranks three_ranks_resume kill_and_resume
-             signal_and_resume slurm_requeue damaged_checkpoint
+             signal_and_resume split_run slurm_requeue damaged_checkpoint
              worker_throws slow_worker genome_throws worker_setup_fails worker_dies bad_input_ends_every_rank)
   add_test(NAME mpi_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${case})
   set_tests_properties(mpi_${case} PROPERTIES
@@ -16,5 +16,5 @@ endforeach()
 
 # the launch scripts that cannot run here (Slurm) at least parse
 add_test(NAME launch_scripts_parse
-  COMMAND bash -c "for s in ${PROJECT_SOURCE_DIR}/launch/*.sh ${PROJECT_SOURCE_DIR}/launch/slurm.sbatch; do bash -n \"$s\" || exit 1; done")
+  COMMAND bash -c "for s in ${PROJECT_SOURCE_DIR}/launch/*.sh ${PROJECT_SOURCE_DIR}/launch/*.sbatch; do bash -n \"$s\" || exit 1; done")
 set_tests_properties(launch_scripts_parse PROPERTIES LABELS mpi)

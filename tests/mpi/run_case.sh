@@ -38,6 +38,24 @@ for k in ("file", "written", "written_by"): j.pop(k)
 print(json.dumps(j, indent=1))'
 }
 
+# inspect --json of a split run's files, without what differs from one job's file
+without_files_and_time() {
+  /usr/bin/python3 -c 'import json, sys
+j = json.load(sys.stdin)
+for k in ("file", "files", "written", "written_by"): j.pop(k, None)
+print(json.dumps(j, indent=1))'
+}
+
+# the pid of rank 0 of the job whose command line holds $1 (procps may be missing)
+master_of() {
+  local p
+  for p in /proc/[0-9]*; do
+    tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -q -- "$1" || continue
+    tr '\0' '\n' <"$p/environ" 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=0 && { basename "$p"; return; }
+  done
+  return 1
+}
+
 # the in-process run every distributed one must equal
 reference() { "$SPRINGBOK_EXE" evolve --config "$1" --threads 1 --summary reference.json >reference.log; }
 
@@ -143,6 +161,62 @@ case $case_name in
       ranks 2 evolve --resume run.h5 --summary "mpi$sig.json" >"mpi$sig.resumed.log"
       same reference.json "mpi$sig.json"
     done
+    ;;
+
+  split_run)
+    # two jobs of two ranks, each evolving one group of the islands, migrants
+    # through a shared folder: island by island the run one job makes; then
+    # again with one job killed (SIGKILL to its master) and resumed
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 16 --threads 1 --out whole.h5 >whole.log
+    "$SPRINGBOK_EXE" inspect --json whole.h5 | without_file_and_time >whole.inspect.json
+    timeout 300 "$src/launch/split_local.sh" 2 2 "$gait" split --generations 16 || fail "the split run failed"
+    expect_in "group 1 of 2: islands 1 to 1 of 2; migrants through split.migrants" split.g1.log
+    ls split.migrants/i0.g2.migrants.h5 split.migrants/i1.g16.migrants.h5 >/dev/null || fail "no migrant files"
+    "$SPRINGBOK_EXE" inspect --json split.g0.h5 split.g1.h5 | without_files_and_time >split.inspect.json
+    same whole.inspect.json split.inspect.json
+    "$SPRINGBOK_EXE" inspect split.g1.h5 split.g0.h5 >split.inspect.txt
+    expect_in "a run split over 2 jobs" split.inspect.txt
+    "$SPRINGBOK_EXE" inspect split.g1.h5 >/dev/null 2>one.err && fail "inspect read one group as a whole run" || true
+
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 40 --threads 1 --out whole40.h5 >whole40.log
+    "$SPRINGBOK_EXE" inspect --json whole40.h5 | without_file_and_time >whole40.inspect.json
+    OMP_NUM_THREADS=1 ranks 2 evolve --config "$gait" --generations 40 --out k.g0.h5 --group 0/2 \
+      --migrants k.migrants >k.g0.log 2>&1 &
+    first=$!
+    OMP_NUM_THREADS=1 ranks 2 evolve --config "$gait" --generations 40 --out k.g1.h5 --group 1/2 \
+      --migrants k.migrants >k.g1.log 2>&1 &
+    second=$!
+    for _ in $(seq 1 1200); do
+      grep -q "^gen 12/40" k.g1.log 2>/dev/null && break
+      sleep 0.02
+    done
+    master=$(master_of "k.g1.h5") || fail "rank 0 of the second job not found"
+    kill -9 "$master"
+    wait "$second" && fail "the killed job ended well" || true
+    ranks 2 evolve --resume k.g1.h5 >k.g1.resumed.log 2>&1 || { cat k.g1.resumed.log >&2; fail "the resumed job failed"; }
+    expect_in "resuming k.g1.h5 after generation" k.g1.resumed.log
+    wait "$first" || { cat k.g0.log >&2; fail "the first job failed"; }
+    "$SPRINGBOK_EXE" inspect --json k.g0.h5 k.g1.h5 | without_files_and_time >k.inspect.json
+    same whole40.inspect.json k.inspect.json
+
+    # a job waiting for migrants that do not come stops at the first signal, at its last report
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 40 --threads 1 --out w.g0.h5 --group 0/2 \
+      --migrants w.migrants >w.log 2>&1 &
+    pid=$!
+    for _ in $(seq 1 600); do
+      grep -q "waiting for another job's migrants: w.migrants/i1.g2.migrants.h5" w.log 2>/dev/null && break
+      sleep 0.05
+    done
+    kill -USR1 "$pid"
+    code=0
+    wait "$pid" || code=$?
+    [ "$code" -eq 75 ] || { cat w.log >&2; fail "a job waiting for migrants exited $code on SIGUSR1, not 75"; }
+    expect_in "stopped by SIGUSR1 after generation 1 of 40" w.log
+
+    # a migrant file of another run is refused by name
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 4 --seed 5 --threads 1 --out o.g0.h5 --group 0/2 \
+      --migrants k.migrants >other.log 2>&1 && fail "a run took another run's migrants" || true
+    expect_in "migrant file k.migrants/i1.g2.migrants.h5 is of another run" other.log
     ;;
 
   slurm_requeue)
