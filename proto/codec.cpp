@@ -18,7 +18,6 @@ const char* kind_name(MessageKind kind) {
     case MessageKind::ready: return "ready";
     case MessageKind::request: return "evaluation request";
     case MessageKind::result: return "evaluation result";
-    case MessageKind::migrants: return "migrants";
     case MessageKind::stop: return "stop";
     case MessageKind::failure: return "failure";
   }

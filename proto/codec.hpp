@@ -25,7 +25,6 @@ template <> constexpr MessageKind kind_of<Setup>() { return MessageKind::setup; 
 template <> constexpr MessageKind kind_of<Ready>() { return MessageKind::ready; }
 template <> constexpr MessageKind kind_of<EvaluationRequest>() { return MessageKind::request; }
 template <> constexpr MessageKind kind_of<EvaluationResult>() { return MessageKind::result; }
-template <> constexpr MessageKind kind_of<Migrants>() { return MessageKind::migrants; }
 template <> constexpr MessageKind kind_of<Stop>() { return MessageKind::stop; }
 template <> constexpr MessageKind kind_of<Failure>() { return MessageKind::failure; }
 

@@ -25,7 +25,6 @@ enum class MessageKind : std::uint8_t {
   ready = 2,     // worker -> master: set up, with its thread count
   request = 3,   // master -> worker: genomes to evaluate
   result = 4,    // worker -> master: their fitness
-  migrants = 5,  // between islands' masters: individuals moving
   stop = 6,      // master -> worker: finish
   failure = 7,   // either way: a rank cannot go on, and why
 };
@@ -102,17 +101,6 @@ struct EvaluationResult {
   void serialize(Archive& ar, std::uint32_t version);
 };
 
-// Individuals moving from one island to another: what island masters on
-// different ranks would exchange, and the unit the run file keeps populations in.
-struct Migrants {
-  std::uint32_t generation = 0;
-  std::uint32_t from = 0, to = 0;
-  std::vector<Individual> individuals;
-
-  template <class Archive>
-  void serialize(Archive& ar, std::uint32_t version);
-};
-
 struct Stop {
   std::string reason;
 
@@ -136,7 +124,6 @@ CEREAL_CLASS_VERSION(springbok::proto::Candidate, 1);
 CEREAL_CLASS_VERSION(springbok::proto::EvaluationRequest, 1);
 CEREAL_CLASS_VERSION(springbok::proto::CandidateResult, 2);
 CEREAL_CLASS_VERSION(springbok::proto::EvaluationResult, 1);
-CEREAL_CLASS_VERSION(springbok::proto::Migrants, 1);
 CEREAL_CLASS_VERSION(springbok::proto::Stop, 1);
 CEREAL_CLASS_VERSION(springbok::proto::Failure, 1);
 

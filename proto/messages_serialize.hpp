@@ -46,12 +46,6 @@ void EvaluationResult::serialize(Archive& ar, std::uint32_t version) {
 }
 
 template <class Archive>
-void Migrants::serialize(Archive& ar, std::uint32_t version) {
-  require_version("Migrants", version, 1);
-  ar(generation, from, to, individuals);
-}
-
-template <class Archive>
 void Stop::serialize(Archive& ar, std::uint32_t version) {
   require_version("Stop", version, 1);
   ar(reason);

@@ -190,19 +190,22 @@ TEST(Messages, ResultKeepsStatusCauseAndCosts) {
   EXPECT_EQ(back.results[2].cause, "bad_alloc");
 }
 
-TEST(Messages, MigrantsAndControlMessagesRoundTrip) {
-  Migrants m{5, 1, 2, {}};
+TEST(Messages, IndividualsAndControlMessagesRoundTrip) {
+  // individuals as migrant files carry them (io/migrant_files.hpp)
   const auto genomes = one_genome_of_each_kind();
-  m.individuals.push_back({make_id(1, 4, 7), {make_id(1, 3, 0), make_id(0, 3, 2)}, genomes[3], some_fitness(), 6});
-  const auto back = decode<Migrants>(encode(m), 1);
-  EXPECT_EQ(back.generation, 5u);
-  EXPECT_EQ(back.from, 1u);
-  EXPECT_EQ(back.to, 2u);
-  ASSERT_EQ(back.individuals.size(), 1u);
-  EXPECT_EQ(back.individuals[0].id, make_id(1, 4, 7));
-  EXPECT_EQ(back.individuals[0].parents, m.individuals[0].parents);
-  EXPECT_EQ(genome_bits(back.individuals[0].genome), genome_bits(genomes[3]));
-  EXPECT_EQ(back.individuals[0].age, 6u);
+  std::vector<Individual> sent;
+  for (std::uint32_t k = 0; k < genomes.size(); ++k)
+    sent.push_back({make_id(1, 4, k), {make_id(1, 3, 0), make_id(0, 3, 2)}, genomes[k], some_fitness(), 6 + k});
+  std::vector<Individual> back;
+  read_portable_bytes(portable_bytes(sent), back);
+  ASSERT_EQ(back.size(), sent.size());
+  for (std::size_t k = 0; k < sent.size(); ++k) {
+    EXPECT_EQ(back[k].id, sent[k].id);
+    EXPECT_EQ(back[k].parents, sent[k].parents);
+    EXPECT_EQ(genome_bits(back[k].genome), genome_bits(genomes[k]));
+    EXPECT_EQ(back[k].fitness.value, sent[k].fitness.value);
+    EXPECT_EQ(back[k].age, sent[k].age);
+  }
 
   const Ready ready = decode<Ready>(encode(Ready{77, 4, "node-12", "avx2"}), 2);
   EXPECT_EQ(ready.config_hash, 77u);
