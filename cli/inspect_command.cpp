@@ -46,7 +46,8 @@ Inspected read_one(const std::string& path) {
 }
 
 // The files in order, each a run, except that those of one split run (the
-// same run id, a group count above 1) make one, at the place of its first.
+// same run id, a group count above 1) make one, at the place of its first;
+// one job's file alone is that job's islands.
 std::vector<Inspected> read_runs(const std::vector<std::string>& files) {
   std::vector<Inspected> runs;
   std::vector<std::vector<Inspected>> split;   // parallel to runs: the groups read so far
@@ -65,16 +66,17 @@ std::vector<Inspected> read_runs(const std::vector<std::string>& files) {
   }
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const IslandGroup group = runs[k].records[0].group;
-    if (group.count <= 1) continue;
+    if (group.count <= 1 || split[k].size() == 1) continue;   // a whole run, or one job of a split one
     std::vector<Inspected> parts = std::move(split[k]);
     std::sort(parts.begin(), parts.end(),
               [](const Inspected& a, const Inspected& b) { return a.records[0].group.index < b.records[0].group.index; });
-    for (std::uint32_t g = 0; g < group.count; ++g)
-      if (g >= parts.size() || parts[g].records[0].group.index != g)
-        throw std::invalid_argument(runs[k].files[0] + " is group " + std::to_string(group.index) + " of " +
-                                    std::to_string(group.count) + " of a split run: give the run file of every group (" +
-                                    (g < parts.size() && parts[g].records[0].group.index < g ? "group " + std::to_string(g - 1) + " is given twice"
-                                                                                              : "group " + std::to_string(g) + " is missing") + ")");
+    for (std::uint32_t g = 0; g < group.count; ++g) {
+      if (g < parts.size() && parts[g].records[0].group.index == g) continue;
+      const bool twice = g < parts.size() && parts[g].records[0].group.index < g;
+      throw std::invalid_argument(runs[k].files[0] + " is one of " + std::to_string(group.count) +
+                                  " jobs of a split run: give the run file of every group (group " +
+                                  std::to_string(twice ? g - 1 : g) + (twice ? " is given twice)" : " is missing)"));
+    }
     Inspected merged;
     std::vector<EvolutionResult> results;
     for (Inspected& part : parts) {
@@ -102,6 +104,7 @@ nlohmann::json inspect_json(const Inspected& run) {
     j["written_by"] = nlohmann::json::array();
     for (const RunRecord& part : run.records) j["written"].push_back(part.written), j["written_by"].push_back(part.written_by);
   }
+  if (run.files.size() == 1 && r.group.count > 1) j["group"] = {{"index", r.group.index}, {"count", r.group.count}};
   j["config_source"] = r.config_source;
   j["generations_done"] = run.result.history.back().generation;
   j["complete"] = run.complete;
@@ -120,6 +123,10 @@ void print_text(const Inspected& run) {
                            r.config_source.empty() ? "(none)" : r.config_source);
   if (run.files.size() > 1)
     std::cout << fmt::format("  a run split over {} jobs, migrants through {}\n", run.files.size(), r.migrants);
+  else if (r.group.count > 1)
+    std::cout << fmt::format("  group {} of {} of a split run: islands {} to {}, migrants through {} (inspect "
+                             "every job's run file together for the whole run)\n",
+                             r.group.index, r.group.count, islands_of(r).first, islands_of(r).end - 1, r.migrants);
   std::cout << fmt::format("  generation {} of {}, {}\n", done, c.run.generations,
                            run.complete ? "complete" : "not complete: go on with springbok evolve --resume " + files);
   std::cout << fmt::format("  evaluations {} ({} invalid)\n", so_far.evaluations, so_far.invalid);

@@ -26,7 +26,7 @@ struct ReportOptions {
   bool video = true;
 };
 
-// The first run's champion rendered by `springbok render` into DIR; the
+// The champion of `run` rendered by `springbok render` into DIR; the
 // file's name inside DIR, or "" (said why) when it could not be made.
 std::string champion_video(const std::string& run, const fs::path& dir) {
   const std::string name = "champion.mp4";
@@ -39,18 +39,35 @@ std::string champion_video(const std::string& run, const fs::path& dir) {
   return "";
 }
 
+// The file whose champion the video shows: the first run's, and for a split
+// run the job's whose champion ranks highest among its jobs.
+std::string champion_file(const std::vector<std::string>& runs, const std::vector<RunRecord>& records) {
+  std::size_t best = 0;
+  const RunRecord& first = records[0];
+  if (first.group.count > 1)
+    for (std::size_t k = 1; k < records.size(); ++k)
+      if (records[k].run_id == first.run_id && records[k].group.count == first.group.count &&
+          ranks_above(records[k].archipelago.champion, records[best].archipelago.champion))
+        best = k;
+  return runs[best];
+}
+
 int report(const ReportOptions& o) {
   std::vector<std::string> runs;
+  std::vector<RunRecord> records;
   try {
     runs = run_files_among(o.files);
-    for (const std::string& run : runs) read_checkpoint(read_run_file(run));   // refused here, by name
+    for (const std::string& run : runs) {
+      records.push_back(read_run_file(run));
+      read_checkpoint(records.back());   // refused here, by name
+    }
   } catch (const std::exception& e) {
     std::cerr << "springbok report: " << e.what() << "\n";
     return 2;
   }
   const fs::path dir(o.out);
   fs::create_directories(dir);
-  const std::string video = o.video ? champion_video(runs.front(), dir) : "";
+  const std::string video = o.video ? champion_video(champion_file(runs, records), dir) : "";
   std::vector<std::string> words{"/usr/bin/python3",
                                  (source_tree() / "evolution" / "report_runs.py").string(),
                                  "--out", dir.string()};
@@ -60,7 +77,7 @@ int report(const ReportOptions& o) {
     std::cerr << "springbok report: the charts failed (they need Debian's python3-matplotlib and python3-h5py)\n";
     return 1;
   }
-  std::cout << "report " << (dir / "index.html").string() << " (" << runs.size() << " run"
+  std::cout << "report " << (dir / "index.html").string() << " (" << runs.size() << " run file"
             << (runs.size() == 1 ? "" : "s") << ")\n";
   return 0;
 }

@@ -13,6 +13,8 @@ history (the rows RUN.h5's history_* attributes count) and writes in DIR:
   diversity.png    the mean pairwise genome distance of each island, per generation
   migrations.png   how many migrants went from each island to each other one
   index.html       the runs, these charts, and the video when given
+The run files of every job of a split run (evolve --group) make one run:
+their islands side by side, their evaluations in the order one job makes them.
 Needs Debian's python3-matplotlib and python3-h5py.
 """
 import argparse
@@ -58,7 +60,32 @@ class Run:
             m = f["migrations"]
             self.migrations = (m["from"][:M], m["to"][:M])
             self.champion = (f["champion"].attrs["name"], float(f["champion"].attrs["fitness"]))
+            self.run_id = int(a["run_id"])
+            self.group = (int(a["group_index"]), int(a["group_count"]))
+            self.generation_of, self.id_of = e["generation"][:E], e["id"][:E]
         self.islands = self.best.shape[1]
+
+    @staticmethod
+    def merged(parts):
+        """The jobs of one split run, in group order, as one run."""
+        run = parts[0]
+        if len({p.generation for p in parts}) > 1:
+            sys.exit("report: the jobs of split run " + " ".join(p.path for p in parts) +
+                     " are at different generations (" + ", ".join(str(p.generation) for p in parts) + ")")
+        run.path = " + ".join(p.path for p in parts)
+        run.complete = all(p.complete for p in parts)
+        run.evaluations_total = sum(p.evaluations_total for p in parts)
+        for field in ("best", "mean", "diversity"):
+            setattr(run, field, np.concatenate([getattr(p, field) for p in parts], axis=1))
+        generation = np.concatenate([p.generation_of for p in parts])
+        ids = np.concatenate([p.id_of for p in parts])
+        order = np.lexsort((ids, generation))
+        for field in ("fitness", "valid", "island"):
+            setattr(run, field, np.concatenate([getattr(p, field) for p in parts])[order])
+        run.migrations = tuple(np.concatenate([p.migrations[k] for p in parts]) for k in (0, 1))
+        run.champion = max((p.champion for p in parts), key=lambda c: c[1])
+        run.islands = run.best.shape[1]
+        return run
 
     def population_mean(self):
         """[(evaluations, mean fitness of the valid members over all islands or None)], per generation."""
@@ -205,13 +232,43 @@ def index_html(runs, video, out):
                 f"<th>evaluations</th><th>invalid</th><th>champion</th></tr>{rows}</table>{charts}{film}\n")
 
 
+def whole_runs(files):
+    """The runs, the jobs of a split run merged into one at the place of the first."""
+    runs, split = [], {}
+    for f in files:
+        index, count = f.group
+        if count <= 1:
+            runs.append(f)
+            continue
+        key = (f.run_id, count)
+        if key not in split:
+            split[key] = {}
+            runs.append(key)
+        if index in split[key]:
+            sys.exit(f"report: {f.path} and {split[key][index].path} are both group {index} of {count}")
+        split[key][index] = f
+    out = []
+    for r in runs:
+        if isinstance(r, Run):
+            out.append(r)
+            continue
+        groups = split[r]
+        missing = [g for g in range(r[1]) if g not in groups]
+        if missing:
+            first = next(iter(groups.values()))
+            sys.exit(f"report: {first.path} is one of {r[1]} jobs of a split run: give the run file of every group "
+                     f"(group {missing[0]} is missing)")
+        out.append(Run.merged([groups[g] for g in range(r[1])]))
+    return out
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("runs", nargs="+")
     parser.add_argument("--out", required=True, help="folder to write into")
     parser.add_argument("--video", default="", help="the champion's video, a file name inside --out")
     args = parser.parse_args()
-    runs = [Run(p) for p in args.runs]
+    runs = whole_runs([Run(p) for p in args.runs])
     units = {r.unit for r in runs}
     if len(units) > 1:
         sys.exit(f"report: the runs measure fitness in different units ({', '.join(sorted(units))})")

@@ -176,7 +176,14 @@ case $case_name in
     same whole.inspect.json split.inspect.json
     "$SPRINGBOK_EXE" inspect split.g1.h5 split.g0.h5 >split.inspect.txt
     expect_in "a run split over 2 jobs" split.inspect.txt
-    "$SPRINGBOK_EXE" inspect split.g1.h5 >/dev/null 2>one.err && fail "inspect read one group as a whole run" || true
+    "$SPRINGBOK_EXE" inspect split.g1.h5 >one.txt
+    expect_in "group 1 of 2 of a split run: islands 1 to 1" one.txt
+    if /usr/bin/python3 -c "import matplotlib, h5py" 2>/dev/null; then
+      "$SPRINGBOK_EXE" report --no-video --out report split.g0.h5 split.g1.h5 >report.log 2>&1 || fail "report failed"
+      expect_in "<td>split.g0.h5 + split.g1.h5</td>" report/index.html
+      "$SPRINGBOK_EXE" report --no-video --out report1 split.g1.h5 >report1.log 2>&1 && fail "report took one group" || true
+      expect_in "group 0 is missing" report1.log
+    fi
 
     "$SPRINGBOK_EXE" evolve --config "$gait" --generations 40 --threads 1 --out whole40.h5 >whole40.log
     "$SPRINGBOK_EXE" inspect --json whole40.h5 | without_file_and_time >whole40.inspect.json
