@@ -201,6 +201,17 @@ std::optional<T> read_number_attribute(hid_t owner, const char* name) {
   return value;
 }
 
+// A new file at `file_path` (replacing any) for `path` (the file it will
+// become), its root saying what it is: attributes format and format_version.
+inline Hid create_file(const std::string& file_path, const std::string& path, const char* format,
+                       std::int32_t version) {
+  Hid file = checked(H5Fcreate(file_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path,
+                     "cannot create " + file_path);
+  write_string(file.get(), "format", format, path);
+  write_int(file.get(), "format_version", version, path);
+  return file;
+}
+
 // The text, or number, attribute a reader needs: `refuse(what)`, which
 // throws, is called when it is missing or of another type.
 template <class Refuse>

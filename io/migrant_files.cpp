@@ -25,11 +25,8 @@ constexpr std::int32_t kFormatVersion = 1;
 }
 
 void write_file(const std::string& file_path, const std::string& path, const MigrantFile& m) {
-  Hid file = checked(H5Fcreate(file_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path,
-                     "cannot create " + file_path);
+  Hid file = create_file(file_path, path, kFormat, kFormatVersion);
   const hid_t root = file.get();
-  write_string(root, "format", kFormat, path);
-  write_int(root, "format_version", kFormatVersion, path);
   write_u64(root, "run_id", m.run_id, path);
   write_u64(root, "from", m.from, path);
   write_u64(root, "generation", m.generation, path);

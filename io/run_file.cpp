@@ -84,11 +84,8 @@ void write_champion(hid_t file, const RunRecord& r, const std::string& path) {
 }
 
 void write_file(const std::string& file_path, const std::string& path, const RunRecord& r) {
-  Hid file = checked(H5Fcreate(file_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path,
-                     "cannot create " + file_path);
+  Hid file = create_file(file_path, path, kFormat, kFormatVersion);
   const hid_t root = file.get();
-  write_string(root, "format", kFormat, path);
-  write_int(root, "format_version", kFormatVersion, path);
   write_int(root, "protocol_version", proto::kProtocolVersion, path);
   write_u64(root, "run_id", r.run_id, path);
   write_u64(root, "config_hash", proto::config_hash(r.config), path);

@@ -176,10 +176,7 @@ HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, Isla
   // the library's oldest format that holds these tables: the newer ones mark
   // a file open for writing in it, and a writer killed mid-append would leave
   // it marked, refused by every later opening
-  Hid file = checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path,
-                     "cannot create the run history");
-  write_string(file.get(), "format", kFormat, path);
-  write_int(file.get(), "format_version", kFormatVersion, path);
+  Hid file = create_file(path, path, kFormat, kFormatVersion);
   write_u64(file.get(), "run_id", run_id, path);
   write_attribute(file.get(), "islands", file_type<std::uint32_t>(), memory_type<std::uint32_t>(), {}, &islands, path);
   write_attribute(file.get(), "first_island", file_type<std::uint32_t>(), memory_type<std::uint32_t>(), {},

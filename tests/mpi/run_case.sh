@@ -46,12 +46,17 @@ for k in ("file", "files", "written", "written_by"): j.pop(k, None)
 print(json.dumps(j, indent=1))'
 }
 
-# the pid of rank 0 of the job whose command line holds $1 (procps may be missing)
+# the pid of rank 0 of the job whose command line holds $1, once it has
+# started (/proc, not pgrep: procps is not part of a minimal Debian)
 master_of() {
   local p
-  for p in /proc/[0-9]*; do
-    tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -q -- "$1" || continue
-    tr '\0' '\n' <"$p/environ" 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=0 && { basename "$p"; return; }
+  for _ in $(seq 1 200); do
+    for p in /proc/[0-9]*; do
+      [ "$(cat "$p/comm" 2>/dev/null)" = springbok ] || continue
+      tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -q -- "$1" || continue
+      grep -qz '^OMPI_COMM_WORLD_RANK=0$' "$p/environ" 2>/dev/null && { echo "${p#/proc/}"; return; }
+    done
+    sleep 0.05
   done
   return 1
 }
@@ -144,17 +149,7 @@ case $case_name in
       launcher=$!
       target=$launcher
       if [ "$sig" = TERM ]; then
-        target=
-        for _ in $(seq 1 200); do
-          # /proc, not pgrep: procps is not part of a minimal Debian
-          for d in /proc/[0-9]*; do
-            [ "$(cat "$d/comm" 2>/dev/null)" = springbok ] || continue
-            grep -qz '^OMPI_COMM_WORLD_RANK=0$' "$d/environ" 2>/dev/null && target=${d#/proc/}
-          done
-          [ -n "$target" ] && break
-          sleep 0.05
-        done
-        [ -n "$target" ] || fail "rank 0 not found"
+        target=$(master_of "--out run.h5") || fail "rank 0 not found"
       fi
       stop_at_generation "$launcher" "$at" "$sig" "mpi$sig.log" 75 "$target"
       expect_in "stopped by SIG$sig after generation" "mpi$sig.log"
