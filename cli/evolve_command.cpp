@@ -95,7 +95,6 @@ void apply_group(const EvolveOptions& o, RunRecord& record, bool resuming) {
   }
   const IslandGroup group = parse_group(o.group);
   if (const std::string problem = check_group(group, islands); !problem.empty()) throw BadInput("--group: " + problem);
-  if (group.count > 1 && o.migrants.empty()) throw BadInput("--group needs --migrants FOLDER, shared by the jobs");
   if (resuming) {
     namespace fs = std::filesystem;
     std::error_code ignored;
@@ -107,6 +106,7 @@ void apply_group(const EvolveOptions& o, RunRecord& record, bool resuming) {
                      (record.migrants.empty() ? "" : ", migrants in " + record.migrants) + ")");
     return;
   }
+  if (group.count > 1 && o.migrants.empty()) throw BadInput("--group needs --migrants FOLDER, shared by the jobs");
   record.group = group;
   record.migrants = o.migrants;
   record.migrants_wait = !o.async_migration;
@@ -181,7 +181,7 @@ std::unique_ptr<MigrantFolder> open_migrants(const RunRecord& record) {
   spdlog::info("group {} of {}: islands {} to {} of {}; migrants through {} ({})", record.group.index,
                record.group.count, range.first, range.end - 1, record.config.run.islands, record.migrants,
                record.migrants_wait ? "deterministic: waiting for those owed" : "asynchronous: never waiting");
-  return std::make_unique<MigrantFolder>(record.migrants, record.run_id, record.migrants_wait,
+  return std::make_unique<MigrantFolder>(record.migrants, record.run_id, record.group.index, record.migrants_wait,
                                          [](const std::string& file) {
                                            spdlog::info("waiting for another job's migrants: {}", file);
                                          });
@@ -202,21 +202,26 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   const std::string champion_scene = champion_scene_path(o, p.record, out);
   if (!out.empty()) recorder = std::make_unique<RunRecorder>(out, p.record, o.checkpoint_every);
 
-  // both observers see every generation: the log first, then the file
+  // both observers see every generation: the log first, then the file; then
+  // the migrant files no checkpoint needs any more go
+  const std::unique_ptr<MigrantFolder> migrants = open_migrants(p.record);
   struct Both final : GenerationObserver {
     GenerationObserver* a;
-    GenerationObserver* b;
+    RunRecorder* b;
+    MigrantFolder* migrants;
     void on_generation(const GenerationReport& r, const Archipelago& x) override {
       a->on_generation(r, x);
-      if (b) b->on_generation(r, x);
+      if (!b) return;
+      b->on_generation(r, x);
+      if (const auto done = b->resumable_from(); done && migrants) migrants->forget_through(*done);
     }
   } observers;
   observers.a = &log;
   observers.b = recorder.get();
+  observers.migrants = migrants.get();
 
   // the first signal ends the run after the generation in flight, which can take minutes: say so at once
   const StopOnSignal signals("the run stops when the generation in flight ends; a second signal stops it now");
-  const std::unique_ptr<MigrantFolder> migrants = open_migrants(p.record);
   const auto start = std::chrono::steady_clock::now();
   const EvolutionResult result = evolve(config, *p.space, evaluator, &observers, {},
                                         p.resuming ? &p.checkpoint : nullptr,

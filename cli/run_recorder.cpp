@@ -32,6 +32,12 @@ RunRecorder::RunRecorder(std::string path, RunRecord record, int every)
       history_(open_history(path_, record_)),
       every_(every < 1 ? 1 : every) {
   record_.history_file = history_.path();
+  if (record_.history.generations > 0) checkpoints_.push_back(record_.archipelago.generation);   // resumed from
+}
+
+std::optional<std::uint32_t> RunRecorder::resumable_from() const {
+  if (checkpoints_.size() < 2) return std::nullopt;
+  return checkpoints_.front();
 }
 
 void RunRecorder::on_generation(const GenerationReport& report, const Archipelago& archipelago) {
@@ -49,6 +55,9 @@ void RunRecorder::write(bool complete) {
   record_.complete = complete;
   record_.champion_genome = genome_json(record_.archipelago.champion.genome).dump();
   write_run_file(path_, record_);
+  if (checkpoints_.empty() || checkpoints_.back() != record_.archipelago.generation)
+    checkpoints_.push_back(record_.archipelago.generation);
+  if (checkpoints_.size() > 2) checkpoints_.erase(checkpoints_.begin());
 }
 
 }  // namespace springbok

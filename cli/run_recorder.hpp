@@ -4,7 +4,9 @@
 // archipelago, atomically.
 #pragma once
 
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,11 @@ class RunRecorder final : public GenerationObserver {
   // early, to be resumed).
   void finish(bool complete = true);
 
+  // The earliest generation a resume could start from, once this process has
+  // written a checkpoint over an earlier one: the previous checkpoint's
+  // (RUN.h5.prev, where a resume goes when RUN.h5 is damaged).
+  std::optional<std::uint32_t> resumable_from() const;
+
  private:
   void write(bool complete);
 
@@ -33,6 +40,7 @@ class RunRecorder final : public GenerationObserver {
   HistoryWriter history_;
   int every_;
   double last_record_s_ = std::numeric_limits<double>::quiet_NaN();   // the last generation's recording
+  std::vector<std::uint32_t> checkpoints_;   // the generations of the last two checkpoints, oldest first
 };
 
 }  // namespace springbok

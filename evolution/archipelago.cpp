@@ -50,7 +50,7 @@ IslandStats island_stats(const Island& island, const std::vector<EvaluationRecor
 
 Archipelago::Archipelago(const EvolutionConfig& config, const GenomeSpace& space, Evaluator& evaluator,
                          IslandGroup group, MigrantExchange* exchange)
-    : config_(config), space_(space), evaluator_(evaluator), exchange_(exchange) {
+    : config_(config), space_(space), evaluator_(evaluator), group_(group), exchange_(exchange) {
   if (auto problem = validate(config))
     throw std::invalid_argument(problem->field + ": " + problem->problem);
   const auto n = static_cast<std::uint32_t>(config.run.islands);
@@ -136,10 +136,13 @@ void Archipelago::take(DoneBatch done) {
   Unreported& u = unreported(generation);
   if (migrates_at(generation, config_.migration)) {
     u.emigrants[island] = choose_emigrants(run.island, config_.migration, config_.run.seed, generation);
-    const auto to = destinations(config_.migration.topology, island, static_cast<std::uint32_t>(runs_.size()),
-                                 config_.run.seed, generation);
-    if (std::any_of(to.begin(), to.end(), [&](std::uint32_t d) { return !range_.contains(d); }))
-      exchange_->post(island, generation, *u.emigrants[island]);
+    const auto n = static_cast<std::uint32_t>(runs_.size());
+    std::vector<std::uint32_t> to_groups;   // the other jobs owed them, each once
+    for (const std::uint32_t d : destinations(config_.migration.topology, island, n, config_.run.seed, generation))
+      if (const std::uint32_t g = group_of(d, group_.count, n);
+          !range_.contains(d) && std::find(to_groups.begin(), to_groups.end(), g) == to_groups.end())
+        to_groups.push_back(g);
+    for (const std::uint32_t g : to_groups) exchange_->post(island, generation, g, *u.emigrants[island]);
   }
   u.parts[island] = std::move(part);
   run.phase = Phase::survived;

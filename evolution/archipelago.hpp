@@ -143,6 +143,7 @@ class Archipelago {
   const EvolutionConfig& config_;
   const GenomeSpace& space_;
   Evaluator& evaluator_;
+  IslandGroup group_;
   IslandRange range_;
   MigrantExchange* exchange_;
   std::vector<IslandRun> runs_;            // by island; the group's only are used

@@ -11,6 +11,13 @@ IslandRange islands_of(IslandGroup group, std::uint32_t islands) {
   return {at(group.index), at(group.index + 1ull)};
 }
 
+std::uint32_t group_of(std::uint32_t island, std::uint32_t count, std::uint32_t islands) {
+  // the first group whose range ends past the island
+  std::uint32_t g = 0;
+  while (g + 1 < count && islands_of({g, count}, islands).end <= island) ++g;
+  return g;
+}
+
 std::string check_group(IslandGroup group, std::uint32_t islands) {
   if (group.count < 1) return "a run is split into at least 1 group";
   if (group.count > islands)

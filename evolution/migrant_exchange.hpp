@@ -31,17 +31,21 @@ struct IslandRange {
 
 IslandRange islands_of(IslandGroup group, std::uint32_t islands);
 
+// The group of `count` that evolves `island`.
+std::uint32_t group_of(std::uint32_t island, std::uint32_t count, std::uint32_t islands);
+
 // What is wrong with a group for a run of `islands` islands; "" when nothing.
 std::string check_group(IslandGroup group, std::uint32_t islands);
 
 class MigrantExchange {
  public:
   virtual ~MigrantExchange() = default;
-  // The emigrants of island `from` (of this job) at `generation`, for its
-  // destinations in other jobs.
-  virtual void post(std::uint32_t from, std::uint32_t generation, const std::vector<Individual>& emigrants) = 0;
-  // The emigrants of island `from` (of another job) at `generation`; nullopt
-  // while they have not come.
+  // The emigrants of island `from` (of this job) at `generation`, for the
+  // job of group `to_group`, which evolves one or more of their destinations.
+  virtual void post(std::uint32_t from, std::uint32_t generation, std::uint32_t to_group,
+                    const std::vector<Individual>& emigrants) = 0;
+  // The emigrants of island `from` (of another job) at `generation`, for
+  // this job; nullopt while they have not come.
   virtual std::optional<std::vector<Individual>> fetch(std::uint32_t from, std::uint32_t generation) = 0;
   // True: a job waits for the migrants it is owed; false: it takes what has come.
   virtual bool waits() const = 0;

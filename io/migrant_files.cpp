@@ -1,6 +1,7 @@
 #include "io/migrant_files.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 
@@ -30,6 +31,7 @@ void write_file(const std::string& file_path, const std::string& path, const Mig
   write_u64(root, "run_id", m.run_id, path);
   write_u64(root, "from", m.from, path);
   write_u64(root, "generation", m.generation, path);
+  write_u64(root, "to_group", m.to_group, path);
   write_u64(root, "count", m.migrants.size(), path);
   write_build_attributes(root, path);
   write_checked_bytes(root, "individuals", proto::portable_bytes(m.migrants),
@@ -39,8 +41,9 @@ void write_file(const std::string& file_path, const std::string& path, const Mig
 
 }  // namespace
 
-std::string migrant_file_name(std::uint32_t from, std::uint32_t generation) {
-  return "i" + std::to_string(from) + ".g" + std::to_string(generation) + ".migrants.h5";
+std::string migrant_file_name(std::uint32_t from, std::uint32_t generation, std::uint32_t to_group) {
+  return "i" + std::to_string(from) + ".g" + std::to_string(generation) + ".to" + std::to_string(to_group) +
+         ".migrants.h5";
 }
 
 void write_migrant_file(const std::string& path, const MigrantFile& file) {
@@ -63,6 +66,7 @@ MigrantFile read_migrant_file(const std::string& path) {
   m.run_id = required_number<std::uint64_t>(file.get(), "run_id", no);
   m.from = static_cast<std::uint32_t>(required_number<std::uint64_t>(file.get(), "from", no));
   m.generation = static_cast<std::uint32_t>(required_number<std::uint64_t>(file.get(), "generation", no));
+  m.to_group = static_cast<std::uint32_t>(required_number<std::uint64_t>(file.get(), "to_group", no));
   const auto count = required_number<std::uint64_t>(file.get(), "count", no);
   const CheckedBytes bytes = read_checked_bytes(file.get(), "individuals");
   if (bytes.damaged) refuse(path, "is damaged: " + bytes.problem);
@@ -77,19 +81,23 @@ MigrantFile read_migrant_file(const std::string& path) {
   return m;
 }
 
-MigrantFolder::MigrantFolder(std::string folder, std::uint64_t run_id, bool waits,
+MigrantFolder::MigrantFolder(std::string folder, std::uint64_t run_id, std::uint32_t group, bool waits,
                              std::function<void(const std::string&)> on_wait)
-    : folder_(std::move(folder)), run_id_(run_id), waits_(waits), on_wait_(std::move(on_wait)) {
+    : folder_(std::move(folder)), run_id_(run_id), group_(group), waits_(waits), on_wait_(std::move(on_wait)) {
   std::filesystem::create_directories(folder_);
 }
 
-void MigrantFolder::post(std::uint32_t from, std::uint32_t generation, const std::vector<Individual>& emigrants) {
-  write_migrant_file((std::filesystem::path(folder_) / migrant_file_name(from, generation)).string(),
-                     {run_id_, from, generation, emigrants});
+std::string MigrantFolder::path_of(std::uint32_t from, std::uint32_t generation, std::uint32_t to_group) const {
+  return (std::filesystem::path(folder_) / migrant_file_name(from, generation, to_group)).string();
+}
+
+void MigrantFolder::post(std::uint32_t from, std::uint32_t generation, std::uint32_t to_group,
+                         const std::vector<Individual>& emigrants) {
+  write_migrant_file(path_of(from, generation, to_group), {run_id_, from, generation, to_group, emigrants});
 }
 
 std::optional<std::vector<Individual>> MigrantFolder::fetch(std::uint32_t from, std::uint32_t generation) {
-  const std::string path = (std::filesystem::path(folder_) / migrant_file_name(from, generation)).string();
+  const std::string path = path_of(from, generation, group_);
   if (!std::filesystem::exists(path)) {
     waiting_for_ = path;
     return std::nullopt;
@@ -98,11 +106,30 @@ std::optional<std::vector<Individual>> MigrantFolder::fetch(std::uint32_t from, 
   if (m.run_id != run_id_)
     throw MigrantFileError("migrant file " + path + " is of another run (run id " + std::to_string(m.run_id) +
                            "; this run's is " + std::to_string(run_id_) + "): move it out of " + folder_);
-  if (m.from != from || m.generation != generation)
+  if (m.from != from || m.generation != generation || m.to_group != group_)
     throw MigrantFileError("migrant file " + path + " holds the emigrants of island " + std::to_string(m.from) +
-                           " at generation " + std::to_string(m.generation) + ", not what its name says");
+                           " at generation " + std::to_string(m.generation) + " for group " +
+                           std::to_string(m.to_group) + ", not what its name says");
   pause_ = std::chrono::milliseconds(1);
   return std::move(m.migrants);
+}
+
+std::size_t MigrantFolder::forget_through(std::uint32_t generation) {
+  namespace fs = std::filesystem;
+  const std::string suffix = ".to" + std::to_string(group_) + ".migrants.h5";
+  std::size_t removed = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder_)) {
+    const std::string name = entry.path().filename().string();
+    unsigned from = 0, at = 0;
+    int used = 0;
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0 ||
+        std::sscanf(name.c_str(), "i%u.g%u%n", &from, &at, &used) != 2 ||
+        name.substr(static_cast<std::size_t>(used)) != suffix || at > generation)
+      continue;
+    std::error_code ignored;   // another process may have removed it
+    if (fs::remove(entry.path(), ignored)) ++removed;
+  }
+  return removed;
 }
 
 void MigrantFolder::idle() {

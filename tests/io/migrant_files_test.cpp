@@ -1,6 +1,7 @@
 // Migrant files and runs split over several jobs: a file reads back as
 // written; one of another run, one cut short, and one whose content is not
-// what its name says are refused with a message naming the file; a run split
+// what its name says are refused with a message naming the file; a job
+// removes only its own files, up to a generation; a run split
 // into two groups (two jobs, here two threads) exchanging migrants through a
 // folder makes, island by island, the run one job makes, also when one group
 // stops halfway and resumes from its checkpoint; asynchronous groups never
@@ -51,9 +52,11 @@ std::vector<Individual> two_migrants() {
 
 TEST(MigrantFiles, ReadBackAsWritten) {
   const fs::path folder = fresh_folder("migrants_round_trip");
-  MigrantFolder post(folder.string(), 42, true);
+  MigrantFolder post(folder.string(), 42, 0, true);
   EXPECT_FALSE(post.fetch(1, 5)) << "not posted yet";
-  post.post(1, 5, two_migrants());
+  post.post(1, 5, 1, two_migrants());
+  EXPECT_FALSE(post.fetch(1, 5)) << "posted for another group";
+  post.post(1, 5, 0, two_migrants());
   const auto back = post.fetch(1, 5);
   ASSERT_TRUE(back);
   ASSERT_EQ(back->size(), 2u);
@@ -61,31 +64,49 @@ TEST(MigrantFiles, ReadBackAsWritten) {
   EXPECT_EQ((*back)[0].parents, std::vector<IndividualId>{make_id(1, 4, 2)});
   EXPECT_EQ(test::genome_bits((*back)[0].genome), test::genome_bits(two_migrants()[0].genome));
   EXPECT_EQ((*back)[1].fitness.value, 0.125);
-  EXPECT_FALSE(fs::exists(folder / (migrant_file_name(1, 5) + ".tmp"))) << "the temporary is renamed into place";
+  EXPECT_FALSE(fs::exists(folder / (migrant_file_name(1, 5, 0) + ".tmp"))) << "the temporary is renamed into place";
+}
+
+TEST(MigrantFiles, AJobForgetsOnlyItsOwnFilesUpToAGeneration) {
+  const fs::path folder = fresh_folder("migrants_forgotten");
+  MigrantFolder first(folder.string(), 42, 0, true), second(folder.string(), 42, 1, true);
+  for (const std::uint32_t g : {2u, 4u, 6u}) {
+    second.post(3, g, 0, two_migrants());
+    first.post(0, g, 1, two_migrants());
+  }
+  std::ofstream(folder / "notes.txt") << "not a migrant file";
+  EXPECT_EQ(first.forget_through(4), 2u);
+  EXPECT_FALSE(fs::exists(folder / migrant_file_name(3, 2, 0)));
+  EXPECT_FALSE(fs::exists(folder / migrant_file_name(3, 4, 0)));
+  EXPECT_TRUE(first.fetch(3, 6)) << "a later one stays";
+  EXPECT_TRUE(second.fetch(0, 2)) << "the other job's stay";
+  EXPECT_TRUE(fs::exists(folder / "notes.txt"));
 }
 
 TEST(MigrantFiles, ForeignTornAndMisnamedFilesAreRefusedByName) {
   const fs::path folder = fresh_folder("migrants_refused");
-  MigrantFolder other_run(folder.string(), 7, true), this_run(folder.string(), 8, true);
-  other_run.post(0, 3, two_migrants());
-  const std::string file = (folder / migrant_file_name(0, 3)).string();
+  MigrantFolder other_run(folder.string(), 7, 0, true), this_run(folder.string(), 8, 0, true);
+  other_run.post(0, 3, 0, two_migrants());
+  const std::string file = (folder / migrant_file_name(0, 3, 0)).string();
   std::string e = error_fetching(this_run, 0, 3);
   EXPECT_NE(e.find("migrant file " + file + " is of another run (run id 7; this run's is 8)"), std::string::npos) << e;
 
   // cut short, as by a copy that did not finish
-  this_run.post(0, 6, two_migrants());
-  const std::string torn = (folder / migrant_file_name(0, 6)).string();
+  this_run.post(0, 6, 0, two_migrants());
+  const std::string torn = (folder / migrant_file_name(0, 6, 0)).string();
   fs::resize_file(torn, fs::file_size(torn) / 2);
   e = error_fetching(this_run, 0, 6);
   EXPECT_NE(e.find("migrant file " + torn + ":"), std::string::npos) << e;
 
   // a file under another island's name
-  this_run.post(2, 9, two_migrants());
-  fs::rename(folder / migrant_file_name(2, 9), folder / migrant_file_name(1, 9));
+  this_run.post(2, 9, 0, two_migrants());
+  fs::rename(folder / migrant_file_name(2, 9, 0), folder / migrant_file_name(1, 9, 0));
   e = error_fetching(this_run, 1, 9);
-  EXPECT_NE(e.find("holds the emigrants of island 2 at generation 9, not what its name says"), std::string::npos) << e;
+  EXPECT_NE(e.find("holds the emigrants of island 2 at generation 9 for group 0, not what its name says"),
+            std::string::npos)
+      << e;
 
-  std::ofstream(folder / migrant_file_name(3, 3)) << "not hdf5";
+  std::ofstream(folder / migrant_file_name(3, 3, 0)) << "not hdf5";
   e = error_fetching(this_run, 3, 3);
   EXPECT_NE(e.find("is not an HDF5 file"), std::string::npos) << e;
 }
@@ -134,7 +155,7 @@ std::string islands_fingerprint(const EvolutionResult& r, IslandRange range) {
 EvolutionResult group_run(const Toy& t, std::uint32_t index, const fs::path& folder, bool waits,
                           int stop_after = -1) {
   test::ToyEvaluator evaluator(t.config.genome);
-  MigrantFolder exchange(folder.string(), 99, waits);
+  MigrantFolder exchange(folder.string(), 99, index, waits);
   const SplitRun split{{index, 2}, &exchange};
   if (stop_after < 0) return evolve(t.config, *t.space, evaluator, nullptr, {}, nullptr, {}, split);
   int reports = 0;

@@ -166,7 +166,9 @@ case $case_name in
     "$SPRINGBOK_EXE" inspect --json whole.h5 | without_file_and_time >whole.inspect.json
     timeout 300 "$src/launch/split_local.sh" 2 2 "$gait" split --generations 16 || fail "the split run failed"
     expect_in "group 1 of 2: islands 1 to 1 of 2; migrants through split.migrants" split.g1.log
-    ls split.migrants/i0.g2.migrants.h5 split.migrants/i1.g16.migrants.h5 >/dev/null || fail "no migrant files"
+    # what is left: the files of generations after each job's previous checkpoint (15)
+    [ "$(cd split.migrants && echo *)" = "i0.g16.to1.migrants.h5 i1.g16.to0.migrants.h5" ] ||
+      fail "the migrant files left are $(cd split.migrants && echo *)"
     "$SPRINGBOK_EXE" inspect --json split.g0.h5 split.g1.h5 | without_files_and_time >split.inspect.json
     same whole.inspect.json split.inspect.json
     "$SPRINGBOK_EXE" inspect split.g1.h5 split.g0.h5 >split.inspect.txt
@@ -206,7 +208,7 @@ case $case_name in
       --migrants w.migrants >w.log 2>&1 &
     pid=$!
     for _ in $(seq 1 600); do
-      grep -q "waiting for another job's migrants: w.migrants/i1.g2.migrants.h5" w.log 2>/dev/null && break
+      grep -q "waiting for another job's migrants: w.migrants/i1.g2.to0.migrants.h5" w.log 2>/dev/null && break
       sleep 0.05
     done
     kill -USR1 "$pid"
@@ -216,9 +218,11 @@ case $case_name in
     expect_in "stopped by SIGUSR1 after generation 1 of 40" w.log
 
     # a migrant file of another run is refused by name
+    mkdir o.migrants
+    cp split.migrants/i1.g16.to0.migrants.h5 o.migrants/i1.g2.to0.migrants.h5
     "$SPRINGBOK_EXE" evolve --config "$gait" --generations 4 --seed 5 --threads 1 --out o.g0.h5 --group 0/2 \
-      --migrants k.migrants >other.log 2>&1 && fail "a run took another run's migrants" || true
-    expect_in "migrant file k.migrants/i1.g2.migrants.h5 is of another run" other.log
+      --migrants o.migrants >other.log 2>&1 && fail "a run took another run's migrants" || true
+    expect_in "migrant file o.migrants/i1.g2.to0.migrants.h5 is of another run" other.log
     ;;
 
   slurm_requeue)
