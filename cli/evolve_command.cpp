@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <spdlog/fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
@@ -252,7 +253,10 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   }
   if (!o.summary.empty()) {
     std::ofstream summary(o.summary, std::ios::binary);
-    summary << evolve_summary_json(config, result).dump(2) << "\n";
+    nlohmann::json j = evolve_summary_json(config, result);
+    // a split run's job: its islands only (inspect every job's run file for the whole run)
+    if (p.record.group.count > 1) j["group"] = {{"index", p.record.group.index}, {"count", p.record.group.count}};
+    summary << j.dump(2) << "\n";
     if (!summary) throw std::runtime_error("cannot write the summary " + o.summary);
     spdlog::info("summary {}", o.summary);
   }
