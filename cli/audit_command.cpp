@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/number_checks.hpp"
 #include "core/scene.hpp"
 #include "study/audit.hpp"
 #include "study/study_report.hpp"
@@ -76,14 +77,14 @@ void add_audit_command(CLI::App& app, int& exit_code) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--settle", o->settle, "Unmeasured start [s] (default: the scene's breathing_ramp)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--draws", o->config.noise_draws, "Draws of the spring noise (default 8)")->check(CLI::PositiveNumber);
+      ->check(non_negative());
+  cmd->add_option("--draws", o->config.noise_draws, "Draws of the spring noise (default 8)")->check(positive());
   cmd->add_option("--noise", o->config.noise, "Relative noise on k, b, c (default 0.01)")->check(CLI::Range(0.0, 0.5));
   cmd->add_option("--seed", o->config.seed, "Seed of the noise draws (default 1)");
   cmd->add_option("--tolerance", o->config.tolerance, "A check holds within this relative change (default 0.1)")
       ->check(CLI::Range(1e-6, 10.0));
   cmd->add_option("--threads", o->config.threads, "Threads of the batch (default 0: OpenMP's default)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   cmd->add_option("--csv", o->csv, "Also write the checks to this CSV file");
   cmd->callback([o, &exit_code] { exit_code = run_audit_command(*o); });
 }

@@ -8,6 +8,7 @@
 
 #include "bench/report.hpp"
 #include "bench/standard_report.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/simd_option.hpp"
 #include "core/simd_target.hpp"
 
@@ -45,7 +46,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", o->json, "Print one JSON object (for bench/plot_throughput.py)");
   cmd->add_flag("--quick", o->quick, "3 trials of ~0.1 s instead of 5 of ~0.2 s (a smoke test)");
   cmd->add_option("--trials", o->trials, "Trials per measurement (median reported)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   add_simd_option(cmd, o->simd);
   cmd->callback([o, &exit_code] { exit_code = run_bench(*o); });
 }

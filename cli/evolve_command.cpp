@@ -20,6 +20,7 @@
 #include "cli/console_log.hpp"
 #include "cli/evolve_progress.hpp"
 #include "cli/evolve_summary.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/run_recorder.hpp"
 #include "cli/simd_option.hpp"
 #include "cli/stop_signal.hpp"
@@ -357,12 +358,12 @@ void add_evolve_command(CLI::App& app, int& exit_code, worker::BatchFunctionFact
   cmd->add_option("--config", options->config, "Run config TOML file")->check(CLI::ExistingFile);
   cmd->add_option("--resume", options->resume, "Continue the run of this run file (written by --out)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--seed", options->seed, "Override run.seed");
-  cmd->add_option("--generations", options->generations, "Override run.generations")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", options->seed, "Override run.seed")->check(non_negative());
+  cmd->add_option("--generations", options->generations, "Override run.generations")->check(non_negative());
   cmd->add_option("--max-evaluations", options->max_evaluations,
                   "Override run.max_evaluations: stop before a generation would pass it (0: no cap)");
   cmd->add_option("--threads", options->threads, "Override run.threads (0: OpenMP's default)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   cmd->add_option("--algorithm", options->algorithm, "Override algorithm.name (ga, hill_climber, random_search)");
   cmd->add_option("--summary", options->summary, "Write a JSON summary of the run (no timings)");
   cmd->add_option("--champion-scene", options->champion_scene,
@@ -378,7 +379,7 @@ void add_evolve_command(CLI::App& app, int& exit_code, worker::BatchFunctionFact
                 "With --group: take the migrants that have come and never wait (not reproducible)");
   cmd->add_option("--checkpoint-every", options->checkpoint_every,
                   "Generations between checkpoints in the run file (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   cmd->callback([options, &exit_code, evaluate] { exit_code = run_evolve(*options, evaluate); });
 }
 

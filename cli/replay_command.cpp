@@ -11,6 +11,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "cli/champion_scene.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/simulate_command.hpp"
 #include "evolution/evaluator.hpp"
 #include "evolution/genome_space.hpp"
@@ -111,7 +112,7 @@ void add_replay_command(CLI::App& app, int& exit_code) {
       ->excludes(champion);
   cmd->add_option("--out", options->out, "Write its trajectory (HDF5, for view and render) and its scene beside it");
   cmd->add_option("--threads", options->threads, "Threads (0: OpenMP's default); the fitness does not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   cmd->callback([options, &exit_code] { exit_code = replay(*options); });
 }
 

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "builtin_scene.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/run_summary.hpp"
 #include "cli/simd_option.hpp"
@@ -125,7 +126,7 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o, int& exit_code) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o.out, "Write the trajectory to this HDF5 file (plus a .xdmf sidecar)");
   cmd->add_option("--every", o.every, "Keep every N-th step in the trajectory")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   cmd->add_flag("!--no-xdmf", o.xdmf,
                 "Write no .xdmf sidecar (nor the per-frame views it reads, about 0.3 ms and 1.4 KB "
                 "a frame)");

@@ -12,6 +12,7 @@
 
 #include "builtin_scene.hpp"
 #include "cli/child_process.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/source_tree.hpp"
 #include "core/scene.hpp"
 #include "evolution/config_file.hpp"
@@ -120,10 +121,10 @@ void add_study_command(CLI::App& app, int& exit_code) {
                   "Evolution config of the fidelity study's gaits (default: launch/configs/gait.toml)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--gaits", o->gaits, "Random gaits in the fidelity study (default 100; --quick 6)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   cmd->add_option("--seed", o->seed, "Seed of the random gaits (default 1)");
   cmd->add_option("--threads", o->threads, "Threads of the fitness batches (default 0: OpenMP's default)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   cmd->callback([o, &exit_code] { exit_code = run_study(*o); });
 }
 

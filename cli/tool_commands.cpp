@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/number_checks.hpp"
 #include "cli/source_tree.hpp"
 #include "cli/tool_input.hpp"
 
@@ -130,8 +131,8 @@ void add_tool_commands(CLI::App& app, int& exit_code) {
   auto render = std::make_shared<ToolCommand>(
       app, "render", "Render a trajectory to a video (.mp4, .gif) or a picture (.png) in headless Chromium");
   render->value("--out", "Output file: .mp4, .gif or .png")->type_name("FILE")->required();
-  render->value("--fps", "Output frames per second (default 30)")->type_name("FLOAT")->check(CLI::PositiveNumber);
-  render->value("--speed", "Simulated seconds per second of video (default 1)")->type_name("FLOAT")->check(CLI::PositiveNumber);
+  render->value("--fps", "Output frames per second (default 30)")->type_name("FLOAT")->check(positive());
+  render->value("--speed", "Simulated seconds per second of video (default 1)")->type_name("FLOAT")->check(positive());
   render->value("--start", "First simulated time [s] (default: the start)")->type_name("FLOAT")->check(CLI::Number);
   render->value("--end", "Last simulated time [s] (default: the end)")->type_name("FLOAT")->check(CLI::Number);
   render->value("--time", "For .png: the simulated time shown [s] (default: the end)")->type_name("FLOAT")->check(CLI::Number);

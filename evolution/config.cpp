@@ -51,6 +51,12 @@ Problem check_run(const RunConfig& r) {
   if (auto p = check_int("run.islands", r.islands, 1, kMaxIslands)) return p;
   if (auto p = check_int("run.population", r.population, 2, 1 << 20)) return p;
   if (auto p = check_int("run.threads", r.threads, 0, 1024)) return p;
+  // generation 0 evaluates every member: a smaller budget cannot be kept
+  const auto first = static_cast<std::uint64_t>(r.islands) * static_cast<std::uint64_t>(r.population);
+  if (r.max_evaluations > 0 && r.max_evaluations < first)
+    return bad("run.max_evaluations", "must be 0 (no cap) or at least generation 0's " + std::to_string(first) +
+                                          " evaluations (islands x population), got " +
+                                          std::to_string(r.max_evaluations));
   return {};
 }
 

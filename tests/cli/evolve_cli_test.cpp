@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 #include <iterator>
 #include <string>
 
@@ -155,6 +156,22 @@ TEST(EvolveCli, BadInputExitsTwoNamingKeyAndLine) {
   EXPECT_EQ(algorithm.exit_code, 2);
   EXPECT_NE(algorithm.err.find("--algorithm"), std::string::npos);
   EXPECT_EQ(springbok("evolve").exit_code, 2);   // --config is required
+
+  // numbers out of range: one line saying so, not a wrapped value or a 309-digit range
+  for (const auto& [option, message] : {std::pair{"--seed -1", "--seed: must be 0 or more, got -1"},
+                                        std::pair{"--generations -1", "--generations: must be 0 or more, got -1"},
+                                        std::pair{"--checkpoint-every 0", "--checkpoint-every: must be more than 0, got 0"},
+                                        std::pair{"--threads nan", "--threads: must be a number, got nan"}}) {
+    const Outcome o = springbok("evolve --config " + config("gait.toml") + " " + option);
+    EXPECT_EQ(o.exit_code, 2) << option;
+    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
+    EXPECT_LT(o.err.size(), 200u) << o.err;
+  }
+  const Outcome budget = springbok("evolve --config " + config("gait.toml") + " --max-evaluations 10");
+  EXPECT_EQ(budget.exit_code, 2);
+  EXPECT_NE(budget.err.find("run.max_evaluations: must be 0 (no cap) or at least generation 0's 32 evaluations"),
+            std::string::npos)
+      << budget.err;
 }
 
 }  // namespace
