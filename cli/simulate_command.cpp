@@ -131,8 +131,8 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o, int& exit_code) {
                 "Write no .xdmf sidecar (nor the per-frame views it reads, about 0.3 ms and 1.4 KB "
                 "a frame)");
   cmd->add_flag("--json", o.json, "Print one JSON object instead of the summary");
-  cmd->add_option("--dt", o.dt, "Override simulation.dt [s]");
-  cmd->add_option("--duration", o.duration, "Override simulation.duration [s]");
+  cmd->add_option("--dt", o.dt, "Override simulation.dt [s]")->check(positive());
+  cmd->add_option("--duration", o.duration, "Override simulation.duration [s]")->check(non_negative());
   cmd->add_option("--integrator", o.integrator,
                   "Override simulation.integrator (explicit_euler, symplectic_euler, verlet, rk4, "
                   "implicit_euler)");

@@ -14,6 +14,7 @@
 #include <iterator>
 #include <regex>
 #include <string>
+#include <utility>
 #include <thread>
 #include <vector>
 
@@ -284,6 +285,17 @@ TEST(SimulateCli, WritesTrajectoryWithFrameZeroAndEveryNthStep) {
     EXPECT_EQ(test_files::root_text_attribute(out.string(), ("springbok_" + std::string(key)).c_str()),
               j["build"][key].get<std::string>())
         << key;
+}
+
+TEST(SimulateCli, NumbersOutOfRangeSayWhatIsWrong) {
+  for (const auto& [option, message] : {std::pair{"--dt inf", "--dt: must be a number, got inf"},
+                                        std::pair{"--dt 0", "--dt: must be more than 0, got 0"},
+                                        std::pair{"--duration nan", "--duration: must be a number, got nan"},
+                                        std::pair{"--duration -1", "--duration: must be 0 or more, got -1"}}) {
+    const Outcome o = springbok("simulate " + scene("walking_cube.toml") + " " + option);
+    EXPECT_EQ(o.exit_code, 2) << option;
+    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
+  }
 }
 
 }  // namespace
