@@ -1,4 +1,5 @@
-// The same model gives the same bits whatever the number of OpenMP threads.
+// The same model gives the same bits whatever the number of OpenMP threads,
+// under every integrator.
 #include <omp.h>
 
 #include <cstdint>
@@ -38,6 +39,8 @@ ModelSpec breathing_lattice(int n, Integrator integrator) {
   lattice.material.amplitude = 0.1;
   add_lattice(spec, lattice);
   for (std::size_t s = 0; s < spec.springs.size(); ++s) spec.springs[s].phase = 0.01 * s;
+  // a step of implicit Euler solves a system over every spring: a few steps show its bits
+  if (integrator == Integrator::implicit_euler) spec.sim.duration = 5 * spec.sim.dt;
   return spec;
 }
 
@@ -67,9 +70,7 @@ TEST_P(Threads, ForcedParallelSmallModelMatchesSerial) {
   EXPECT_EQ(hash_with_threads(spec, 3, parallel), reference);
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, Threads,
-                         ::testing::Values(Integrator::symplectic_euler, Integrator::verlet,
-                                           Integrator::rk4),
+INSTANTIATE_TEST_SUITE_P(Integrators, Threads, ::testing::ValuesIn(testing::kAllIntegrators),
                          testing::integrator_case_name);
 
 }  // namespace

@@ -134,8 +134,15 @@ TEST(Migration, AMigrantAlreadyThereIsNotSentAgain) {
   auto arch = islands(2);
   arch[1].population[4] = arch[0].population[0];   // island 1 already holds island 0's best
   sort_by_rank(arch[1].population);
+  const IndividualId best = arch[0].population[0].id;
   const auto records = migrate(arch, 1, {1, 1, Topology::ring, EmigrantPolicy::best, ReplacementPolicy::worst}, 1);
-  for (const auto& r : records) EXPECT_NE(r.to, 1u);
+  // island 1's best still goes to island 0; island 0's does not go where it already is
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0].from, 1u);
+  EXPECT_EQ(records[0].to, 0u);
+  EXPECT_EQ(std::count_if(arch[1].population.begin(), arch[1].population.end(),
+                          [&](const Individual& m) { return m.id == best; }),
+            1);
 }
 
 }  // namespace

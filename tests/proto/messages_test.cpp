@@ -108,11 +108,15 @@ void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
   EXPECT_EQ(a.physics.sim.breathing_ramp, b.physics.sim.breathing_ramp);
   EXPECT_EQ(a.physics.ground.normal, b.physics.ground.normal);
   EXPECT_EQ(a.genome.kind, b.genome.kind);
-  EXPECT_EQ(a.genome.k.lo, b.genome.k.lo);
-  EXPECT_EQ(a.genome.k.hi, b.genome.k.hi);
-  EXPECT_EQ(a.genome.b.hi, b.genome.b.hi);
-  EXPECT_EQ(a.genome.c.lo, b.genome.c.lo);
-  EXPECT_EQ(a.genome.omega.hi, b.genome.omega.hi);
+  const auto same_range = [](const Range& x, const Range& y, const char* name) {
+    EXPECT_EQ(x.lo, y.lo) << name;
+    EXPECT_EQ(x.hi, y.hi) << name;
+  };
+  same_range(a.genome.k, b.genome.k, "genome.k");
+  same_range(a.genome.b, b.genome.b, "genome.b");
+  same_range(a.genome.c, b.genome.c, "genome.c");
+  same_range(a.genome.omega, b.genome.omega, "genome.omega");
+  same_range(a.genome.radius, b.genome.radius, "genome.radius");
   EXPECT_EQ(a.genome.sigma, b.genome.sigma);
   EXPECT_EQ(a.genome.materials, b.genome.materials);
   EXPECT_EQ(a.genome.evolve_table, b.genome.evolve_table);
@@ -121,7 +125,6 @@ void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
   EXPECT_EQ(a.genome.fill, b.genome.fill);
   EXPECT_EQ(a.genome.min_spheres, b.genome.min_spheres);
   EXPECT_EQ(a.genome.max_spheres, b.genome.max_spheres);
-  EXPECT_EQ(a.genome.radius.lo, b.genome.radius.lo);
   EXPECT_EQ(a.body.scene, b.body.scene);
   EXPECT_EQ(spec_bits(a.body.scene_body), spec_bits(b.body.scene_body));
   ASSERT_EQ(a.body.scene_body.masses.size(), b.body.scene_body.masses.size());
