@@ -8,11 +8,20 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.hpp"
+
 namespace springbok {
 
 using Vec3 = std::array<double, 3>;
 
 enum class Integrator { explicit_euler, symplectic_euler, verlet, rk4, implicit_euler };
+
+// Each integrator's name in scene files, configs, logs and files.
+inline constexpr NameTable<Integrator> kIntegratorNames[] = {{"explicit_euler", Integrator::explicit_euler},
+                                                              {"symplectic_euler", Integrator::symplectic_euler},
+                                                              {"verlet", Integrator::verlet},
+                                                              {"rk4", Integrator::rk4},
+                                                              {"implicit_euler", Integrator::implicit_euler}};
 
 // Which force presses a node into the ground for Coulomb friction.
 //  applied:  the downward component of the node's forces other than the ground's

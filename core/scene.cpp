@@ -111,11 +111,7 @@ SimulationParams read_simulation(const Errors& err, const toml::table& root, Tim
   rule.allow_unstable = t.boolean("allow_unstable_dt", rule.allow_unstable);
   sim.duration = required_number(t, "duration", Bound::non_negative);
   sim.integrator = t.choice("integrator", sim.integrator, "integrator",
-                            {{"explicit_euler", Integrator::explicit_euler},
-                             {"symplectic_euler", Integrator::symplectic_euler},
-                             {"verlet", Integrator::verlet},
-                             {"rk4", Integrator::rk4},
-                             {"implicit_euler", Integrator::implicit_euler}});
+                            std::span<const NameTable<Integrator>>(kIntegratorNames));
   sim.gravity = t.vec3("gravity", sim.gravity);
   if (t.has("damping") && t.has("damping_per_second"))
     t.fail("damping_per_second",

@@ -209,14 +209,6 @@ int rk4(const LaneView& v, State& st, StepScratch& s, bool track) {
   return 4;
 }
 
-// The one name table of the integrators.
-constexpr std::array<std::pair<Integrator, std::string_view>, 5> kIntegratorNames{{
-    {Integrator::explicit_euler, "explicit_euler"},
-    {Integrator::symplectic_euler, "symplectic_euler"},
-    {Integrator::verlet, "verlet"},
-    {Integrator::rk4, "rk4"},
-    {Integrator::implicit_euler, "implicit_euler"},
-}};
 
 }  // namespace
 
@@ -242,14 +234,10 @@ int step(const Model& m, State& st, StepScratch& s, bool track_energy) {
 
 bool steps_side_by_side(Integrator integrator) { return integrator != Integrator::implicit_euler; }
 
-std::string_view integrator_name(Integrator integrator) {
-  for (const auto& [i, name] : kIntegratorNames)
-    if (i == integrator) return name;
-  return "unknown";
-}
+std::string_view integrator_name(Integrator integrator) { return name_in(kIntegratorNames, integrator); }
 
 std::optional<Integrator> integrator_from_name(std::string_view name) {
-  for (const auto& [i, n] : kIntegratorNames)
+  for (const auto& [n, i] : kIntegratorNames)
     if (n == name) return i;
   return std::nullopt;
 }

@@ -100,11 +100,7 @@ void read_physics(const Errors& err, const toml::table& root, PhysicsConfig& p) 
   s.forbid("omega", "a gene: use genome.omega (a number keeps it fixed)");
   p.sim.dt = s.number("dt", p.sim.dt);
   p.sim.integrator = s.choice("integrator", p.sim.integrator, "value",
-                              {{"explicit_euler", Integrator::explicit_euler},
-                               {"symplectic_euler", Integrator::symplectic_euler},
-                               {"verlet", Integrator::verlet},
-                               {"rk4", Integrator::rk4},
-                               {"implicit_euler", Integrator::implicit_euler}});
+                              std::span<const NameTable<Integrator>>(kIntegratorNames));
   p.sim.gravity = s.vec3("gravity", p.sim.gravity);
   if (s.has("damping") && s.has("damping_per_second"))
     s.fail("damping_per_second",
