@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <utility>
 #include <iterator>
 #include <string>
 
@@ -18,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using cli_test::expect_refused;
 using cli_test::Outcome;
 using cli_test::config;
 using cli_test::read;
@@ -158,15 +158,11 @@ TEST(EvolveCli, BadInputExitsTwoNamingKeyAndLine) {
   EXPECT_EQ(springbok("evolve").exit_code, 2);   // --config is required
 
   // numbers out of range: one line saying so, not a wrapped value or a 309-digit range
-  for (const auto& [option, message] : {std::pair{"--seed -1", "--seed: must be 0 or more, got -1"},
-                                        std::pair{"--generations -1", "--generations: must be 0 or more, got -1"},
-                                        std::pair{"--checkpoint-every 0", "--checkpoint-every: must be more than 0, got 0"},
-                                        std::pair{"--threads nan", "--threads: must be a number, got nan"}}) {
-    const Outcome o = springbok("evolve --config " + config("gait.toml") + " " + option);
-    EXPECT_EQ(o.exit_code, 2) << option;
-    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
-    EXPECT_LT(o.err.size(), 200u) << o.err;
-  }
+  expect_refused("evolve --config " + config("gait.toml"),
+                 {{"--seed -1", "--seed: must be 0 or more, got -1"},
+                  {"--generations -1", "--generations: must be 0 or more, got -1"},
+                  {"--checkpoint-every 0", "--checkpoint-every: must be more than 0, got 0"},
+                  {"--threads nan", "--threads: must be a number, got nan"}});
   const Outcome budget = springbok("evolve --config " + config("gait.toml") + " --max-evaluations 10");
   EXPECT_EQ(budget.exit_code, 2);
   EXPECT_NE(budget.err.find("run.max_evaluations: must be 0 (no cap) or at least generation 0's 32 evaluations"),

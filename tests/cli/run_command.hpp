@@ -9,8 +9,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <string>
+#include <utility>
+
+#include <gtest/gtest.h>
 
 namespace cli_test {
 
@@ -41,6 +45,18 @@ inline Outcome springbok(const std::string& args) {
   }
   fs::remove(err_file);
   return o;
+}
+
+// `springbok COMMAND OPTION` for each (OPTION, message): refused as bad input
+// (exit 2) with the message, on one short line.
+inline void expect_refused(const std::string& command,
+                           std::initializer_list<std::pair<const char*, const char*>> options_and_messages) {
+  for (const auto& [option, message] : options_and_messages) {
+    const Outcome o = springbok(command + " " + option);
+    EXPECT_EQ(o.exit_code, 2) << option;
+    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
+    EXPECT_LT(o.err.size(), 200u) << o.err;
+  }
 }
 
 // launch/configs/NAME of the source tree

@@ -14,7 +14,6 @@
 #include <iterator>
 #include <regex>
 #include <string>
-#include <utility>
 #include <thread>
 #include <vector>
 
@@ -28,6 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using cli_test::expect_refused;
 using cli_test::Outcome;
 using cli_test::springbok;
 
@@ -288,14 +288,10 @@ TEST(SimulateCli, WritesTrajectoryWithFrameZeroAndEveryNthStep) {
 }
 
 TEST(SimulateCli, NumbersOutOfRangeSayWhatIsWrong) {
-  for (const auto& [option, message] : {std::pair{"--dt inf", "--dt: must be a number, got inf"},
-                                        std::pair{"--dt 0", "--dt: must be more than 0, got 0"},
-                                        std::pair{"--duration nan", "--duration: must be a number, got nan"},
-                                        std::pair{"--duration -1", "--duration: must be 0 or more, got -1"}}) {
-    const Outcome o = springbok("simulate " + scene("walking_cube.toml") + " " + option);
-    EXPECT_EQ(o.exit_code, 2) << option;
-    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
-  }
+  expect_refused("simulate " + scene("walking_cube.toml"), {{"--dt inf", "--dt: must be a number, got inf"},
+                                                            {"--dt 0", "--dt: must be more than 0, got 0"},
+                                                            {"--duration nan", "--duration: must be a number, got nan"},
+                                                            {"--duration -1", "--duration: must be 0 or more, got -1"}});
 }
 
 }  // namespace
