@@ -189,6 +189,25 @@ std::unique_ptr<MigrantFolder> open_migrants(const RunRecord& record) {
                                          });
 }
 
+// What sees every generation: the log first, then the run file (if any);
+// then the migrant files no checkpoint needs any more go.
+class RunObservers final : public GenerationObserver {
+ public:
+  RunObservers(GenerationObserver& log, RunRecorder* recorder, MigrantFolder* migrants)
+      : log_(log), recorder_(recorder), migrants_(migrants) {}
+  void on_generation(const GenerationReport& r, const Archipelago& a) override {
+    log_.on_generation(r, a);
+    if (!recorder_) return;
+    recorder_->on_generation(r, a);
+    if (const auto done = recorder_->resumable_from(); done && migrants_) migrants_->forget_through(*done);
+  }
+
+ private:
+  GenerationObserver& log_;
+  RunRecorder* recorder_;
+  MigrantFolder* migrants_;
+};
+
 // Rank 0's part, whatever evaluates: the GA, the log, the run file, the outputs.
 int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
           std::function<master::DispatchStats()> dispatch, const std::string& where) {
@@ -204,23 +223,8 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   const std::string champion_scene = champion_scene_path(o, p.record, out);
   if (!out.empty()) recorder = std::make_unique<RunRecorder>(out, p.record, o.checkpoint_every);
 
-  // both observers see every generation: the log first, then the file; then
-  // the migrant files no checkpoint needs any more go
   const std::unique_ptr<MigrantFolder> migrants = open_migrants(p.record);
-  struct Both final : GenerationObserver {
-    GenerationObserver* a;
-    RunRecorder* b;
-    MigrantFolder* migrants;
-    void on_generation(const GenerationReport& r, const Archipelago& x) override {
-      a->on_generation(r, x);
-      if (!b) return;
-      b->on_generation(r, x);
-      if (const auto done = b->resumable_from(); done && migrants) migrants->forget_through(*done);
-    }
-  } observers;
-  observers.a = &log;
-  observers.b = recorder.get();
-  observers.migrants = migrants.get();
+  RunObservers observers(log, recorder.get(), migrants.get());
 
   // the first signal ends the run after the generation in flight, which can take minutes: say so at once
   const StopOnSignal signals("the run stops when the generation in flight ends; a second signal stops it now");

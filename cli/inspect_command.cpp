@@ -45,50 +45,51 @@ Inspected read_one(const std::string& path) {
   return run;
 }
 
+// The jobs of one split run, one file each, as that run: every group once.
+Inspected merge_jobs(std::vector<Inspected> parts) {
+  std::sort(parts.begin(), parts.end(),
+            [](const Inspected& a, const Inspected& b) { return a.records[0].group.index < b.records[0].group.index; });
+  const std::uint32_t count = parts[0].records[0].group.count;
+  for (std::uint32_t g = 0; g < count; ++g) {
+    if (g < parts.size() && parts[g].records[0].group.index == g) continue;
+    const bool twice = g < parts.size() && parts[g].records[0].group.index < g;
+    throw std::invalid_argument(parts[0].files[0] + " is one of " + std::to_string(count) +
+                                " jobs of a split run: give the run file of every group (group " +
+                                std::to_string(twice ? g - 1 : g) + (twice ? " is given twice)" : " is missing)"));
+  }
+  Inspected merged;
+  std::vector<EvolutionResult> results;
+  for (Inspected& part : parts) {
+    merged.files.push_back(part.files[0]);
+    merged.records.push_back(std::move(part.records[0]));
+    merged.complete = merged.complete && part.complete;
+    results.push_back(std::move(part.result));
+  }
+  merged.result = merge_groups(std::move(results), static_cast<std::uint32_t>(merged.records[0].config.run.islands));
+  return merged;
+}
+
 // The files in order, each a run, except that those of one split run (the
 // same run id, a group count above 1) make one, at the place of its first;
 // one job's file alone is that job's islands.
 std::vector<Inspected> read_runs(const std::vector<std::string>& files) {
-  std::vector<Inspected> runs;
-  std::vector<std::vector<Inspected>> split;   // parallel to runs: the groups read so far
+  std::vector<std::vector<Inspected>> runs;   // each run's files
   for (const std::string& path : files) {
     Inspected one = read_one(path);
     const RunRecord& r = one.records[0];
-    const auto same_run = std::find_if(runs.begin(), runs.end(), [&](const Inspected& x) {
-      return r.group.count > 1 && x.records[0].run_id == r.run_id && x.records[0].group.count == r.group.count;
+    const auto same_run = std::find_if(runs.begin(), runs.end(), [&](const std::vector<Inspected>& x) {
+      const RunRecord& first = x[0].records[0];
+      return r.group.count > 1 && first.run_id == r.run_id && first.group.count == r.group.count;
     });
-    if (same_run == runs.end()) {
-      runs.push_back(one);
-      split.push_back({std::move(one)});
-    } else {
-      split[static_cast<std::size_t>(same_run - runs.begin())].push_back(std::move(one));
-    }
+    if (same_run != runs.end())
+      same_run->push_back(std::move(one));
+    else
+      runs.emplace_back().push_back(std::move(one));
   }
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    const IslandGroup group = runs[k].records[0].group;
-    if (group.count <= 1 || split[k].size() == 1) continue;   // a whole run, or one job of a split one
-    std::vector<Inspected> parts = std::move(split[k]);
-    std::sort(parts.begin(), parts.end(),
-              [](const Inspected& a, const Inspected& b) { return a.records[0].group.index < b.records[0].group.index; });
-    for (std::uint32_t g = 0; g < group.count; ++g) {
-      if (g < parts.size() && parts[g].records[0].group.index == g) continue;
-      const bool twice = g < parts.size() && parts[g].records[0].group.index < g;
-      throw std::invalid_argument(runs[k].files[0] + " is one of " + std::to_string(group.count) +
-                                  " jobs of a split run: give the run file of every group (group " +
-                                  std::to_string(twice ? g - 1 : g) + (twice ? " is given twice)" : " is missing)"));
-    }
-    Inspected merged;
-    std::vector<EvolutionResult> results;
-    for (Inspected& part : parts) {
-      merged.files.push_back(part.files[0]);
-      merged.records.push_back(part.records[0]);
-      merged.complete = merged.complete && part.complete;
-      results.push_back(std::move(part.result));
-    }
-    merged.result = merge_groups(std::move(results), static_cast<std::uint32_t>(merged.records[0].config.run.islands));
-    runs[k] = std::move(merged);
-  }
-  return runs;
+  std::vector<Inspected> out;
+  for (std::vector<Inspected>& parts : runs)
+    out.push_back(parts.size() == 1 ? std::move(parts[0]) : merge_jobs(std::move(parts)));
+  return out;
 }
 
 nlohmann::json inspect_json(const Inspected& run) {

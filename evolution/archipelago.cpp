@@ -134,9 +134,11 @@ void Archipelago::take(DoneBatch done) {
   }
   run.offspring = {};
   Unreported& u = unreported(generation);
+  run.sources.clear();
   if (migrates_at(generation, config_.migration)) {
     u.emigrants[island] = choose_emigrants(run.island, config_.migration, config_.run.seed, generation);
     const auto n = static_cast<std::uint32_t>(runs_.size());
+    run.sources = sources(config_.migration.topology, island, n, config_.run.seed, generation);
     std::vector<std::uint32_t> to_groups;   // the other jobs owed them, each once
     for (const std::uint32_t d : destinations(config_.migration.topology, island, n, config_.run.seed, generation))
       if (const std::uint32_t g = group_of(d, group_.count, n);
@@ -160,11 +162,9 @@ const std::optional<std::vector<Individual>>& Archipelago::emigrants_of(std::uin
 }
 
 bool Archipelago::owed_migrants_in(std::uint32_t island) {
-  const std::uint32_t g = runs_[island].making;
-  if (!migrates_at(g, config_.migration)) return true;
-  const auto from = sources(config_.migration.topology, island, static_cast<std::uint32_t>(runs_.size()),
-                            config_.run.seed, g);
-  return std::all_of(from.begin(), from.end(), [&](std::uint32_t s) { return emigrants_of(s, g).has_value(); });
+  const IslandRun& run = runs_[island];
+  return std::all_of(run.sources.begin(), run.sources.end(),
+                     [&](std::uint32_t s) { return emigrants_of(s, run.making).has_value(); });
 }
 
 bool Archipelago::evaluating() const {
@@ -174,7 +174,6 @@ bool Archipelago::evaluating() const {
 }
 
 void Archipelago::advance() {
-  const auto n = static_cast<std::uint32_t>(runs_.size());
   // finish: an island that survived takes the migrants it is owed, once all are in
   for (std::uint32_t i = range_.first; i < range_.end; ++i) {
     IslandRun& run = runs_[i];
@@ -183,8 +182,7 @@ void Archipelago::advance() {
     Unreported& u = unreported_.at(g);
     if (migrates_at(g, config_.migration)) {
       std::vector<Emigration> arrivals;
-      for (const std::uint32_t s : sources(config_.migration.topology, i, n, config_.run.seed, g))
-        arrivals.push_back({s, *u.emigrants[s]});
+      for (const std::uint32_t s : run.sources) arrivals.push_back({s, *u.emigrants[s]});
       u.parts[i]->arrivals = receive(run.island, arrivals, config_.migration, config_.run.seed, g);
     }
     u.parts[i]->island = run.island;

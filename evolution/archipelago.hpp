@@ -96,7 +96,6 @@ class Archipelago {
   void abandon();
 
   // All as of the last report; islands() are the group's.
-  const IslandRange& range() const { return range_; }
   std::uint32_t generation() const { return generation_; }
   std::uint64_t evaluations() const { return evaluations_; }
   const std::vector<Island>& islands() const { return islands_; }
@@ -114,6 +113,7 @@ class Archipelago {
     std::uint32_t finished = 0;
     std::uint32_t making = 0;            // the generation of `offspring`
     std::vector<Individual> offspring;
+    std::vector<std::uint32_t> sources;  // the islands that send to it at `making`, when it migrates
     Phase phase = Phase::idle;
   };
   // What one island made at a generation, for that generation's report.

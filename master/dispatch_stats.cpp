@@ -58,4 +58,15 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+SpanClock::SpanClock() : start_(std::chrono::steady_clock::now()), cpu_start_(process_cpu_seconds()) {}
+
+void SpanClock::close(DispatchStats& d) {
+  const auto now = std::chrono::steady_clock::now();
+  const double cpu = process_cpu_seconds();
+  d.wall_s = std::chrono::duration<double>(now - start_).count();
+  d.master_cpu_s = cpu - cpu_start_;
+  start_ = now;
+  cpu_start_ = cpu;
+}
+
 }  // namespace springbok::master

@@ -3,6 +3,7 @@
 // and the master's own CPU time per evaluation and per message.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -47,5 +48,18 @@ struct DispatchStats {
 
 // The CPU time this process has used so far [s].
 double process_cpu_seconds();
+
+// Spans of time one after another, from when it is made: close(d) gives `d`
+// the wall time and this process's CPU time since the span began, and begins
+// the next.
+class SpanClock {
+ public:
+  SpanClock();
+  void close(DispatchStats& d);
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  double cpu_start_ = 0.0;
+};
 
 }  // namespace springbok::master

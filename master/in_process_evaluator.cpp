@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <utility>
+
 
 namespace springbok::master {
 
@@ -18,15 +20,9 @@ std::vector<Result> InProcessEvaluator::evaluate(std::span<const Candidate> batc
 }
 
 DispatchStats InProcessEvaluator::take_interval() {
-  const auto now = std::chrono::steady_clock::now();
-  const double cpu = process_cpu_seconds();
-  DispatchStats d = std::move(interval_);
+  DispatchStats d = std::exchange(interval_, {});
   d.threads = threads_;
-  d.wall_s = std::chrono::duration<double>(now - interval_start_).count();
-  d.master_cpu_s = cpu - interval_cpu_start_;
-  interval_ = {};
-  interval_start_ = now;
-  interval_cpu_start_ = cpu;
+  clock_.close(d);
   return d;
 }
 

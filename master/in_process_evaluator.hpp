@@ -3,8 +3,6 @@
 // here, with the same statistics for the log.
 #pragma once
 
-#include <chrono>
-
 #include "evolution/evaluator.hpp"
 #include "master/dispatch_stats.hpp"
 
@@ -24,8 +22,7 @@ class InProcessEvaluator final : public Evaluator {
   LocalEvaluator local_;
   int threads_ = 1;  // the threads it simulates on
   DispatchStats interval_;
-  std::chrono::steady_clock::time_point interval_start_ = std::chrono::steady_clock::now();
-  double interval_cpu_start_ = process_cpu_seconds();
+  SpanClock clock_;
 };
 
 }  // namespace springbok::master

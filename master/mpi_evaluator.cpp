@@ -4,6 +4,7 @@
 #include <chrono>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
@@ -69,8 +70,7 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
   total_.workers = static_cast<int>(workers_.size());
   for (const WorkerInfo& w : workers_) threads_ += w.threads;
   total_.threads = threads_;
-  interval_start_ = std::chrono::steady_clock::now();
-  interval_cpu_start_ = process_cpu_seconds();
+  clock_ = SpanClock();
   interval_traffic_start_ = endpoint_.traffic();
 }
 
@@ -240,20 +240,14 @@ void MpiEvaluator::abandon() {
 }
 
 DispatchStats MpiEvaluator::take_interval() {
-  const auto now = std::chrono::steady_clock::now();
-  const double cpu = process_cpu_seconds();
   const mpi::TrafficCounters& traffic = endpoint_.traffic();
-  DispatchStats d = std::move(interval_);
+  DispatchStats d = std::exchange(interval_, {});
   d.workers = static_cast<int>(workers_.size());
   d.threads = threads_;
-  d.wall_s = std::chrono::duration<double>(now - interval_start_).count();
-  d.master_cpu_s = cpu - interval_cpu_start_;
+  clock_.close(d);
   d.messages = (traffic.sent - interval_traffic_start_.sent) + (traffic.received - interval_traffic_start_.received);
-  total_.add(d);
-  interval_ = {};
-  interval_start_ = now;
-  interval_cpu_start_ = cpu;
   interval_traffic_start_ = traffic;
+  total_.add(d);
   return d;
 }
 

@@ -116,8 +116,7 @@ class MpiEvaluator final : public Evaluator {
   std::map<std::uint64_t, Batch> batches_;               // submitted, not yet handed back
   std::unordered_map<IndividualId, Slot> slots_;         // their unsettled candidates
   DispatchStats interval_, total_;
-  std::chrono::steady_clock::time_point interval_start_;
-  double interval_cpu_start_ = 0.0;
+  SpanClock clock_;                      // from the end of the setup
   mpi::TrafficCounters interval_traffic_start_;
 };
 

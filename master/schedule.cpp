@@ -67,13 +67,6 @@ std::optional<Assignment> Schedule::next_copy(std::size_t w) {
   }
 }
 
-bool Schedule::late(std::uint64_t request_id) const {
-  const auto found = requests_.find(request_id);
-  if (found == requests_.end()) return false;
-  return std::all_of(found->second.ids.begin(), found->second.ids.end(),
-                     [&](IndividualId id) { return candidates_.at(id).settled; });
-}
-
 Decided Schedule::decide(IndividualId id, std::size_t w, bool threw) {
   const auto found = candidates_.find(id);
   Candidate& c = found->second;

@@ -101,8 +101,6 @@ class Schedule {
   bool in_flight() const { return !requests_.empty(); }
   int outstanding(std::size_t w) const { return outstanding_[w]; }
   int in_flight_limit() const { return in_flight_; }
-  // an answer to it is late: every candidate it holds has settled
-  bool late(std::uint64_t request_id) const;
 
  private:
   struct Candidate {

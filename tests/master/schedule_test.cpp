@@ -97,7 +97,6 @@ TEST(Schedule, AnIdleWorkerCopiesTheOldestRequestAndTheFirstAnswerCounts) {
   EXPECT_EQ(decisions_of(s.answer(2, copy->request_id, all_fine(*copy))), std::vector<Decision>{Decision::settled});
   EXPECT_EQ(decisions_of(s.answer(1, other->request_id, all_fine(*other))), std::vector<Decision>{Decision::settled});
   // the slow original is late now: its answer is dropped, from its own worker only
-  EXPECT_TRUE(s.late(slow->request_id));
   EXPECT_THROW(s.answer(1, slow->request_id, all_fine(*slow)), ScheduleError);
   EXPECT_EQ(decisions_of(s.answer(0, slow->request_id, all_fine(*slow))), std::vector<Decision>{Decision::superseded});
   EXPECT_FALSE(s.in_flight());
