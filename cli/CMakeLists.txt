@@ -12,6 +12,7 @@ add_library(springbok_cli STATIC
   progress_bar.cpp
   champion_scene.cpp
   tool_input.cpp
+  output_paths.cpp
   simd_option.cpp
   simulate_command.cpp
   bench_command.cpp

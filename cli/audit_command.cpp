@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/number_checks.hpp"
+#include "cli/output_paths.hpp"
 #include "core/scene.hpp"
 #include "study/audit.hpp"
 #include "study/study_report.hpp"
@@ -47,6 +48,7 @@ int run_audit_command(const AuditOptions& o) {
     if (!(config.duration > 0.0))
       throw SceneError(o.scene + ": simulation.duration (" + seconds(robot.sim.duration) +
                        ") must be longer than the settle time (" + seconds(config.settle) + ")");
+    check_output_path({"--csv", o.csv});
   } catch (const std::exception& e) {
     std::cerr << "springbok audit: " << e.what() << "\n";
     return 2;

@@ -21,6 +21,7 @@
 #include "cli/evolve_progress.hpp"
 #include "cli/evolve_summary.hpp"
 #include "cli/number_checks.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/run_recorder.hpp"
 #include "cli/simd_option.hpp"
 #include "cli/stop_signal.hpp"
@@ -28,8 +29,10 @@
 #include "evolution/evolve.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_space.hpp"
+#include "io/file_format.hpp"
 #include "io/migrant_files.hpp"
 #include "io/run_file.hpp"
+#include "io/run_history.hpp"
 #include "master/in_process_evaluator.hpp"
 #include "master/mpi_evaluator.hpp"
 #include "mpi/endpoint.hpp"
@@ -114,6 +117,27 @@ void apply_group(const EvolveOptions& o, RunRecord& record, bool resuming) {
   record.migrants_wait = !o.async_migration;
 }
 
+// Every file the run will write, before it starts: a run's output found
+// wrong after the run, or a run replaced without a word, is work lost.
+void check_outputs(const EvolveOptions& o) {
+  namespace fs = std::filesystem;
+  std::error_code ignored;
+  try {
+    const std::string run = !o.out.empty() ? o.out : o.resume;
+    if (!o.resume.empty() && (o.out.empty() || fs::equivalent(o.out, o.resume, ignored))) {
+      // goes on in its own files: the checkpoint is replaced whole, the history appended to in place
+      check_not_in_use("--resume", history_file_of(run));
+    } else if (!run.empty()) {
+      check_output_path({"--out", run, kRunFormat}, o.force);
+      check_output_path({"--out", history_file_of(run), kRunHistoryFormat}, o.force);
+    }
+    check_output_path({"--summary", o.summary});
+    check_output_path({"--champion-scene", o.champion_scene});
+  } catch (const OutputPathError& e) {
+    throw BadInput(e.what());
+  }
+}
+
 // What the run starts from: a config file, or a run file to continue.
 struct Prepared {
   RunRecord record;                    // config, its source and text; the checkpoint when resuming
@@ -154,6 +178,7 @@ Prepared prepare(const EvolveOptions& o) {
     p.record.run_id = proto::config_hash(p.record.config);
   }
   apply_group(o, p.record, p.resuming);
+  check_outputs(o);
   p.space = make_genome_space(p.record.config.genome, p.record.config.body, p.record.config.physics);
   return p;
 }
@@ -374,6 +399,7 @@ void add_evolve_command(CLI::App& app, int& exit_code, worker::BatchFunctionFact
                   "Write the champion as a scene file, to simulate, view or render (a resumed run "
                   "rewrites the one it wrote before)");
   cmd->add_option("--out", options->out, "Write the run file (history and checkpoint, HDF5)");
+  cmd->add_flag("--force", options->force, "Let --out replace a run file (else refused: --resume continues it)");
   add_simd_option(cmd, options->simd);
   cmd->add_option("--group", options->group,
                   "Evolve group G of J (G/J, from 0) of the islands: one job of a run split over J jobs");

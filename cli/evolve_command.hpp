@@ -1,6 +1,6 @@
 // `springbok evolve --config CONFIG.toml [--seed S] [--generations G]
 //  [--summary FILE.json] [--champion-scene FILE.toml] [--algorithm A]
-//  [--max-evaluations N] [--threads N] [--out RUN.h5 [--checkpoint-every N]]
+//  [--max-evaluations N] [--threads N] [--out RUN.h5 [--force] [--checkpoint-every N]]
 //  [--group G/J --migrants FOLDER [--async-migration]]`
 // and `springbok evolve --resume RUN.h5 [--generations G] ...`. Under mpirun
 // with several ranks, rank 0 runs the GA and the others evaluate. With
@@ -27,6 +27,7 @@ struct EvolveOptions {
   std::string config;                    // run config (see docs/EVOLUTION.md)
   std::string resume;                    // a run file to continue, instead of a config
   std::string out;                       // the run file to write, empty for none
+  bool force = false;                    // --out may replace a run file
   int checkpoint_every = 1;              // generations between checkpoints in the run file
   std::optional<std::uint64_t> seed;     // overrides run.seed
   std::optional<int> generations;        // overrides run.generations
@@ -42,7 +43,7 @@ struct EvolveOptions {
 };
 
 // Exit codes: 0 done, 1 an error while running (e.g. the summary cannot be
-// written, a rank failed), 2 bad input (the config, an override, the run file),
+// written, a rank failed), 2 bad input (the config, an override, the run file, an output path),
 // kExitStopped when a signal stopped the run after a generation, with its run
 // file up to date to be resumed.
 // Worker ranks evaluate with `evaluate` (the simulator; tests inject faults).

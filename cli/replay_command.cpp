@@ -12,9 +12,11 @@
 
 #include "cli/champion_scene.hpp"
 #include "cli/number_checks.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/simulate_command.hpp"
 #include "evolution/evaluator.hpp"
 #include "evolution/genome_space.hpp"
+#include "io/file_format.hpp"
 #include "io/run_file.hpp"
 
 namespace springbok {
@@ -46,6 +48,11 @@ struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// replay --out RUN.h5 writes the scene it simulates beside it: RUN.toml
+std::string scene_beside(const std::string& trajectory) {
+  return std::filesystem::path(trajectory).replace_extension(".toml").string();
+}
+
 // The individual to replay: --id's, else the champion.
 IndividualId chosen_id(const ReplayOptions& o, const RunRecord& record) {
   if (!o.id.empty()) {
@@ -61,6 +68,10 @@ int replay(const ReplayOptions& o) {
   EvaluationRecord recorded;
   try {
     record = read_run_file(o.file);
+    if (!o.out.empty()) {
+      check_output_path({"--out", o.out, kTrajectoryFormat});
+      check_output_path({"--out", scene_beside(o.out)});
+    }
     const IndividualId id = chosen_id(o, record);
     const auto found = find_evaluation(record.history_file, record.run_id, id, record.history);
     if (!found)
@@ -70,6 +81,9 @@ int replay(const ReplayOptions& o) {
     std::cerr << "springbok replay: " << e.what() << "\n";
     return 2;
   } catch (const BadInput& e) {
+    std::cerr << "springbok replay: " << e.what() << "\n";
+    return 2;
+  } catch (const OutputPathError& e) {
     std::cerr << "springbok replay: " << e.what() << "\n";
     return 2;
   }
@@ -88,7 +102,7 @@ int replay(const ReplayOptions& o) {
   std::cout << (same ? "  the same, bit for bit\n" : "  DIFFERENT: this build does not reproduce the run\n");
   if (!o.out.empty()) {
     SimulateOptions simulate;
-    simulate.scene_path = (std::filesystem::path(o.out).replace_extension(".toml")).string();
+    simulate.scene_path = scene_beside(o.out);
     simulate.out = o.out;
     write_champion_scene(simulate.scene_path, config, *space, ind);
     if (run_simulate(simulate) != 0) {

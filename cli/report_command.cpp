@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/child_process.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/run_file_arguments.hpp"
 #include "cli/source_tree.hpp"
 #include "io/run_file.hpp"
@@ -61,12 +62,12 @@ int report(const ReportOptions& o) {
       records.push_back(read_run_file(run));
       read_checkpoint(records.back());   // refused here, by name
     }
+    make_output_folder("--out", o.out);
   } catch (const std::exception& e) {
     std::cerr << "springbok report: " << e.what() << "\n";
     return 2;
   }
   const fs::path dir(o.out);
-  fs::create_directories(dir);
   const std::string video = o.video ? champion_video(champion_file(runs, records), dir) : "";
   std::vector<std::string> words{"/usr/bin/python3",
                                  (source_tree() / "evolution" / "report_runs.py").string(),

@@ -19,7 +19,7 @@ std::vector<std::string> run_files_among(const std::vector<std::string>& paths) 
   };
   std::vector<std::string> runs;
   for (const std::string& p : paths) {
-    if (hdf5_file_format(p) != "springbok-run-history") {
+    if (hdf5_file_format(p) != kRunHistoryFormat) {
       runs.push_back(p);
       continue;
     }

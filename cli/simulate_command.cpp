@@ -10,6 +10,7 @@
 
 #include "builtin_scene.hpp"
 #include "cli/number_checks.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/run_summary.hpp"
 #include "cli/simd_option.hpp"
@@ -19,7 +20,9 @@
 #include "core/simulation.hpp"
 #include "core/state.hpp"
 #include "core/step.hpp"
+#include "io/file_format.hpp"
 #include "io/trajectory_writer.hpp"
+#include "io/xdmf_sidecar.hpp"
 
 namespace springbok {
 
@@ -71,6 +74,8 @@ int run_simulate(const SimulateOptions& o) {
     apply_overrides(o, scene);
     resolve_time_step(scene);
     for (const std::string& warning : scene.warnings) std::cerr << "springbok simulate: warning: " << warning << "\n";
+    check_output_path({"--out", o.out, kTrajectoryFormat});
+    if (!o.out.empty() && o.xdmf) check_output_path({"--out", xdmf_path_for(o.out)});
     model = build_model(scene.spec);
   } catch (const std::exception& e) {
     std::cerr << "springbok simulate: " << e.what() << "\n";

@@ -13,6 +13,7 @@
 #include "builtin_scene.hpp"
 #include "cli/child_process.hpp"
 #include "cli/number_checks.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/source_tree.hpp"
 #include "core/scene.hpp"
 #include "evolution/config_file.hpp"
@@ -74,7 +75,7 @@ int run_study(const StudyOptions& o) {
       plan.fidelity.baseline_dt = evolution.physics.sim.dt;
       if (o.quick) plan.fidelity.fitness = quick_fitness();
     }
-    fs::create_directories(o.out);
+    make_output_folder("--out", o.out);
   } catch (const std::exception& e) {
     std::cerr << "springbok study: " << e.what() << "\n";
     return 2;

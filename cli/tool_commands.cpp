@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/number_checks.hpp"
+#include "cli/output_paths.hpp"
 #include "cli/source_tree.hpp"
 #include "cli/tool_input.hpp"
 
@@ -69,6 +70,13 @@ class ToolCommand {
     return slot.first;
   }
 
+  // A file the tool writes: checked before the tool starts (rendering takes a while).
+  CLI::Option* output(const std::string& name, const std::string& description) {
+    CLI::Option* option = value(name, description);
+    outputs_.push_back(values_.size() - 1);
+    return option;
+  }
+
   void flag(const std::string& name, const std::string& description) {
     flags_.push_back(sub_->add_flag(name, description));
   }
@@ -83,7 +91,8 @@ class ToolCommand {
         args = command->arguments();
       } catch (const std::exception& e) {
         std::cerr << "springbok " << command->tool_ << ": " << e.what() << "\n";
-        exit_code = dynamic_cast<const ToolInputError*>(&e) ? 2 : 1;
+        const bool bad_input = dynamic_cast<const ToolInputError*>(&e) || dynamic_cast<const OutputPathError*>(&e);
+        exit_code = bad_input ? 2 : 1;
         return;
       }
       exit_code = exec_launcher(command->tool_, args);
@@ -92,6 +101,7 @@ class ToolCommand {
 
  private:
   std::vector<std::string> arguments() const {
+    for (const std::size_t i : outputs_) check_output_path({values_[i].first->get_name().c_str(), *values_[i].second});
     std::vector<std::string> args{trajectory_for_tool(tool_, trajectory_)};
     for (const auto& [option, text] : values_) {
       if (option->count() == 0) continue;
@@ -109,6 +119,7 @@ class ToolCommand {
   std::string trajectory_;
   std::vector<std::pair<CLI::Option*, std::unique_ptr<std::string>>> values_;
   std::vector<CLI::Option*> flags_;
+  std::vector<std::size_t> outputs_;   // of values_
 };
 
 const CLI::Validator kSize = CLI::Validator(
@@ -130,7 +141,7 @@ void add_tool_commands(CLI::App& app, int& exit_code) {
 
   auto render = std::make_shared<ToolCommand>(
       app, "render", "Render a trajectory to a video (.mp4, .gif) or a picture (.png) in headless Chromium");
-  render->value("--out", "Output file: .mp4, .gif or .png")->type_name("FILE")->required();
+  render->output("--out", "Output file: .mp4, .gif or .png")->type_name("FILE")->required();
   render->value("--fps", "Output frames per second (default 30)")->type_name("FLOAT")->check(positive());
   render->value("--speed", "Simulated seconds per second of video (default 1)")->type_name("FLOAT")->check(positive());
   render->value("--start", "First simulated time [s] (default: the start)")->type_name("FLOAT")->check(CLI::Number);
@@ -149,7 +160,7 @@ void add_tool_commands(CLI::App& app, int& exit_code) {
 
   auto plot = std::make_shared<ToolCommand>(
       app, "plot", "Plot every energy term and the energy ledger of a trajectory against time");
-  plot->value("--out", "Image to write (.png, .pdf or .svg)")->type_name("FILE")->required();
+  plot->output("--out", "Image to write (.png, .pdf or .svg)")->type_name("FILE")->required();
   plot->value("--size", "Image size in pixels (default 1200x800)")->type_name("WxH")->check(kSize);
   ToolCommand::on_run(std::move(plot), exit_code);
 }

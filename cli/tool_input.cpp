@@ -43,8 +43,8 @@ std::string trajectory_for_tool(const std::string& tool, const std::string& path
                             "` takes a trajectory (`springbok simulate --out`) or a run file (`springbok evolve --out`)";
   const std::optional<std::string> format = hdf5_file_format(path);
   if (!format) throw ToolInputError(path + " is not an HDF5 file: " + takes);
-  if (format == "springbok-trajectory") return path;
-  if (format == "springbok-run") return champion_trajectory(tool, path);
+  if (format == kTrajectoryFormat) return path;
+  if (format == kRunFormat) return champion_trajectory(tool, path);
   throw ToolInputError(path + " is an HDF5 file but not springbok's (" +
                        (format->empty() ? std::string("no 'format' attribute") : "format '" + *format + "'") +
                        "): " + takes);

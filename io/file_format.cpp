@@ -22,3 +22,15 @@ std::optional<std::string> hdf5_file_format(const std::string& path) {
 }
 
 }  // namespace springbok
+
+namespace springbok {
+
+std::string describe_format(const std::string& format) {
+  if (format == kTrajectoryFormat) return "a trajectory (simulate --out)";
+  if (format == kRunFormat) return "a run file (evolve --out)";
+  if (format == kRunHistoryFormat) return "a run's history (evolve --out)";
+  if (format == kMigrantsFormat) return "a split run's migrant file";
+  return format.empty() ? "an HDF5 file" : "an HDF5 file of format '" + format + "'";
+}
+
+}  // namespace springbok

@@ -7,6 +7,7 @@
 
 #include "io/checked_bytes.hpp"
 #include "io/disk_sync.hpp"
+#include "io/file_format.hpp"
 #include "io/hdf5_helpers.hpp"
 #include "proto/codec.hpp"
 #include "proto/serialize_types.hpp"
@@ -17,7 +18,7 @@ using namespace h5;
 
 namespace {
 
-constexpr const char* kFormat = "springbok-migrants";
+constexpr const char* kFormat = kMigrantsFormat;
 constexpr std::int32_t kFormatVersion = 1;
 
 [[noreturn]] void refuse(const std::string& path, const std::string& what) {

@@ -30,6 +30,7 @@
 
 #include "io/checked_bytes.hpp"
 #include "io/disk_sync.hpp"
+#include "io/file_format.hpp"
 #include "io/hdf5_helpers.hpp"
 #include "proto/codec.hpp"
 #include "proto/serialize_types.hpp"
@@ -40,7 +41,7 @@ namespace {
 
 using namespace h5;
 
-constexpr const char* kFormat = "springbok-run";
+constexpr const char* kFormat = kRunFormat;
 constexpr std::int32_t kFormatVersion = 2;
 
 std::string utc_now_iso8601() {

@@ -27,6 +27,7 @@
 #include <string_view>
 
 #include "io/disk_sync.hpp"
+#include "io/file_format.hpp"
 #include "io/hdf5_tables.hpp"
 #include "io/run_file_error.hpp"
 #include "proto/codec.hpp"
@@ -38,7 +39,7 @@ namespace {
 
 using namespace h5;
 
-constexpr const char* kFormat = "springbok-run-history";
+constexpr const char* kFormat = kRunHistoryFormat;
 constexpr std::int32_t kFormatVersion = 1;
 constexpr IndividualId kNoParent = std::numeric_limits<IndividualId>::max();
 

@@ -42,6 +42,7 @@
 #include "core/model.hpp"
 #include "core/state.hpp"
 #include "core/step.hpp"
+#include "io/file_format.hpp"
 #include "io/hdf5_helpers.hpp"
 #include "io/xdmf_sidecar.hpp"
 
@@ -288,7 +289,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
 
   // what the run was
   const SimulationParams& sim = model.sim;
-  write_string(root, "format", "springbok-trajectory", path);
+  write_string(root, "format", kTrajectoryFormat, path);
   write_int(root, "format_version", 1, path);
   write_string(root, "scene", info.scene_text, path);
   write_string(root, "scene_source", info.scene_source, path);

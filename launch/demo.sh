@@ -4,8 +4,10 @@
 # control) on two MPI ranks of this machine, rank 0 the GA and rank 1 the
 # simulations. Writes run.h5 (history and checkpoint; resume with
 # `launch/local.sh 2 evolve --resume run.h5 --generations N`) and champion.toml
-# (the best robot, to simulate, view or render) in the current folder. Extra
-# arguments go to `springbok evolve`, e.g. --generations 5 or --seed 2.
+# (the best robot, to simulate, view or render) in the current folder. Run
+# again where run.h5 is, it refuses to replace it: resume it as above, or
+# pass --force. Extra arguments go to `springbok evolve`, e.g. --generations 5,
+# --seed 2 or --force.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/launch/install-deps.sh"
