@@ -33,12 +33,15 @@ nlohmann::json summary_json(const Model& m, const RunResult& r, const RunContext
   j["integrator"] = std::string(integrator_name(m.sim.integrator));
   j["masses"] = m.n_masses;
   j["springs"] = m.n_springs;
+  // a diverged run has no result: where it ended is no distance travelled
+  const bool result = r.status != RunStatus::diverged;
   j["com_start"] = vec(r.com_start);
-  j["com_end"] = vec(r.com_end);
-  j["displacement"] = r.displacement;
+  j["com_end"] = result ? vec(r.com_end) : nlohmann::json();
+  j["displacement"] = result ? nlohmann::json(r.displacement) : nlohmann::json();
   j["energy"] = {{"initial", r.energy.initial},
                  {"final", r.energy.final},
                  {"max_rel_drift", r.energy.max_rel_drift},
+                 {"max_created", r.energy.max_created},
                  {"dissipated", r.energy.dissipated},
                  {"actuation", r.energy.actuation}};
   j["momentum_drift"] = r.momentum_drift;
@@ -62,10 +65,14 @@ std::string summary_text(const Model& m, const RunResult& r, const RunContext& c
   else
     out += format("status       %s after %llu steps: %s\n", r.status == RunStatus::diverged ? "DIVERGED" : "CUT SHORT",
                   static_cast<unsigned long long>(r.steps), r.cause.c_str());
-  out += format("centre mass  (%.4f, %.4f, %.4f) -> (%.4f, %.4f, %.4f) m\n", r.com_start[0],
-                r.com_start[1], r.com_start[2], r.com_end[0], r.com_end[1], r.com_end[2]);
-  out += format("displacement %.6f m horizontally (%.4f m/s)\n", r.displacement,
-                r.t_end > 0 ? r.displacement / r.t_end : 0.0);
+  if (r.status == RunStatus::diverged) {
+    out += "displacement none: a diverged run has no result\n";
+  } else {
+    out += format("centre mass  (%.4f, %.4f, %.4f) -> (%.4f, %.4f, %.4f) m\n", r.com_start[0],
+                  r.com_start[1], r.com_start[2], r.com_end[0], r.com_end[1], r.com_end[2]);
+    out += format("displacement %.6f m horizontally (%.4f m/s)\n", r.displacement,
+                  r.t_end > 0 ? r.displacement / r.t_end : 0.0);
+  }
   out += format("energy       %.6g J -> %.6g J; dissipated %.6g J, actuation %.6g J, "
                 "ledger drift %.3g (relative)\n",
                 r.energy.initial, r.energy.final, r.energy.dissipated, r.energy.actuation,

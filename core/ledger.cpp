@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -104,17 +105,24 @@ std::string RunLedger::close(const Pending& state) {
   actuation_power_ = springs.power;
   last_ = next;
 
-  const double deviation = std::abs(next.terms.total() + next.dissipated - next.actuation - e0_);
+  const double created = next.terms.total() + next.dissipated - next.actuation - e0_;
+  const double deviation = std::abs(created);
   max_drift_ = std::max(max_drift_, deviation / e_scale_);
+  const double work = std::abs(e0_) + next.dissipated + std::abs(next.actuation) + 1e-3;
+  max_created_ = std::max(max_created_, created / work);
   const double dp[3] = {m.px - p0_[0], m.py - p0_[1], m.pz - p0_[2]};
   momentum_scale_ = std::max(momentum_scale_, m.momentum_scale);
   momentum_deviation_ =
       std::max(momentum_deviation_, std::sqrt(dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2]));
-  const double allowed =
-      options_.max_energy_factor * (std::abs(e0_) + next.dissipated + std::abs(next.actuation) + 1e-3);
-  if (std::isfinite(deviation) && deviation <= allowed) return {};
+  const double allowed = options_.max_energy_factor * work;
   std::ostringstream out;
-  out << "energy off its ledger by " << deviation << " J (t = " << state.t << " s)";
+  if (!std::isfinite(deviation) || deviation > allowed) {
+    out << "energy off its ledger by " << deviation << " J (t = " << state.t << " s)";
+  } else if (created > options_.max_energy_created * work) {
+    out << std::setprecision(3) << "the integrator made " << created << " J of energy by t = " << state.t
+        << " s, " << 100 * created / work << "% of the run's work (more than " << 100 * options_.max_energy_created
+        << "% is a divergence): dt = " << model_.sim.dt << " s is too large for this scene";
+  }
   return out.str();
 }
 
@@ -123,6 +131,7 @@ EnergyReport RunLedger::report() const {
   r.initial = e0_;
   r.final = last_.terms.total();
   r.max_rel_drift = max_drift_;
+  r.max_created = max_created_;
   r.dissipated = last_.dissipated;
   r.actuation = last_.actuation;
   return r;

@@ -51,7 +51,7 @@ class RunLedger {
 
   const Model& model_;
   const RunOptions& options_;
-  double e0_ = 0.0, e_scale_ = 0.0, max_drift_ = 0.0;
+  double e0_ = 0.0, e_scale_ = 0.0, max_drift_ = 0.0, max_created_ = 0.0;
   double drag_power_ = 0.0, actuation_power_ = 0.0;  // of the last closed sample [W]
   double stepped_ = 0.0;   // removed by friction and damping in the steps so far [J]
   double dragged_ = 0.0;   // removed by drag up to the last closed sample [J]

@@ -61,6 +61,12 @@ struct RunOptions {
   double max_distance = 1000.0;       // [m]
   double max_speed = 1.0e4;           // [m/s]
   double max_energy_factor = 1.0e3;   // [-]
+  // where the ledger is kept: a run whose integrator made more energy than this
+  // fraction of the run's work (EnergyReport::max_created) counts as diverged
+  // too. Healthy runs of every scene and integrator at dt = 1e-4 make at most
+  // 3.3%; the walking cube at 93% of its stability limit makes 52%, and at
+  // 1.2 times it 123 times its work while staying within its bounds.
+  double max_energy_created = 0.25;   // [-]
   // read after every step: once it is true the run ends there, interrupted
   // (a signal handler's flag, say); null: never
   const std::atomic<bool>* stop = nullptr;
@@ -69,6 +75,9 @@ struct RunOptions {
 struct EnergyReport {
   double initial = 0.0, final = 0.0;  // E(0), E(t_end) [J]
   double max_rel_drift = 0.0;         // max_t |E + dissipated - actuation - E(0)| / |E(0)|
+  // max_t (E + dissipated - actuation - E(0)) / (|E(0)| + dissipated + |actuation|):
+  // energy the integrator made, for the work the run did (RunOptions::max_energy_created)
+  double max_created = 0.0;
   double dissipated = 0.0, actuation = 0.0;  // [J]
 };
 

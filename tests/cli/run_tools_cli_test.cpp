@@ -69,6 +69,7 @@ TEST(InspectCli, ARunFileReadsBackAsItsSummary) {
 // not hold, or not an id at all, is bad input naming it.
 TEST(ReplayCli, AnIndividualReplaysToItsRecordedFitness) {
   const fs::path run = temp("replay.h5");
+  fs::remove(run);   // a run file is not replaced without --force
   const Outcome evolved =
       springbok("evolve --config " + config("gait.toml") + " --generations 2 --threads 2 --out " + run.string());
   ASSERT_EQ(evolved.exit_code, 0) << evolved.err;

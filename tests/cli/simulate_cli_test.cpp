@@ -102,6 +102,27 @@ TEST(SimulateCli, DivergedRunExitsNonZeroAndSaysSo) {
   EXPECT_EQ(j["status"], "diverged");
   EXPECT_FALSE(j["cause"].get<std::string>().empty());
   EXPECT_NE(o.err.find("diverged"), std::string::npos);
+  EXPECT_TRUE(j["displacement"].is_null()) << "a diverged run reports no result";
+  EXPECT_TRUE(j["com_end"].is_null());
+  const Outcome text = springbok("simulate --dt 0.02 --allow-unstable-dt " + scene("bouncing_cube.toml"));
+  EXPECT_NE(text.out.find("DIVERGED"), std::string::npos);
+  EXPECT_NE(text.out.find("displacement none: a diverged run has no result"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find(" m horizontally"), std::string::npos) << text.out;
+}
+
+// Above its stability limit the walking cube stays within its bounds while its
+// energy grows from 22 J to 13 kJ: the ledger calls that a divergence, not ok.
+TEST(SimulateCli, EnergyTheIntegratorMadeIsADivergence) {
+  const Outcome o = springbok("simulate --json --dt 0.002 --allow-unstable-dt");
+  EXPECT_EQ(o.exit_code, 3) << o.out;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["status"], "diverged");
+  EXPECT_NE(j["cause"].get<std::string>().find("the integrator made"), std::string::npos) << j["cause"];
+  EXPECT_NE(j["cause"].get<std::string>().find("dt = 0.002 s is too large"), std::string::npos) << j["cause"];
+  // the same cube at its default dt makes a few percent of its work at most
+  const auto fine = nlohmann::json::parse(springbok("simulate --json").out);
+  EXPECT_EQ(fine["status"], "ok");
+  EXPECT_LT(fine["energy"]["max_created"].get<double>(), 0.05);
 }
 
 // Runs `springbok ARGS` without a shell (so that it gets SIGINT as a terminal's
@@ -209,6 +230,7 @@ TEST(ToolsCli, ARunFileShowsItsChampion) {
   const fs::path run = fs::temp_directory_path() / "springbok_cli_tool_run.h5";
   const fs::path png = fs::temp_directory_path() / "springbok_cli_tool_run.png";
   fs::remove(png);
+  fs::remove(run);   // a run file is not replaced without --force
   const Outcome evolve = springbok("evolve --config " + (fs::path(SPRINGBOK_SOURCE_DIR) / "launch/configs/gait.toml").string() +
                                    " --generations 1 --threads 2 --out " + run.string());
   ASSERT_EQ(evolve.exit_code, 0) << evolve.err;

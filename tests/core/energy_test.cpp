@@ -1,6 +1,7 @@
 // Energy: conserved without dissipation (each integrator as its order allows),
 // and the ledger balances when damping, drag, friction and breathing act.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -23,8 +24,16 @@ ModelSpec bouncing_cube(Integrator integrator, double duration) {
   return spec;
 }
 
+// These tests measure how much energy an integrator makes: the check that
+// calls too much of it a divergence stays out of their way.
+RunOptions measuring_energy_made() {
+  RunOptions o;
+  o.max_energy_created = std::numeric_limits<double>::infinity();
+  return o;
+}
+
 double drift(Integrator integrator, double duration = 1.0) {
-  const auto run = testing::simulate(bouncing_cube(integrator, duration));
+  const auto run = testing::simulate(bouncing_cube(integrator, duration), measuring_energy_made());
   EXPECT_EQ(run.result.status, RunStatus::ok) << run.result.cause;
   return run.result.energy.max_rel_drift;
 }
@@ -58,7 +67,7 @@ double free_lattice_drift(Integrator integrator, double duration) {
   add_lattice(spec, lattice);
   for (auto& m : spec.masses)
     m.velocity = {-2.0 * m.position[1], 2.0 * m.position[0], 0.3 * m.position[0]};
-  const auto run = testing::simulate(spec);
+  const auto run = testing::simulate(spec, measuring_energy_made());
   EXPECT_EQ(run.result.status, RunStatus::ok) << run.result.cause;
   return run.result.energy.max_rel_drift;
 }

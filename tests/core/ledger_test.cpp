@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -46,7 +47,7 @@ std::string bits(double v) {
 std::string ledger_bits(const RunResult& r) {
   const EnergyReport& e = r.energy;
   return bits(e.initial) + " " + bits(e.final) + " " + bits(e.max_rel_drift) + " " + bits(e.dissipated) +
-         " " + bits(e.actuation);
+         " " + bits(e.actuation) + " " + bits(e.max_created);
 }
 
 void expect_same_ledger_everywhere(const ModelSpec& spec) {
@@ -63,6 +64,8 @@ void expect_same_ledger_everywhere(const ModelSpec& spec) {
         o.simd = target;
         o.threads = threads;
         o.parallel_min_springs = 0;
+        // the ledger's bits, not its verdict: explicit Euler makes energy here
+        o.max_energy_created = std::numeric_limits<double>::infinity();
         o.observer = every > 0 ? &frames : nullptr;
         o.frame_every = every;
         const RunResult r = run(model, state, o);
