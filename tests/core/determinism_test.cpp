@@ -55,14 +55,14 @@ class Threads : public ::testing::TestWithParam<Integrator> {};
 
 TEST_P(Threads, LargeLatticeIsBitIdenticalOnOneAndTwoThreads) {
   const ModelSpec spec = breathing_lattice(10, GetParam());  // 14,230 springs: runs in parallel
-  const RunOptions options;
+  const RunOptions options = testing::run_options_for(GetParam());
   ASSERT_GE(spec.springs.size(), options.parallel_min_springs);
   EXPECT_EQ(hash_with_threads(spec, 1, options), hash_with_threads(spec, 2, options));
 }
 
 TEST_P(Threads, ForcedParallelSmallModelMatchesSerial) {
   const ModelSpec spec = breathing_lattice(3, GetParam());
-  RunOptions serial, parallel;
+  RunOptions serial = testing::run_options_for(GetParam()), parallel = serial;
   serial.parallel_min_springs = 1u << 30;
   parallel.parallel_min_springs = 0;
   const std::uint64_t reference = hash_with_threads(spec, 1, serial);

@@ -31,7 +31,7 @@ TEST_P(Momentum, ConservedInFreeFlight) {
     m.velocity = {0.3 + 0.1 * std::sin(1.0 * i), -0.2 * std::cos(2.0 * i), 0.05 * (i % 3)};
   }
   for (std::size_t s = 0; s < spec.springs.size(); ++s) spec.springs[s].phase = 0.7 * s;
-  const auto run = testing::simulate(spec);
+  const auto run = testing::simulate(spec, testing::run_options_for(GetParam()));
   ASSERT_EQ(run.result.status, RunStatus::ok) << run.result.cause;
   testing::report(std::string(integrator_name(GetParam())) + " momentum drift",
                   run.result.momentum_drift);
