@@ -13,6 +13,7 @@ add_library(springbok_cli STATIC
   champion_scene.cpp
   tool_input.cpp
   output_paths.cpp
+  memory_available.cpp
   simd_option.cpp
   simulate_command.cpp
   bench_command.cpp

@@ -11,6 +11,7 @@
 
 #include "cli/number_checks.hpp"
 #include "cli/output_paths.hpp"
+#include "core/error_text.hpp"
 #include "core/scene.hpp"
 #include "study/audit.hpp"
 #include "study/study_report.hpp"
@@ -50,7 +51,7 @@ int run_audit_command(const AuditOptions& o) {
                        ") must be longer than the settle time (" + seconds(config.settle) + ")");
     check_output_path({"--csv", o.csv});
   } catch (const std::exception& e) {
-    std::cerr << "springbok audit: " << e.what() << "\n";
+    std::cerr << "springbok audit: " << error_text(e) << "\n";
     return 2;
   }
   try {
@@ -61,10 +62,10 @@ int run_audit_command(const AuditOptions& o) {
     if (!o.csv.empty()) study::write_audit(report, o.csv);
     return report.failed == 0 ? 0 : 4;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "springbok audit: " << e.what() << "\n";
+    std::cerr << "springbok audit: " << error_text(e) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "springbok audit: " << e.what() << "\n";
+    std::cerr << "springbok audit: " << error_text(e) << "\n";
     return 1;
   }
 }

@@ -10,6 +10,7 @@
 #include "bench/standard_report.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/simd_option.hpp"
+#include "core/error_text.hpp"
 #include "core/simd_target.hpp"
 
 namespace springbok {
@@ -20,7 +21,7 @@ int run_bench(const BenchOptions& o) {
     apply_simd_option(o.simd);
     if (!o.simd.empty()) so.only = default_simd_target();
   } catch (const std::exception& e) {
-    std::cerr << "springbok bench: " << e.what() << "\n";
+    std::cerr << "springbok bench: " << error_text(e) << "\n";
     return 2;
   }
   try {
@@ -34,7 +35,7 @@ int run_bench(const BenchOptions& o) {
       std::cout << bench::to_text(report);
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "springbok bench: " << e.what() << "\n";
+    std::cerr << "springbok bench: " << error_text(e) << "\n";
     return 1;
   }
 }

@@ -25,6 +25,7 @@
 #include "cli/run_recorder.hpp"
 #include "cli/simd_option.hpp"
 #include "cli/stop_signal.hpp"
+#include "core/error_text.hpp"
 #include "core/scene_writer.hpp"
 #include "evolution/evolve.hpp"
 #include "evolution/config_file.hpp"
@@ -62,11 +63,10 @@ void apply_overrides(const EvolveOptions& o, EvolutionConfig& c, bool resuming) 
   if (o.max_evaluations) c.run.max_evaluations = *o.max_evaluations;
   if (o.threads) c.run.threads = *o.threads;
   if (!o.algorithm.empty()) {
-    const auto named = std::find_if(std::begin(kAlgorithmNames), std::end(kAlgorithmNames),
-                                    [&](const auto& entry) { return entry.first == o.algorithm; });
-    if (named == std::end(kAlgorithmNames))
-      throw BadInput("--algorithm: unknown algorithm '" + o.algorithm + "' (ga, hill_climber, random_search)");
-    c.algorithm.name = named->second;
+    const std::optional<Algorithm> named = value_in(kAlgorithmNames, o.algorithm);
+    if (!named)
+      throw BadInput("--algorithm: unknown algorithm '" + o.algorithm + "' (" + names_in(kAlgorithmNames) + ")");
+    c.algorithm.name = *named;
   }
   if (const auto problem = validate(c))
     throw BadInput((resuming ? o.resume : o.config) + " with the command-line overrides: " + problem->field + ": " +
@@ -299,7 +299,7 @@ int run_alone(const EvolveOptions& o) {
   try {
     p = prepare(o);
   } catch (const std::exception& e) {
-    spdlog::error("springbok evolve: {}", e.what());
+    spdlog::error("springbok evolve: {}", error_text(e));
     return 2;
   }
   try {
@@ -310,7 +310,7 @@ int run_alone(const EvolveOptions& o) {
                  fmt::format("in-process, {} thread{}, SIMD {}", threads, threads == 1 ? "" : "s",
                              describe_simd_target()));
   } catch (const std::exception& e) {
-    spdlog::error("springbok evolve: {}", e.what());
+    spdlog::error("springbok evolve: {}", error_text(e));
     return 1;
   }
 }
@@ -323,7 +323,7 @@ int run_master(const EvolveOptions& o, const mpi::Session& session) {
   try {
     p = prepare(o);
   } catch (const std::exception& e) {
-    spdlog::error("springbok evolve: {}", e.what());
+    spdlog::error("springbok evolve: {}", error_text(e));
     // the workers wait for a setup: tell them instead that there is no run
     const std::vector<char> stop = proto::encode(proto::Stop{"bad input on rank 0"});
     for (const int w : workers) endpoint.send(w, stop);
@@ -354,7 +354,7 @@ int run_master(const EvolveOptions& o, const mpi::Session& session) {
   } catch (const master::RankFailure& e) {
     spdlog::error("springbok evolve: rank {} failed: {}", e.rank(), e.what());
   } catch (const std::exception& e) {
-    spdlog::error("springbok evolve: rank 0: {}", e.what());
+    spdlog::error("springbok evolve: rank 0: {}", error_text(e));
   }
   // Ranks may be mid-evaluation or stuck; waiting for them could hang. The run
   // file holds the last checkpoint, written before this generation began.
@@ -394,7 +394,7 @@ void add_evolve_command(CLI::App& app, int& exit_code, worker::BatchFunctionFact
                   "Override run.max_evaluations: stop before a generation would pass it (0: no cap)");
   cmd->add_option("--threads", options->threads, "Override run.threads (0: OpenMP's default)")
       ->check(non_negative());
-  cmd->add_option("--algorithm", options->algorithm, "Override algorithm.name (ga, hill_climber, random_search)");
+  cmd->add_option("--algorithm", options->algorithm, "Override algorithm.name (" + names_in(kAlgorithmNames) + ")");
   cmd->add_option("--summary", options->summary, "Write a JSON summary of the run (no timings)");
   cmd->add_option("--champion-scene", options->champion_scene,
                   "Write the champion as a scene file, to simulate, view or render (a resumed run "

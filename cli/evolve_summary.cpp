@@ -15,8 +15,7 @@ nlohmann::json table_json(const MaterialTable& t) { return {{"k", t.k}, {"b", t.
 
 std::string kind_name(const GenomeConfig& g) {
   std::string name(name_of(g.kind));
-  if (g.kind == GenomeKind::morphology)
-    name += g.encoding == MorphologyEncoding::spheres ? " (spheres)" : " (direct)";
+  if (g.kind == GenomeKind::morphology) name += " (" + std::string(name_of(g.encoding)) + ")";
   return name;
 }
 
@@ -30,16 +29,19 @@ nlohmann::json genome_json(const Genome& genome) {
   return std::visit(
       [](const auto& g) -> nlohmann::json {
         using G = std::decay_t<decltype(g)>;
+        const auto kind = [](GenomeKind k) { return std::string(name_of(k)); };
+        const auto encoding = [](MorphologyEncoding e) { return std::string(name_of(e)); };
         if constexpr (std::is_same_v<G, GaitGenome>)
-          return {{"kind", "gait"}, {"k", g.k}, {"b", g.b}, {"c", g.c}, {"omega", g.omega}};
+          return {{"kind", kind(GenomeKind::gait)}, {"k", g.k}, {"b", g.b}, {"c", g.c}, {"omega", g.omega}};
         else if constexpr (std::is_same_v<G, MaterialGenome>)
-          return {{"kind", "materials"}, {"table", table_json(g.table)}, {"cell_material", g.cell_material},
-                  {"omega", g.omega}};
+          return {{"kind", kind(GenomeKind::materials)}, {"table", table_json(g.table)},
+                  {"cell_material", g.cell_material}, {"omega", g.omega}};
         else if constexpr (std::is_same_v<G, VoxelGenome>)
-          return {{"kind", "morphology"}, {"encoding", "direct"}, {"table", table_json(g.table)},
-                  {"cells", g.cells}, {"omega", g.omega}};
+          return {{"kind", kind(GenomeKind::morphology)}, {"encoding", encoding(MorphologyEncoding::direct)},
+                  {"table", table_json(g.table)}, {"cells", g.cells}, {"omega", g.omega}};
         else
-          return {{"kind", "morphology"}, {"encoding", "spheres"}, {"table", table_json(g.table)},
+          return {{"kind", kind(GenomeKind::morphology)}, {"encoding", encoding(MorphologyEncoding::spheres)},
+                  {"table", table_json(g.table)},
                   {"x", g.x}, {"y", g.y}, {"z", g.z}, {"radius", g.radius}, {"material", g.material},
                   {"omega", g.omega}};
       },

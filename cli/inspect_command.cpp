@@ -15,6 +15,7 @@
 #include "cli/evolve_progress.hpp"
 #include "cli/evolve_summary.hpp"
 #include "cli/run_file_arguments.hpp"
+#include "core/error_text.hpp"
 #include "evolution/merge_groups.hpp"
 #include "io/run_file.hpp"
 
@@ -160,7 +161,7 @@ int run_inspect(const InspectOptions& o) {
   try {
     runs = read_runs(run_files_among(o.files));
   } catch (const std::exception& e) {   // RunFileError, or files that do not make a run
-    std::cerr << "springbok inspect: " << e.what() << "\n";
+    std::cerr << "springbok inspect: " << error_text(e) << "\n";
     return 2;
   }
   nlohmann::json all = nlohmann::json::array();

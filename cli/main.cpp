@@ -14,6 +14,7 @@
 #include "cli/study_command.hpp"
 #include "cli/tool_commands.hpp"
 #include "core/build_info.hpp"
+#include "core/error_text.hpp"
 #include "core/simd_target.hpp"
 
 int main(int argc, char** argv) {
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
   try {
     springbok::default_simd_target();  // a bad SPRINGBOK_SIMD is bad input, whatever the command
   } catch (const std::exception& e) {
-    std::cerr << "springbok: " << e.what() << "\n";
+    std::cerr << "springbok: " << springbok::error_text(e) << "\n";
     return 2;
   }
   try {

@@ -14,6 +14,7 @@
 #include "cli/number_checks.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/simulate_command.hpp"
+#include "core/error_text.hpp"
 #include "evolution/evaluator.hpp"
 #include "evolution/genome_space.hpp"
 #include "io/file_format.hpp"
@@ -78,13 +79,13 @@ int replay(const ReplayOptions& o) {
       throw BadInput(o.file + ": its history (" + record.history_file + ") has no evaluation of " + id_name(id));
     recorded = *found;
   } catch (const RunFileError& e) {
-    std::cerr << "springbok replay: " << e.what() << "\n";
+    std::cerr << "springbok replay: " << error_text(e) << "\n";
     return 2;
   } catch (const BadInput& e) {
-    std::cerr << "springbok replay: " << e.what() << "\n";
+    std::cerr << "springbok replay: " << error_text(e) << "\n";
     return 2;
   } catch (const OutputPathError& e) {
-    std::cerr << "springbok replay: " << e.what() << "\n";
+    std::cerr << "springbok replay: " << error_text(e) << "\n";
     return 2;
   }
   const EvolutionConfig& config = record.config;

@@ -12,6 +12,7 @@
 #include "cli/output_paths.hpp"
 #include "cli/run_file_arguments.hpp"
 #include "cli/source_tree.hpp"
+#include "core/error_text.hpp"
 #include "io/run_file.hpp"
 
 
@@ -64,7 +65,7 @@ int report(const ReportOptions& o) {
     }
     make_output_folder("--out", o.out);
   } catch (const std::exception& e) {
-    std::cerr << "springbok report: " << e.what() << "\n";
+    std::cerr << "springbok report: " << error_text(e) << "\n";
     return 2;
   }
   const fs::path dir(o.out);

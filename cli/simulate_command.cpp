@@ -9,12 +9,14 @@
 #include <CLI/CLI.hpp>
 
 #include "builtin_scene.hpp"
+#include "cli/memory_available.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/run_summary.hpp"
 #include "cli/simd_option.hpp"
 #include "cli/stop_signal.hpp"
+#include "core/error_text.hpp"
 #include "core/model.hpp"
 #include "core/scene.hpp"
 #include "core/simulation.hpp"
@@ -38,7 +40,7 @@ std::string read_file(const std::string& path) {
 
 // the time step is resolved after the overrides: --dt and --integrator change the check
 Scene load_scene(const SimulateOptions& o) {
-  const SceneOptions deferred{.resolve_time_step = false};
+  const SceneOptions deferred{.resolve_time_step = false, .memory_available = memory_available()};
   if (o.scene_path.empty())
     return parse_scene(builtin::walking_cube_text, builtin::walking_cube_source, deferred);
   return parse_scene(read_file(o.scene_path), o.scene_path, deferred);
@@ -57,8 +59,7 @@ void apply_overrides(const SimulateOptions& o, Scene& scene) {
   if (!o.integrator.empty()) {
     auto integrator = integrator_from_name(o.integrator);
     if (!integrator)
-      throw SceneError("--integrator: unknown integrator '" + o.integrator +
-                       "' (explicit_euler, symplectic_euler, verlet, rk4, implicit_euler)");
+      throw SceneError("--integrator: unknown integrator '" + o.integrator + "' (" + names_in(kIntegratorNames) + ")");
     spec.sim.integrator = *integrator;
   }
 }
@@ -78,7 +79,7 @@ int run_simulate(const SimulateOptions& o) {
     if (!o.out.empty() && o.xdmf) check_output_path({"--out", xdmf_path_for(o.out)});
     model = build_model(scene.spec);
   } catch (const std::exception& e) {
-    std::cerr << "springbok simulate: " << e.what() << "\n";
+    std::cerr << "springbok simulate: " << error_text(e) << "\n";
     return 2;
   }
 
@@ -119,7 +120,7 @@ int run_simulate(const SimulateOptions& o) {
     }
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "springbok simulate: " << e.what() << "\n";
+    std::cerr << "springbok simulate: " << error_text(e) << "\n";
     return 1;
   }
 }
@@ -139,8 +140,7 @@ void add_simulate_command(CLI::App& app, SimulateOptions& o, int& exit_code) {
   cmd->add_option("--dt", o.dt, "Override simulation.dt [s]")->check(positive());
   cmd->add_option("--duration", o.duration, "Override simulation.duration [s]")->check(non_negative());
   cmd->add_option("--integrator", o.integrator,
-                  "Override simulation.integrator (explicit_euler, symplectic_euler, verlet, rk4, "
-                  "implicit_euler)");
+                  "Override simulation.integrator (" + names_in(kIntegratorNames) + ")");
   cmd->add_flag("--allow-unstable-dt", o.allow_unstable_dt,
                 "Run a dt above the integrator's stability limit (simulation.allow_unstable_dt)");
   add_simd_option(cmd, o.simd);

@@ -15,6 +15,7 @@
 #include "cli/number_checks.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/source_tree.hpp"
+#include "core/error_text.hpp"
 #include "core/scene.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_space.hpp"
@@ -77,7 +78,7 @@ int run_study(const StudyOptions& o) {
     }
     make_output_folder("--out", o.out);
   } catch (const std::exception& e) {
-    std::cerr << "springbok study: " << e.what() << "\n";
+    std::cerr << "springbok study: " << error_text(e) << "\n";
     return 2;
   }
 
@@ -98,7 +99,7 @@ int run_study(const StudyOptions& o) {
       print_fidelity(r, plan.fidelity, std::cout);
     }
   } catch (const std::exception& e) {
-    std::cerr << "springbok study: " << e.what() << "\n";
+    std::cerr << "springbok study: " << error_text(e) << "\n";
     return 1;
   }
   std::cout << "tables in " << o.out << "/\n";

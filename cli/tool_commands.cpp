@@ -18,6 +18,7 @@
 #include "cli/output_paths.hpp"
 #include "cli/source_tree.hpp"
 #include "cli/tool_input.hpp"
+#include "core/error_text.hpp"
 
 
 namespace springbok {
@@ -90,7 +91,7 @@ class ToolCommand {
       try {
         args = command->arguments();
       } catch (const std::exception& e) {
-        std::cerr << "springbok " << command->tool_ << ": " << e.what() << "\n";
+        std::cerr << "springbok " << command->tool_ << ": " << error_text(e) << "\n";
         const bool bad_input = dynamic_cast<const ToolInputError*>(&e) || dynamic_cast<const OutputPathError*>(&e);
         exit_code = bad_input ? 2 : 1;
         return;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -23,11 +24,22 @@ bool finite3(const Vec3& v) {
 
 }  // namespace
 
+std::string step_count_problem(double duration, double dt) {
+  const double steps = duration / dt;
+  if (!(steps > kMaxSteps)) return {};
+  char text[160];
+  std::snprintf(text, sizeof text, "%.3g s in steps of %.3g s is %.3g steps, more than %.0e: the run would not end",
+                duration, dt, steps, kMaxSteps);
+  return text;
+}
+
 std::string validate(const ModelSpec& spec) {
   const auto& sim = spec.sim;
   if (!(sim.dt > 0.0) || !std::isfinite(sim.dt)) return "simulation.dt must be > 0";
   if (!(sim.duration >= 0.0) || !std::isfinite(sim.duration))
     return "simulation.duration must be >= 0";
+  if (const std::string steps = step_count_problem(sim.duration, sim.dt); !steps.empty())
+    return "simulation: " + steps;
   if (!finite3(sim.gravity)) return "simulation.gravity must be finite";
   if (!(sim.damping > 0.0 && sim.damping <= 1.0))
     return "simulation.damping must be in (0, 1]";

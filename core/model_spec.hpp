@@ -82,6 +82,13 @@ struct ModelSpec {
   std::uint64_t site_space = 0;
 };
 
+// More steps than this in one run is a mistake (a dt in the wrong unit, say),
+// not a simulation: 10^11 steps of the 8-mass walking cube take days.
+inline constexpr double kMaxSteps = 1e11;
+
+// "" when `duration` [s] in steps of `dt` [s] is at most kMaxSteps, else why not.
+std::string step_count_problem(double duration, double dt);
+
 // Returns a description of the first problem found, or an empty string when the
 // spec can be built (indices in range, m > 0, dt > 0, non-zero spring lengths, ...).
 std::string validate(const ModelSpec& spec);

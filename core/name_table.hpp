@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
 
@@ -17,6 +19,22 @@ constexpr std::string_view name_in(const NameTable<Enum> (&table)[N], Enum value
   for (const auto& [name, v] : table)
     if (v == value) return name;
   return "?";
+}
+
+// "a, b, c": every name of `table`, for a message or a help text.
+template <class Enum, std::size_t N>
+std::string names_in(const NameTable<Enum> (&table)[N]) {
+  std::string names;
+  for (const auto& entry : table) names += (names.empty() ? "" : ", ") + std::string(entry.first);
+  return names;
+}
+
+// The value named `name` in `table`; nullopt for a name it lacks.
+template <class Enum, std::size_t N>
+constexpr std::optional<Enum> value_in(const NameTable<Enum> (&table)[N], std::string_view name) {
+  for (const auto& [n, v] : table)
+    if (n == name) return v;
+  return std::nullopt;
 }
 
 }  // namespace springbok

@@ -91,6 +91,17 @@ Appended add_lattice(ModelSpec& spec, const LatticeParams& p) {
   return finish(out, spec);
 }
 
+double lattice_masses(const std::array<int, 3>& cells) {
+  return (cells[0] + 1.0) * (cells[1] + 1.0) * (cells[2] + 1.0);
+}
+
+double lattice_springs(const std::array<int, 3>& cells) {
+  const double x = cells[0], y = cells[1], z = cells[2];
+  const double edges = x * (y + 1) * (z + 1) + (x + 1) * y * (z + 1) + (x + 1) * (y + 1) * z;
+  const double face_diagonals = 2 * (x * y * (z + 1) + x * (y + 1) * z + (x + 1) * y * z);
+  return edges + face_diagonals + 4 * x * y * z;
+}
+
 Appended add_tetrahedron(ModelSpec& spec, const TetrahedronParams& p) {
   Appended out = begin(spec);
   const double a = p.size;

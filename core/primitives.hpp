@@ -54,6 +54,16 @@ Appended add_cube(ModelSpec& spec, const CubeParams& p);
 // where they coincide (edges and face diagonals appear once).
 Appended add_lattice(ModelSpec& spec, const LatticeParams& p);
 
+// How many masses and springs add_lattice makes of `cells`, without making them.
+double lattice_masses(const std::array<int, 3>& cells);
+double lattice_springs(const std::array<int, 3>& cells);
+
+// Bytes a run of `springs` springs on `masses` masses takes at its peak, all
+// told (spec, model, state, scratch, trajectory buffers): the peak resident
+// size of `springbok simulate` on 20^3 to 60^3-cell lattices, 600 to 950
+// bytes a spring, rounded up.
+inline double simulation_bytes(double masses, double springs) { return 1000.0 * springs + 200.0 * masses; }
+
 // 4 vertices, 6 springs; one face rests horizontal at the bottom.
 Appended add_tetrahedron(ModelSpec& spec, const TetrahedronParams& p);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <initializer_list>
 #include <limits>
 #include <optional>
@@ -311,6 +312,28 @@ std::size_t total_masses(const Errors& err, std::size_t explicit_masses, const s
   return total;
 }
 
+// A scene that would not fit in memory is refused before it is built, naming
+// its largest primitive: else the kernel kills the process, without a word.
+void check_memory(const Errors& err, const toml::table& root, const std::vector<Primitive>& primitives,
+                  std::size_t masses, double available) {
+  if (!(available > 0.0) || primitives.empty()) return;
+  double springs = static_cast<double>(table_array(err, root, "spring").size());
+  const Primitive* largest = &primitives.front();
+  for (const Primitive& p : primitives) {
+    if (p.node_count > largest->node_count) largest = &p;
+    if (const auto* lattice = std::get_if<LatticeParams>(&p.params)) springs += lattice_springs(lattice->cells);
+    else springs += std::holds_alternative<CubeParams>(p.params) ? 28 : 6;
+  }
+  const double needed = simulation_bytes(static_cast<double>(masses), springs);
+  if (needed <= available) return;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "the scene would take about %.3g GB to simulate (%.3g M masses, %.3g M springs), more than the "
+                "%.3g GB available",
+                needed / 1e9, masses / 1e6, springs / 1e6, available / 1e9);
+  err.fail(largest->at, largest->path, text);
+}
+
 // ---------------------------------------------------------------- springs
 
 std::string explicit_masses_note(std::size_t explicit_masses) {
@@ -386,6 +409,7 @@ Scene parse_scene(std::string_view text, std::string_view source, const SceneOpt
   read_masses(err, root, spec);
   const std::vector<Primitive> primitives = read_primitives(err, root);
   const std::size_t total = total_masses(err, spec.masses.size(), primitives);
+  check_memory(err, root, primitives, total, options.memory_available);
   read_springs(err, root, total, spec);
   for (const auto& p : primitives) append_primitive(spec, p);
 

@@ -43,6 +43,10 @@ struct SceneOptions {
   // false leaves dt = "auto", the dt check and damping_per_second to a later
   // resolve_time_step call (after overrides); until then spec.sim.dt is a placeholder
   bool resolve_time_step = true;
+  // bytes the run may take (cli/memory_available.hpp); a scene that would need
+  // more (core/primitives.hpp: simulation_bytes) is refused before it is built.
+  // 0: not checked
+  double memory_available = 0.0;
 };
 
 // Parses TOML text. Throws SceneError "source:line:column: key: problem" for an

@@ -236,10 +236,6 @@ bool steps_side_by_side(Integrator integrator) { return integrator != Integrator
 
 std::string_view integrator_name(Integrator integrator) { return name_in(kIntegratorNames, integrator); }
 
-std::optional<Integrator> integrator_from_name(std::string_view name) {
-  for (const auto& [n, i] : kIntegratorNames)
-    if (n == name) return i;
-  return std::nullopt;
-}
+std::optional<Integrator> integrator_from_name(std::string_view name) { return value_in(kIntegratorNames, name); }
 
 }  // namespace springbok

@@ -80,6 +80,8 @@ Problem check_physics(const PhysicsConfig& ph, const FitnessConfig& f) {
   if (auto p = check_real("fitness.duration", f.duration, 0.0, 1e6, true)) return p;
   const SimulationParams& s = ph.sim;
   if (auto p = check_real("simulation.dt", s.dt, 0.0, 1.0, true)) return p;
+  if (const std::string steps = step_count_problem(f.settle + f.duration, s.dt); !steps.empty())
+    return bad("simulation.dt", "fitness.settle + fitness.duration = " + steps);
   if (auto p = check_real("simulation.damping", s.damping, 0.0, 1.0, true)) return p;
   if (auto p = check_real("simulation.drag", s.drag, 0.0, 1e12)) return p;
   for (int a = 0; a < 3; ++a)

@@ -148,7 +148,7 @@ void read_genome(const Errors& err, const toml::table& root, GenomeConfig& g) {
     return;
   }
   g.encoding = t.choice("encoding", g.encoding, "value",
-                        {{"direct", MorphologyEncoding::direct}, {"spheres", MorphologyEncoding::spheres}});
+                        std::span<const NameTable<MorphologyEncoding>>(kMorphologyEncodingNames));
   g.grid = int3(t, "grid", g.grid);
   if (g.encoding == MorphologyEncoding::direct) {
     for (const auto key : {"spheres", "radius"}) t.forbid(key, "used by encoding \"spheres\" only");

@@ -30,6 +30,12 @@ enum class MorphologyEncoding {
   spheres,   // cells take the material of the spheres they lie in
 };
 
+// Each encoding's name in configs, summaries and genomes' JSON.
+inline constexpr NameTable<MorphologyEncoding> kMorphologyEncodingNames[] = {
+    {"direct", MorphologyEncoding::direct}, {"spheres", MorphologyEncoding::spheres}};
+
+constexpr std::string_view name_of(MorphologyEncoding encoding) { return name_in(kMorphologyEncodingNames, encoding); }
+
 // Physics of every evaluation; durations come from the fitness settings.
 struct PhysicsConfig {
   SimulationParams sim;   // sim.duration and sim.omega are not used (omega is a gene)

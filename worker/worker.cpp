@@ -7,6 +7,7 @@
 #include <exception>
 #include <memory>
 
+#include "core/error_text.hpp"
 #include "core/simd_target.hpp"
 #include "evolution/genome_space.hpp"
 #include "mpi/endpoint.hpp"
@@ -48,7 +49,7 @@ proto::EvaluationResult evaluate(const proto::EvaluationRequest& request, const 
       error = "the evaluator returned " + std::to_string(results.size()) + " results for " +
               std::to_string(batch.size()) + " candidates";
   } catch (const std::exception& e) {
-    error = e.what();
+    error = error_text(e);
   } catch (...) {
     error = "an exception that is not a std::exception";
   }
@@ -140,7 +141,7 @@ int serve(MPI_Comm comm, int rank, const std::string& host, const Options& optio
                                            frame->bytes, frame->peer)) + " message from rank 0");
         }
       } catch (const std::exception& e) {
-        if (!failed) report_failure("rank " + std::to_string(rank) + " (" + host + "): " + e.what());
+        if (!failed) report_failure("rank " + std::to_string(rank) + " (" + host + "): " + error_text(e));
         failed = true;
       }
       if (stopping) break;

@@ -313,7 +313,23 @@ TEST(SimulateCli, NumbersOutOfRangeSayWhatIsWrong) {
   expect_refused("simulate " + scene("walking_cube.toml"), {{"--dt inf", "--dt: must be a number, got inf"},
                                                             {"--dt 0", "--dt: must be more than 0, got 0"},
                                                             {"--duration nan", "--duration: must be a number, got nan"},
-                                                            {"--duration -1", "--duration: must be 0 or more, got -1"}});
+                                                            {"--duration -1", "--duration: must be 0 or more, got -1"},
+                                                            {"--dt 1e-300", "steps, more than 1e+11: the run would not end"}});
+}
+
+// A lattice that would exhaust the memory is refused at once, before it is
+// built, rather than grown until the kernel kills the process.
+TEST(SimulateCli, ASceneTooLargeForThisMachineIsRefusedAtOnce) {
+  const fs::path huge = fs::temp_directory_path() / "springbok_huge_lattice.toml";
+  std::ofstream(huge) << "[simulation]\ndt = 1e-4\nduration = 1\n\n[[lattice]]\ncenter = [0, 0, 1]\n"
+                         "cells = [300, 300, 300]\n";
+  const Outcome o = springbok("simulate " + huge.string());
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_NE(o.err.find(huge.string() + ":5:1: lattice[0]: the scene would take about "),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("GB to simulate (27.3 M masses, 352 M springs), more than the "), std::string::npos) << o.err;
+  fs::remove(huge);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "core/scene.hpp"
+#include "core/primitives.hpp"
 
 #include <gtest/gtest.h>
 
@@ -882,6 +883,71 @@ TEST(SceneParse, EveryExampleSceneParses) {
       ADD_FAILURE() << e.what();
     }
   }
+}
+
+// A lattice too large for the memory given is refused before it is built,
+// naming the lattice, what it would take and what there is.
+TEST(SceneErrors, ALatticeTooLargeForMemoryIsRefusedBeforeItIsBuilt) {
+  const std::string text = R"(
+[simulation]
+dt = 1e-4
+duration = 1
+
+[[lattice]]
+center = [0, 0, 1]
+cells = [300, 300, 300]
+)";
+  SceneOptions four_gigabytes;
+  four_gigabytes.memory_available = 4e9;
+  try {
+    parse_scene(text, kSource, four_gigabytes);
+    ADD_FAILURE() << "a 300^3-cell lattice was built in 4 GB";
+  } catch (const SceneError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("test.toml:6:1: lattice[0]: the scene would take about"), std::string::npos) << message;
+    EXPECT_NE(message.find("27.3 M masses, 352 M springs), more than the 4 GB available"), std::string::npos)
+        << message;
+  }
+  // the same size of scene, where there is the memory, is not refused by the check
+  SceneOptions small;
+  small.memory_available = 4e9;
+  EXPECT_NO_THROW(parse_scene(R"(
+[simulation]
+dt = 1e-4
+duration = 1
+
+[[lattice]]
+center = [0, 0, 1]
+cells = [10, 10, 10]
+)", kSource, small));
+}
+
+// lattice_springs, which the memory check counts with, is what add_lattice makes.
+TEST(ScenePrimitives, LatticeCountsAreWhatTheLatticeMakes) {
+  for (const std::array<int, 3> cells : {std::array<int, 3>{1, 1, 1}, {2, 1, 1}, {3, 2, 5}, {4, 4, 4}, {1, 7, 2}}) {
+    ModelSpec spec;
+    LatticeParams lattice;
+    lattice.cells = cells;
+    const Appended made = add_lattice(spec, lattice);
+    EXPECT_EQ(static_cast<double>(made.mass_count), lattice_masses(cells));
+    EXPECT_EQ(static_cast<double>(made.spring_count), lattice_springs(cells))
+        << cells[0] << " x " << cells[1] << " x " << cells[2];
+  }
+}
+
+// A run of more than 10^11 steps is a mistake, refused with the count.
+TEST(SceneErrors, AnAbsurdStepCountIsRefused) {
+  const std::string message = error_of(R"(
+[simulation]
+dt = 1e-300
+duration = 10
+
+[[cube]]
+center = [0, 0, 0.1]
+)");
+  EXPECT_NE(message.find("10 s in steps of 1e-300 s is 1e+301 steps, more than 1e+11: the run would not end"),
+            std::string::npos)
+      << message;
 }
 
 }  // namespace

@@ -97,6 +97,11 @@ TEST(ConfigFile, ValidationPointsAtTheBadField) {
             std::string::npos);
   EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[simulation]\ndt = 0\n").find("run.toml:4:6: simulation.dt"),
             std::string::npos);
+  // an evaluation of more than 10^11 steps would never end
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[simulation]\ndt = 1e-12\n")
+                .find("run.toml:4:6: simulation.dt: fitness.settle + fitness.duration = "),
+            std::string::npos)
+      << error_of("[genome]\nkind = \"gait\"\n[simulation]\ndt = 1e-12\n");
   // a budget below generation 0 would be overrun by it
   EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[run]\nislands = 2\npopulation = 16\nmax_evaluations = 10\n")
                 .find("run.max_evaluations: must be 0 (no cap) or at least generation 0's 32 evaluations (islands x "
