@@ -53,6 +53,8 @@ master_of() {
   for _ in $(seq 1 200); do
     for p in /proc/[0-9]*; do
       [ "$(cat "$p/comm" 2>/dev/null)" = springbok ] || continue
+      # this case's run only, not another test's run of the same command
+      [ "$(readlink "$p/cwd" 2>/dev/null)" = "$PWD" ] || continue
       tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -q -- "$1" || continue
       grep -qz '^OMPI_COMM_WORLD_RANK=0$' "$p/environ" 2>/dev/null && { echo "${p#/proc/}"; return; }
     done
