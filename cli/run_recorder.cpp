@@ -1,7 +1,11 @@
 #include "cli/run_recorder.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 
 #include "cli/evolve_summary.hpp"
 
@@ -24,6 +28,31 @@ HistoryWriter open_history(const std::string& path, const RunRecord& record) {
   return HistoryWriter::reopen(target, record.run_id, islands, record.history);
 }
 
+// Stops the run, with its files as they were, when its folder has less room
+// than writing `bytes` more takes (with a margin): a write that runs out of
+// space midway leaves a file HDF5 cannot even close.
+void check_room(const std::string& run_file, std::uintmax_t bytes, const std::vector<std::uint32_t>& checkpoints) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::absolute(run_file).parent_path();
+  std::error_code error;
+  const fs::space_info space = fs::space(folder, error);
+  const std::uintmax_t needed = 2 * bytes + (std::uintmax_t{1} << 16);
+  if (error || space.available >= needed) return;
+  throw std::runtime_error(run_file + ": the disk is full (" + std::to_string(space.available / 1024) + " KiB free in " +
+                           folder.string() + ", recording a generation takes about " +
+                           std::to_string(bytes / 1024 + 1) + " KiB): the run stops " +
+                           (checkpoints.empty() ? std::string("before its first checkpoint")
+                                                : "with its checkpoint of generation " +
+                                                      std::to_string(checkpoints.back()) + " intact") +
+                           "; free some space, then springbok evolve --resume " + run_file);
+}
+
+std::uintmax_t size_of(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  return error ? 0 : size;
+}
+
 }  // namespace
 
 RunRecorder::RunRecorder(std::string path, RunRecord record, int every)
@@ -42,14 +71,22 @@ std::optional<std::uint32_t> RunRecorder::resumable_from() const {
 
 void RunRecorder::on_generation(const GenerationReport& report, const Archipelago& archipelago) {
   const auto start = std::chrono::steady_clock::now();
+  const bool checkpoint = report.generation % static_cast<std::uint32_t>(every_) == 0;
+  const std::uintmax_t history_before = size_of(history_.path());
+  check_room(path_, history_growth_ + (checkpoint ? size_of(path_) : 0), checkpoints_);
   history_.append(report, last_record_s_);
+  history_growth_ = std::max(history_growth_, size_of(history_.path()) - std::min(history_before, size_of(history_.path())));
   record_.archipelago = archipelago.state();
   record_.history = history_.length();
-  if (report.generation % static_cast<std::uint32_t>(every_) == 0) write(false);
+  if (checkpoint) write(false);
   last_record_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void RunRecorder::finish(bool complete) { write(complete); }
+void RunRecorder::finish(bool complete) {
+  check_room(path_, size_of(path_), checkpoints_);
+  write(complete);
+}
+
 
 void RunRecorder::write(bool complete) {
   record_.complete = complete;

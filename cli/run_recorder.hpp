@@ -1,7 +1,8 @@
 // Keeps the run file of `springbok evolve --out RUN.h5` up to date: after
 // every generation it appends the generation to the run's history, after
 // every `every` generations (and at the end) it writes a checkpoint of the
-// archipelago, atomically.
+// archipelago, atomically. It stops the run with an error, its files as they
+// were, when the disk has no room for the next generation's record.
 #pragma once
 
 #include <cstdint>
@@ -41,6 +42,7 @@ class RunRecorder final : public GenerationObserver {
   int every_;
   double last_record_s_ = std::numeric_limits<double>::quiet_NaN();   // the last generation's recording
   std::vector<std::uint32_t> checkpoints_;   // the generations of the last two checkpoints, oldest first
+  std::uintmax_t history_growth_ = 0;        // the most a generation has added to the history [bytes]
 };
 
 }  // namespace springbok

@@ -53,8 +53,18 @@ class Hid {
   Closer closer_ = nullptr;
 };
 
+// A file error's description holds errno's text among a dozen fields
+// ("... errno = 28, error message = 'No space left on device', buf = ..."):
+// that text alone is the reason a user reads.
 inline herr_t keep_innermost(unsigned depth, const H5E_error2_t* error, void* out) {
-  if (depth == 0 && error->desc) *static_cast<std::string*>(out) = error->desc;
+  if (depth != 0 || !error->desc) return 0;
+  std::string desc = error->desc;
+  const std::string marker = "error message = '";
+  if (const auto at = desc.find(marker); at != std::string::npos) {
+    const auto end = desc.find('\'', at + marker.size());
+    if (end != std::string::npos) desc = desc.substr(at + marker.size(), end - at - marker.size());
+  }
+  *static_cast<std::string*>(out) = desc;
   return 0;
 }
 
