@@ -60,6 +60,11 @@ Problem check_run(const RunConfig& r) {
   return {};
 }
 
+Problem check_workers(const WorkersConfig& w) {
+  if (auto p = check_real("workers.hang_after", w.hang_after, 1.0, 1e6)) return p;
+  return check_real("workers.hang_floor", w.hang_floor, 0.0, 1e9, true);
+}
+
 Problem check_algorithm(const AlgorithmConfig& a, int population) {
   if (auto p = check_int("algorithm.tournament", a.tournament, 1, population)) return p;
   if (a.name == Algorithm::ga && a.survival == Survival::generational)
@@ -130,6 +135,7 @@ Problem check_body(const BodyConfig& b, GenomeKind kind) {
 
 std::optional<ConfigProblem> validate(const EvolutionConfig& c) {
   if (auto p = check_run(c.run)) return p;
+  if (auto p = check_workers(c.workers)) return p;
   if (auto p = check_algorithm(c.algorithm, c.run.population)) return p;
   if (auto p = check_migration(c.migration, c.run.population)) return p;
   if (auto p = check_physics(c.physics, c.fitness)) return p;

@@ -22,8 +22,18 @@ struct RunConfig {
   int threads = 0;                    // simulation threads; 0: OpenMP's default
 };
 
+// When the master takes a silent worker's work elsewhere (master/hang_watch.hpp):
+// a request is overdue once it has taken `hang_after` times what the running
+// estimate of the time per candidate gives for it, and at least `hang_floor`.
+// Results do not depend on it: an evaluation gives the same answer wherever it runs.
+struct WorkersConfig {
+  double hang_after = 20.0;   // times a request's expected time
+  double hang_floor = 60.0;   // seconds a request may always take [s]
+};
+
 struct EvolutionConfig {
   RunConfig run;
+  WorkersConfig workers;
   AlgorithmConfig algorithm;
   MigrationConfig migration;
   FitnessConfig fitness;

@@ -22,15 +22,15 @@ std::string read_text(const std::filesystem::path& path, const Errors& err, Posi
   return text.str();
 }
 
-constexpr std::string_view kTables[] = {"meta",  "run",        "algorithm", "migration", "fitness",
-                                        "simulation", "ground", "genome", "body"};
+constexpr std::string_view kTables[] = {"meta",       "run",    "workers", "algorithm", "migration",
+                                        "fitness",    "simulation", "ground", "genome", "body"};
 
 void check_top_level(const Errors& err, const toml::table& root) {
   for (const auto& [key, value] : root) {
     if (std::find(std::begin(kTables), std::end(kTables), key.str()) != std::end(kTables)) continue;
     err.fail(position_or(key.source(), position_or(value, kStartOfFile)), key.str(),
              std::string(value.is_table() ? "unknown table" : "unknown top-level key") +
-                 " (valid tables: [meta], [run], [algorithm], [migration], [fitness], [simulation], [ground], "
+                 " (valid tables: [meta], [run], [workers], [algorithm], [migration], [fitness], [simulation], [ground], "
                  "[genome], [body])");
   }
 }
@@ -56,6 +56,12 @@ void read_run(const Errors& err, const toml::table& root, RunConfig& r) {
   r.islands = t.small_integer("islands", r.islands);
   r.population = t.small_integer("population", r.population);
   r.threads = t.small_integer("threads", r.threads);
+}
+
+void read_workers(const Errors& err, const toml::table& root, WorkersConfig& w) {
+  const TableReader t = top_level_table(err, root, "workers", {"hang_after", "hang_floor"});
+  w.hang_after = t.number("hang_after", w.hang_after);
+  w.hang_floor = t.number("hang_floor", w.hang_floor);
 }
 
 void read_algorithm(const Errors& err, const toml::table& root, AlgorithmConfig& a) {
@@ -218,6 +224,7 @@ EvolutionConfig parse_config(std::string_view text, std::string_view source, con
   EvolutionConfig c = default_config();
   read_meta(err, root);
   read_run(err, root, c.run);
+  read_workers(err, root, c.workers);
   read_algorithm(err, root, c.algorithm);
   read_migration(err, root, c.migration);
   read_fitness(err, root, c.fitness);

@@ -1,5 +1,5 @@
 // On-disk layout:
-//   root attributes: format = "springbok-run", format_version = 2,
+//   root attributes: format = "springbok-run", format_version = 3,
 //     protocol_version, run_id (the config hash the run started with), config_hash,
 //     config_source, config_text, genome_kind, algorithm (ga, hill_climber,
 //     random_search), seed, generation (the last one done), evaluations, complete (0/1),
@@ -41,7 +41,7 @@ namespace {
 using namespace h5;
 
 constexpr const char* kFormat = "springbok-run";
-constexpr std::int32_t kFormatVersion = 2;
+constexpr std::int32_t kFormatVersion = 3;
 
 std::string utc_now_iso8601() {
   const std::time_t now = std::time(nullptr);

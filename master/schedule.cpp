@@ -13,7 +13,7 @@ Schedule::Schedule(std::vector<int> ranks, int in_flight, int max_attempts)
 
 void Schedule::add(std::span<const IndividualId> ids, std::uint64_t priority) {
   for (const IndividualId id : ids)
-    if (!candidates_.emplace(id, Candidate{priority, false, 0, {}}).second)
+    if (!candidates_.emplace(id, Candidate{priority, false, 0, false, {}}).second)
       throw std::logic_error("Schedule::add: candidate " + id_name(id) + " is held already");
   auto at = pending_.end();
   while (at != pending_.begin() && candidates_.at(*std::prev(at)).priority > priority) --at;
@@ -35,7 +35,7 @@ Assignment Schedule::send(std::size_t w, Request request, bool copy) {
 
 std::optional<Assignment> Schedule::next_request(std::size_t w, std::size_t size) {
   if (outstanding_[w] >= in_flight_) return std::nullopt;
-  Request request{w, {}, false};
+  Request request{w, {}, false, false};
   for (auto it = pending_.begin(); it != pending_.end() && request.ids.size() < size;) {
     const bool retry = !candidates_.at(*it).failed_on.empty();
     if ((retry && !request.ids.empty()) || threw_on(*it, w)) {
@@ -43,6 +43,7 @@ std::optional<Assignment> Schedule::next_request(std::size_t w, std::size_t size
       continue;
     }
     request.ids.push_back(*it);
+    candidates_.at(*it).taken_back = false;
     it = pending_.erase(it);
     if (retry) break;
   }
@@ -59,12 +60,36 @@ std::optional<Assignment> Schedule::next_copy(std::size_t w) {
     if (oldest == 0) return std::nullopt;
     Request& original = requests_.at(oldest);
     original.copied = true;
-    Request copy{w, {}, true};
+    Request copy{w, {}, true, false};
     for (const IndividualId id : original.ids)
       if (!candidates_.at(id).settled && !threw_on(id, w)) copy.ids.push_back(id);
     if (!copy.ids.empty()) return send(w, std::move(copy), true);
     // nothing of it left to copy: look at the next
   }
+}
+
+std::size_t Schedule::take_back(std::size_t w) {
+  std::vector<std::uint64_t> held;
+  for (const auto& [id, request] : requests_)
+    if (request.worker == w) held.push_back(id);
+  std::sort(held.begin(), held.end());
+  std::deque<IndividualId> back;   // in the order they were sent
+  std::size_t taken = 0;
+  for (const std::uint64_t r : held) {
+    Request& request = requests_.at(r);
+    if (request.taken_back) continue;
+    request.taken_back = true;
+    request.copied = true;   // an idle worker has no need to copy it as well
+    ++taken;
+    for (const IndividualId id : request.ids) {
+      Candidate& c = candidates_.at(id);
+      if (c.settled || c.taken_back) continue;
+      c.taken_back = true;
+      back.push_back(id);
+    }
+  }
+  pending_.insert(pending_.begin(), back.begin(), back.end());
+  return taken;
 }
 
 Decided Schedule::decide(IndividualId id, std::size_t w, bool threw) {
@@ -74,7 +99,13 @@ Decided Schedule::decide(IndividualId id, std::size_t w, bool threw) {
   Decided d{Decision::superseded, {}};
   if (!c.settled) {
     if (threw) c.failed_on.push_back(ranks_[w]);
-    if (threw && c.copies > 0) return {Decision::waiting, {}};
+    // taken back from a silent worker: it is pending already, for a worker it has not thrown on
+    if (threw && (c.copies > 0 || c.taken_back)) return {Decision::waiting, {}};
+    if (c.taken_back) {
+      // the silent worker answered first: its answer counts, and the candidate is no longer pending
+      pending_.erase(std::find(pending_.begin(), pending_.end(), id));
+      c.taken_back = false;
+    }
     if (threw && static_cast<int>(c.failed_on.size()) < max_attempts_) {
       pending_.push_front(id);
       return {Decision::retried, c.failed_on};
@@ -117,7 +148,9 @@ std::vector<Decided> Schedule::answer(std::size_t w, std::uint64_t request_id, s
 }
 
 void Schedule::abandon() {
-  for (const IndividualId id : pending_) candidates_.erase(id);
+  // those taken back from a silent worker are held by its requests still
+  for (const IndividualId id : pending_)
+    if (candidates_.at(id).copies == 0) candidates_.erase(id);
   pending_.clear();
   for (auto& [id, c] : candidates_) c.settled = true;
 }

@@ -9,9 +9,9 @@
 // candidates it holds have settled (a copy that lost the race, or the
 // original a copy beat) is late, and its answer is dropped when it comes.
 // Events, one function each: candidates are added (add), a request is sent
-// (next_request), a copy of another worker's request is sent (next_copy), an
-// answer comes in (answer; a late one is dropped there, an error is retried
-// there).
+// (next_request), a copy of another worker's request is sent (next_copy), a
+// silent worker's candidates are taken back (take_back), an answer comes in
+// (answer; a late one is dropped there, an error is retried there).
 #pragma once
 
 #include <cstddef>
@@ -88,6 +88,14 @@ class Schedule {
   // (evaluations are deterministic). nullopt when there is none to copy.
   std::optional<Assignment> next_copy(std::size_t w);
 
+  // Worker `w` is silent (master/hang_watch.hpp): the unsettled candidates of
+  // the requests it holds go pending again, ahead of the others, for the
+  // other workers (the caller sends `w` nothing until it answers); its
+  // requests stay in flight, and whichever answer comes first counts. Returns
+  // how many of its requests are now left to others (copied by idle workers
+  // before, or taken back here), each counted once.
+  std::size_t take_back(std::size_t w);
+
   // Answer in, from worker `w` to `request_id`: the decision for each of its
   // items, in their order; every item superseded for a late answer. Throws
   // ScheduleError when it does not fit what was sent.
@@ -107,12 +115,14 @@ class Schedule {
     std::uint64_t priority = 0;
     bool settled = false;
     int copies = 0;                  // requests in flight holding it
+    bool taken_back = false;         // pending again while a silent worker holds it
     std::vector<int> failed_on;      // ranks it threw on
   };
   struct Request {
     std::size_t worker = 0;
     std::vector<IndividualId> ids;
     bool copied = false;             // a copy went to an idle worker (or this is one)
+    bool taken_back = false;         // its worker went silent
   };
 
   bool threw_on(IndividualId id, std::size_t w) const;

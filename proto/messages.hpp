@@ -18,7 +18,7 @@
 namespace springbok::proto {
 
 // Bumped whenever a message or a type inside one changes shape.
-constexpr std::uint16_t kProtocolVersion = 1;
+constexpr std::uint16_t kProtocolVersion = 2;
 
 enum class MessageKind : std::uint8_t {
   setup = 1,     // master -> worker: the run's config
@@ -118,7 +118,7 @@ struct Failure {
 
 }  // namespace springbok::proto
 
-CEREAL_CLASS_VERSION(springbok::proto::Setup, 1);
+CEREAL_CLASS_VERSION(springbok::proto::Setup, 2);
 CEREAL_CLASS_VERSION(springbok::proto::Ready, 2);
 CEREAL_CLASS_VERSION(springbok::proto::Candidate, 1);
 CEREAL_CLASS_VERSION(springbok::proto::EvaluationRequest, 1);

@@ -11,7 +11,7 @@ namespace springbok::proto {
 
 template <class Archive>
 void Setup::serialize(Archive& ar, std::uint32_t version) {
-  require_version("Setup", version, 1);
+  require_version("Setup", version, 2);
   ar(config_hash, config);
 }
 

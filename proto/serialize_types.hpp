@@ -103,6 +103,11 @@ void serialize(Archive& ar, RunConfig& r) {
 }
 
 template <class Archive>
+void serialize(Archive& ar, WorkersConfig& w) {
+  ar(w.hang_after, w.hang_floor);
+}
+
+template <class Archive>
 void serialize(Archive& ar, AlgorithmConfig& a) {
   ar(a.name, a.tournament, a.elitism, a.crossover_rate, a.mutation_rate, a.survival);
 }
@@ -135,7 +140,7 @@ void serialize(Archive& ar, BodyConfig& b) {
 
 template <class Archive>
 void serialize(Archive& ar, EvolutionConfig& c) {
-  ar(c.run, c.algorithm, c.migration, c.fitness, c.physics, c.genome, c.body);
+  ar(c.run, c.workers, c.algorithm, c.migration, c.fitness, c.physics, c.genome, c.body);
 }
 
 // --- what the run file keeps of a run ---

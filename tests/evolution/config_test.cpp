@@ -104,6 +104,18 @@ TEST(ConfigFile, ValidationPointsAtTheBadField) {
             std::string::npos);
 }
 
+TEST(ConfigFile, WorkersTableSetsTheHangRule) {
+  const EvolutionConfig c = parse("[genome]\nkind = \"gait\"\n[workers]\nhang_after = 5\nhang_floor = 2.5\n");
+  EXPECT_EQ(c.workers.hang_after, 5.0);
+  EXPECT_EQ(c.workers.hang_floor, 2.5);
+  EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[workers]\nhang_after = 0.5\n"),
+            "run.toml:4:14: workers.hang_after: must be in [1, 1e+06], got 0.5");
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[workers]\nhang_floor = 0\n").find("workers.hang_floor: must be in (0"),
+            std::string::npos);
+  EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[workers]\nhang = 3\n"),
+            "run.toml:4:1: workers.hang: unknown key (valid keys: hang_after, hang_floor)");
+}
+
 TEST(ConfigFile, KeysMustApplyToTheKind) {
   EXPECT_NE(error_of("[genome]\nkind = \"gait\"\ngrid = [2, 2, 2]\n").find("run.toml:3:8: genome.grid: used by kind \"morphology\" only"),
             std::string::npos);

@@ -1,3 +1,4 @@
 springbok_add_test(dispatch_stats_test SOURCES dispatch_stats_test.cpp LIBS springbok_master)
 springbok_add_test(request_size_test SOURCES request_size_test.cpp LIBS springbok_master)
 springbok_add_test(schedule_test SOURCES schedule_test.cpp LIBS springbok_master)
+springbok_add_test(hang_watch_test SOURCES hang_watch_test.cpp LIBS springbok_master)

@@ -3,8 +3,9 @@
 // queue behind them, unless their priority puts them ahead; a candidate that throws is retried alone, never on a
 // worker it threw on, and counts as invalid after its last try; when nothing
 // is pending an idle worker copies the oldest request, the first answer
-// counts and the other is dropped, late or not; an answer that does not fit
-// what was sent is refused.
+// counts and the other is dropped, late or not; a silent worker's candidates
+// are taken back for the others, whoever answers first counts; an answer that
+// does not fit what was sent is refused.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -101,6 +102,67 @@ TEST(Schedule, AnIdleWorkerCopiesTheOldestRequestAndTheFirstAnswerCounts) {
   EXPECT_EQ(decisions_of(s.answer(0, slow->request_id, all_fine(*slow))), std::vector<Decision>{Decision::superseded});
   EXPECT_FALSE(s.in_flight());
   EXPECT_EQ(s.outstanding(0), 0);
+}
+
+TEST(Schedule, ASilentWorkersCandidatesAreTakenBackAndTheFirstAnswerCounts) {
+  Schedule s({1, 2}, 2, 3);
+  s.add(std::vector<IndividualId>{0, 1, 2, 3, 4});
+  const auto a = s.next_request(0, 2), b = s.next_request(0, 2);   // rank 1 holds 0 1 and 2 3
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(s.take_back(0), 2u);
+  EXPECT_EQ(s.take_back(0), 0u) << "taken back once";
+  // ahead of candidate 4, in the order they were sent
+  const auto again = s.next_request(1, 10);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->ids, (std::vector<IndividualId>{0, 1, 2, 3, 4}));
+  EXPECT_FALSE(s.next_copy(1)) << "a silent worker's requests are not copied again";
+  for (const Decision d : decisions_of(s.answer(1, again->request_id, all_fine(*again)))) EXPECT_EQ(d, Decision::settled);
+  // the silent worker's answers come after all: dropped
+  EXPECT_EQ(decisions_of(s.answer(0, a->request_id, all_fine(*a))),
+            (std::vector<Decision>{Decision::superseded, Decision::superseded}));
+  EXPECT_EQ(decisions_of(s.answer(0, b->request_id, all_fine(*b))),
+            (std::vector<Decision>{Decision::superseded, Decision::superseded}));
+  EXPECT_FALSE(s.in_flight());
+  EXPECT_FALSE(s.pending());
+}
+
+TEST(Schedule, ASilentWorkerThatAnswersFirstCounts) {
+  Schedule s({1, 2}, 1, 3);
+  s.add(std::vector<IndividualId>{0, 1});
+  const auto a = s.next_request(0, 2);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(s.take_back(0), 1u);
+  EXPECT_TRUE(s.pending());
+  EXPECT_EQ(decisions_of(s.answer(0, a->request_id, all_fine(*a))),
+            (std::vector<Decision>{Decision::settled, Decision::settled}));
+  EXPECT_FALSE(s.pending()) << "settled: no longer pending";
+  EXPECT_FALSE(s.next_request(1, 2));
+  EXPECT_FALSE(s.in_flight());
+  s.add(std::vector<IndividualId>{0, 1});   // none is held any more
+}
+
+TEST(Schedule, ASilentWorkersRequestAnIdleWorkerCopiedCountsAsLeftToOthers) {
+  Schedule s({1, 2}, 1, 3);
+  s.add(std::vector<IndividualId>{0});
+  const auto a = s.next_request(0, 1);
+  ASSERT_TRUE(a);
+  const auto copy = s.next_copy(1);
+  ASSERT_TRUE(copy);
+  EXPECT_EQ(decisions_of(s.answer(1, copy->request_id, all_fine(*copy))), std::vector<Decision>{Decision::settled});
+  EXPECT_EQ(s.take_back(0), 1u);
+  EXPECT_FALSE(s.pending()) << "nothing of it is left to evaluate";
+}
+
+TEST(Schedule, AbandoningKeepsWhatASilentWorkerHolds) {
+  Schedule s({1, 2}, 1, 3);
+  s.add(std::vector<IndividualId>{0});
+  const auto a = s.next_request(0, 1);
+  ASSERT_TRUE(a);
+  s.take_back(0);
+  s.abandon();
+  EXPECT_FALSE(s.pending());
+  EXPECT_EQ(decisions_of(s.answer(0, a->request_id, all_fine(*a))), std::vector<Decision>{Decision::superseded});
+  EXPECT_FALSE(s.in_flight());
 }
 
 TEST(Schedule, AbandonedCandidatesAreDroppedAndTheirAnswersSuperseded) {

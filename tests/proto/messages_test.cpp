@@ -41,6 +41,7 @@ std::vector<Genome> one_genome_of_each_kind() {
 EvolutionConfig unusual_config() {
   EvolutionConfig c;
   c.run = {7, 11, 1234, 3, 9, 2};
+  c.workers = {3.5, 7.25};
   c.algorithm = {Algorithm::hill_climber, 4, 2, 0.3, 0.07, Survival::afpo};
   c.migration = {3, 2, Topology::random, EmigrantPolicy::random, ReplacementPolicy::if_better};
   c.fitness = {0.7, 2.5, true};
@@ -80,6 +81,8 @@ EvolutionConfig unusual_config() {
 }
 
 void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
+  EXPECT_EQ(a.workers.hang_after, b.workers.hang_after);
+  EXPECT_EQ(a.workers.hang_floor, b.workers.hang_floor);
   EXPECT_EQ(a.run.seed, b.run.seed);
   EXPECT_EQ(a.run.generations, b.run.generations);
   EXPECT_EQ(a.run.max_evaluations, b.run.max_evaluations);
