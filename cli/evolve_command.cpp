@@ -1,6 +1,7 @@
 #include "cli/evolve_command.hpp"
 
 #include <omp.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <chrono>
@@ -217,11 +218,17 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
                config.run.seed, where, p.resuming ? fmt::format(", resuming {} after generation {}", o.resume,
                                                                 p.record.archipelago.generation)
                                                   : std::string());
-  ProgressLog log(config, std::move(dispatch));
   std::unique_ptr<RunRecorder> recorder;
   const std::string out = !o.out.empty() ? o.out : o.resume;   // a resumed run goes on writing its file
   const std::string champion_scene = champion_scene_path(o, p.record, out);
   if (!out.empty()) recorder = std::make_unique<RunRecorder>(out, p.record, o.checkpoint_every);
+  // the log takes each generation's dispatch statistics before the run file
+  // records the generation (RunObservers): the silent workers among them go with it
+  ProgressLog log(config, [&, dispatch = std::move(dispatch)] {
+    const master::DispatchStats d = dispatch();
+    if (recorder) recorder->add_hung(d.hung, d.hung_copies);
+    return d;
+  });
 
   const std::unique_ptr<MigrantFolder> migrants = open_migrants(p.record);
   RunObservers observers(log, recorder.get(), migrants.get());
@@ -289,6 +296,17 @@ int run_alone(const EvolveOptions& o) {
   }
 }
 
+// A stopped process (SIGSTOP) stays stopped under the SIGTERM with which
+// mpirun ends a job, and Open MPI 4.1's mpirun then crashes or hangs in its
+// teardown; continued, it ends as any rank does. Only those on this host can
+// be reached; for a rank merely stuck, SIGCONT changes nothing.
+void wake_silent(const std::vector<master::WorkerInfo>& workers, const std::vector<int>& silent,
+                 const std::string& host) {
+  for (const master::WorkerInfo& w : workers)
+    if (w.host == host && w.pid > 0 && std::find(silent.begin(), silent.end(), w.rank) != silent.end())
+      ::kill(static_cast<pid_t>(w.pid), SIGCONT);
+}
+
 int run_master(const EvolveOptions& o, const mpi::Session& session) {
   std::vector<int> workers;
   for (int r = 1; r < session.size(); ++r) workers.push_back(r);
@@ -317,14 +335,24 @@ int run_master(const EvolveOptions& o, const mpi::Session& session) {
                                        workers.size() == 1 ? "" : "s", threads, fmt::join(targets, ", ")));
     const master::DispatchStats& t = evaluator.total();
     spdlog::info("master: {:.1f}% of a core while evaluating, {:.1f} us CPU per evaluation, {:.1f} us per message "
-                 "({} messages, {} requests, {} copied to idle workers when nothing was pending); "
-                 "worker threads {:.1f}% busy simulating",
+                 "({} messages, {} requests, {} copied to idle workers when nothing was pending, {} from workers "
+                 "silent past their limit ({} reported)); worker threads {:.1f}% busy simulating",
                  t.wall_s > 0 ? 100 * t.master_cpu_s / t.wall_s : 0.0,
                  t.evaluations ? 1e6 * t.master_cpu_s / t.evaluations : 0.0,
                  t.messages ? 1e6 * t.master_cpu_s / t.messages : 0.0, t.messages, t.requests, t.copies,
-                 100 * t.utilisation());
-    evaluator.stop("done");
-    return code;
+                 t.hung_copies, t.hung, 100 * t.utilisation());
+    const std::vector<int> silent = evaluator.stop("done");
+    if (silent.empty()) return code;
+    wake_silent(evaluator.workers(), silent, session.host());
+    // Open MPI's MPI_Finalize waits for every rank, and a silent one may never
+    // come: the run file and the outputs are written, so the job ends here
+    spdlog::warn("rank{} {} never answered: the run is {}; ending the job with MPI_Abort, which stops them",
+                 silent.size() == 1 ? "" : "s", fmt::join(silent, ", "),
+                 code == 0 ? "complete" : "stopped with its run file up to date");
+    spdlog::default_logger()->flush();
+    session.abort(code);
+  } catch (const master::WorkersSilent& e) {
+    spdlog::error("springbok evolve: {}; the run file keeps its last checkpoint", e.what());
   } catch (const master::RankFailure& e) {
     spdlog::error("springbok evolve: rank {} failed: {}", e.rank(), e.what());
   } catch (const std::exception& e) {

@@ -92,6 +92,17 @@ std::vector<Inspected> read_runs(const std::vector<std::string>& files) {
   return out;
 }
 
+// Workers found silent over the run (every job's, for a split run).
+struct HungCounts {
+  std::uint64_t workers = 0, requests_copied = 0;
+};
+
+HungCounts hung_counts(const Inspected& run) {
+  HungCounts h;
+  for (const RunRecord& r : run.records) h.workers += r.hung_workers, h.requests_copied += r.hung_requests_copied;
+  return h;
+}
+
 nlohmann::json inspect_json(const Inspected& run) {
   const RunRecord& r = run.records[0];
   nlohmann::json j = evolve_summary_json(r.config, run.result);
@@ -109,6 +120,9 @@ nlohmann::json inspect_json(const Inspected& run) {
   j["config_source"] = r.config_source;
   j["generations_done"] = run.result.history.back().generation;
   j["complete"] = run.complete;
+  const HungCounts hung = hung_counts(run);
+  j["hung_workers"] = hung.workers;
+  j["hung_requests_copied"] = hung.requests_copied;
   return j;
 }
 
@@ -131,6 +145,10 @@ void print_text(const Inspected& run) {
   std::cout << fmt::format("  generation {} of {}, {}\n", done, c.run.generations,
                            run.complete ? "complete" : "not complete: go on with springbok evolve --resume " + files);
   std::cout << fmt::format("  evaluations {} ({} invalid)\n", so_far.evaluations, so_far.invalid);
+  if (const HungCounts hung = hung_counts(run); hung.workers > 0)
+    std::cout << fmt::format("  workers silent past their time limit: {} reported, {} of their requests copied to "
+                             "other workers (results unchanged)\n",
+                             hung.workers, hung.requests_copied);
   std::cout << "  champion " << id_name(so_far.champion.id) << ": " << fitness_text(so_far.champion.fitness, unit)
             << "\n";
   std::cout << fmt::format("  best of each island, generation by generation ({}):\n", unit);
@@ -182,7 +200,7 @@ void add_inspect_command(CLI::App& app, int& exit_code) {
   cmd->add_option("files", options->files, "Run files (their histories among them are skipped)")->required();
   cmd->add_flag("--json", options->json,
                 "Print evolve --summary's document for the run so far, with file, generations_done, complete, "
-                "written and written_by (an array for several files)");
+                "hung_workers, hung_requests_copied, written and written_by (an array for several files)");
   cmd->callback([options, &exit_code] { exit_code = run_inspect(*options); });
 }
 

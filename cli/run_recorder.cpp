@@ -49,6 +49,11 @@ void RunRecorder::on_generation(const GenerationReport& report, const Archipelag
   last_record_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+void RunRecorder::add_hung(std::uint64_t workers, std::uint64_t requests_copied) {
+  record_.hung_workers += workers;
+  record_.hung_requests_copied += requests_copied;
+}
+
 void RunRecorder::finish(bool complete) { write(complete); }
 
 void RunRecorder::write(bool complete) {

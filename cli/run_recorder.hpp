@@ -23,6 +23,10 @@ class RunRecorder final : public GenerationObserver {
 
   void on_generation(const GenerationReport& report, const Archipelago& archipelago) override;
 
+  // Workers found silent and requests copied from them since the last call,
+  // recorded with the next checkpoint.
+  void add_hung(std::uint64_t workers, std::uint64_t requests_copied);
+
   // Writes the last generation seen, marked complete or not (a run stopped
   // early, to be resumed).
   void finish(bool complete = true);

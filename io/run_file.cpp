@@ -4,7 +4,9 @@
 //     config_source, config_text, genome_kind, algorithm (ga, hill_climber,
 //     random_search), seed, generation (the last one done), evaluations, complete (0/1),
 //     champion_scene (where the run writes its champion's scene, relative to the
-//     file's folder; "" for none), written (UTC, ISO 8601), and the
+//     file's folder; "" for none), hung_workers, hung_requests_copied (uint64:
+//     workers reported silent and requests copied from them, over the run),
+//     written (UTC, ISO 8601), and the
 //     build that wrote it: springbok_version, _commit, _build_type, _compiler, _simd
 //   group_index, group_count: a split run's job (0 and 1 for a whole run);
 //     migrants: the folder of migrant files it shares with the others,
@@ -97,6 +99,8 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   write_u64(root, "generation", r.archipelago.generation, path);
   write_u64(root, "evaluations", r.archipelago.evaluations, path);
   write_int(root, "complete", r.complete ? 1 : 0, path);
+  write_u64(root, "hung_workers", r.hung_workers, path);
+  write_u64(root, "hung_requests_copied", r.hung_requests_copied, path);
   write_string(root, "champion_scene", r.champion_scene, path);
   write_u64(root, "group_index", r.group.index, path);
   write_u64(root, "group_count", r.group.count, path);
@@ -209,6 +213,8 @@ RunRecord read_run_file(const std::string& path) {
   r.config_source = read_string(file.get(), "config_source", path);
   r.config_text = read_string(file.get(), "config_text", path);
   r.complete = read_number<std::int32_t>(file.get(), "complete", path) != 0;
+  r.hung_workers = read_number<std::uint64_t>(file.get(), "hung_workers", path);
+  r.hung_requests_copied = read_number<std::uint64_t>(file.get(), "hung_requests_copied", path);
   if (has_attribute(file.get(), "champion_scene")) r.champion_scene = read_string(file.get(), "champion_scene", path);
   if (has_attribute(file.get(), "written")) r.written = read_string(file.get(), "written", path);
   if (has_attribute(file.get(), "springbok_version") && has_attribute(file.get(), "springbok_commit"))

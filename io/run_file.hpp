@@ -35,6 +35,10 @@ struct RunRecord {
   // read back as the path the run file names
   std::string history_file;
   bool complete = false;        // the run reached its last generation
+  // workers reported silent past their time limit (master/hang_watch.hpp),
+  // and their requests whose candidates went to other workers, over the run
+  // up to this checkpoint (its resumes included)
+  std::uint64_t hung_workers = 0, hung_requests_copied = 0;
   // a split run's job: its group, and the folder of migrant files
   // (io/migrant_files.hpp) it shares with the others, relative to the run
   // file's folder when written, read back as a path; migrants_wait: the

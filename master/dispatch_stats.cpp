@@ -26,6 +26,8 @@ void DispatchStats::add(const DispatchStats& o) {
   retries += o.retries;
   copies += o.copies;
   errors += o.errors;
+  hung += o.hung;
+  hung_copies += o.hung_copies;
   wall_s += o.wall_s;
   thread_busy_s += o.thread_busy_s;
   master_cpu_s += o.master_cpu_s;

@@ -18,6 +18,8 @@ struct DispatchStats {
   std::uint64_t retries = 0;         // candidates sent again after an error result
   std::uint64_t copies = 0;          // requests copied to an idle worker when nothing was pending
   std::uint64_t errors = 0;          // candidates that threw on every attempt
+  std::uint64_t hung = 0;            // workers reported silent past their time limit (master/hang_watch.hpp)
+  std::uint64_t hung_copies = 0;     // requests of theirs whose candidates went to other workers
   double wall_s = 0.0;               // the span's length
   // thread-seconds spent simulating, summed over the evaluations (EvaluationCost)
   double thread_busy_s = 0.0;

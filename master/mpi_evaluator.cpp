@@ -17,7 +17,8 @@ namespace springbok::master {
 
 namespace {
 
-constexpr std::chrono::hours kPatience{24 * 365};     // evaluations have no time limit
+// with no time limit to watch (no estimate yet, nothing out): wait for whatever comes
+constexpr std::chrono::hours kPatience{24 * 365};
 constexpr std::chrono::minutes kSetupPatience{10};    // building a genome space is quick
 
 // The widest register of robots a worker's SIMD target steps; 1 for a target
@@ -45,7 +46,8 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
       space_(make_genome_space(config.genome, config.body, config.physics)),
       config_hash_(proto::config_hash(config)),
       options_(options),
-      schedule_(workers, options.in_flight, options.max_attempts) {
+      schedule_(workers, options.in_flight, options.max_attempts),
+      watch_(workers.size(), config.workers, WatchClock::now()) {
   if (workers.empty()) throw std::invalid_argument("MpiEvaluator needs at least one worker");
   const std::vector<char> setup = proto::encode(proto::Setup{config_hash_, config_});
   for (const int rank : workers) {
@@ -64,7 +66,8 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
       throw RankFailure(frame->peer, "rank " + std::to_string(frame->peer) + " set up another config");
     for (WorkerInfo& w : workers_)
       if (w.rank == frame->peer)
-        w.threads = std::max(1, r.threads), w.host = r.host, w.simd = r.simd, w.lanes = lanes_of(r.simd);
+        w.threads = std::max(1, r.threads), w.host = r.host, w.simd = r.simd, w.lanes = lanes_of(r.simd),
+        w.pid = r.pid;
     ++ready;
   }
   total_.workers = static_cast<int>(workers_.size());
@@ -72,6 +75,7 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
   total_.threads = threads_;
   clock_ = SpanClock();
   interval_traffic_start_ = endpoint_.traffic();
+  watch_ = HangWatch(workers_.size(), config_.workers, WatchClock::now());   // from the end of the setup too
 }
 
 std::size_t MpiEvaluator::pack_size(const WorkerInfo& worker) const {
@@ -113,32 +117,63 @@ proto::EvaluationRequest MpiEvaluator::request_for(const Assignment& a) const {
 
 void MpiEvaluator::send(std::size_t w, const Assignment& a) {
   endpoint_.send(workers_[w].rank, proto::encode(request_for(a)));
+  watch_.sent(w, a.request_id, a.ids.size(), WatchClock::now());
   ++interval_.requests;
   if (a.copy) ++interval_.copies;
 }
 
 void MpiEvaluator::send_work() {
+  // a silent worker gets nothing until it answers
   for (std::size_t w = 0; w < workers_.size() && schedule_.pending(); ++w)
-    while (schedule_.outstanding(w) < schedule_.in_flight_limit() && schedule_.pending())
+    while (!watch_.hung(w) && schedule_.outstanding(w) < schedule_.in_flight_limit() && schedule_.pending())
       if (auto a = schedule_.next_request(w, pack_size(workers_[w])))
         send(w, *a);
       else
         break;   // what is pending has thrown on this worker
   if (schedule_.pending()) return;
   for (std::size_t w = 0; w < workers_.size(); ++w)
-    while (auto a = schedule_.next_copy(w)) send(w, *a);
+    while (!watch_.hung(w))
+      if (auto a = schedule_.next_copy(w))
+        send(w, *a);
+      else
+        break;
 }
 
-std::pair<std::size_t, proto::EvaluationResult> MpiEvaluator::next_answer() {
+void MpiEvaluator::take_from_silent() {
+  for (const Overdue& o : watch_.take_overdue(WatchClock::now(), seconds_per_candidate_)) {
+    const std::size_t copied = schedule_.take_back(o.worker);
+    spdlog::warn("rank {} is silent: it has held request {} ({} candidate{}) for {:.1f} s, past its limit of "
+                 "{:.1f} s; the {} request(s) it holds go to other workers, and it gets no more work until it answers",
+                 workers_[o.worker].rank, o.request_id, o.size, o.size == 1 ? "" : "s", o.held_s, o.limit_s, copied);
+    ++interval_.hung;
+    interval_.hung_copies += copied;
+  }
+  if (watch_.all_hung()) {
+    std::vector<int> ranks;
+    for (const WorkerInfo& w : workers_) ranks.push_back(w.rank);
+    throw WorkersSilent("every worker is silent past its time limit (ranks " + ranks_text(ranks) +
+                        "): the run cannot go on");
+  }
+  send_work();
+}
+
+std::optional<std::pair<std::size_t, proto::EvaluationResult>> MpiEvaluator::next_answer() {
   for (;;) {
-    const std::optional<mpi::Frame> frame = endpoint_.wait(kPatience);
+    const std::optional<WatchClock::time_point> due = watch_.next_deadline(seconds_per_candidate_);
+    const std::optional<mpi::Frame> frame =
+        endpoint_.wait(due ? std::chrono::duration<double>(*due - WatchClock::now()) : kPatience);
+    if (!frame && due) {
+      take_from_silent();
+      return std::nullopt;
+    }
     if (!frame) continue;
     const int rank = frame->peer;
     if (proto::peek_kind(frame->bytes, rank) == proto::MessageKind::failure)
       throw RankFailure(rank, proto::decode<proto::Failure>(frame->bytes, rank).what);
     const auto w = std::find_if(workers_.begin(), workers_.end(), [&](const WorkerInfo& x) { return x.rank == rank; });
     if (w == workers_.end()) throw RankFailure(rank, "rank " + std::to_string(rank) + " is not a worker of this run");
-    return {static_cast<std::size_t>(w - workers_.begin()), proto::decode<proto::EvaluationResult>(frame->bytes, rank)};
+    return std::pair{static_cast<std::size_t>(w - workers_.begin()),
+                     proto::decode<proto::EvaluationResult>(frame->bytes, rank)};
   }
 }
 
@@ -153,6 +188,8 @@ void MpiEvaluator::settle(const Slot& slot, Result result) {
 
 void MpiEvaluator::take(std::size_t w, const proto::EvaluationResult& answer) {
   const int rank = workers_[w].rank;
+  if (watch_.answered(w, answer.request_id, WatchClock::now()))
+    spdlog::warn("rank {} answered after all: it takes work again", rank);
   std::vector<AnswerItem> items;
   for (const proto::CandidateResult& r : answer.results)
     items.push_back({r.id, r.status == proto::EvaluationStatus::error});
@@ -221,8 +258,7 @@ DoneBatch MpiEvaluator::next_done() {
     if (batches_.empty()) throw std::logic_error("MpiEvaluator::next_done with no batch submitted");
     send_work();
     if (!schedule_.in_flight()) throw std::logic_error("candidates are pending but no worker may take them");
-    const auto [w, answer] = next_answer();
-    take(w, answer);
+    if (const auto got = next_answer()) take(got->first, got->second);
   }
 }
 
@@ -251,16 +287,28 @@ DispatchStats MpiEvaluator::take_interval() {
   return d;
 }
 
-void MpiEvaluator::stop(const std::string& reason) {
-  // drain: every worker answers what it holds before it is told to stop
+std::vector<int> MpiEvaluator::stop(const std::string& reason) {
+  // drain: every worker answers what it holds before it is told to stop, but
+  // one silent past its limit is not waited for
   abandon();
-  while (schedule_.in_flight()) {
-    const auto [w, answer] = next_answer();
-    take(w, answer);
+  auto waiting = [&] {
+    for (std::size_t w = 0; w < workers_.size(); ++w)
+      if (!watch_.hung(w) && schedule_.outstanding(w) > 0) return true;
+    return false;
+  };
+  try {
+    while (waiting())
+      if (const auto got = next_answer()) take(got->first, got->second);
+  } catch (const WorkersSilent&) {
+    // the last of them went silent while draining: nobody is left to wait for
   }
+  std::vector<int> silent;
+  for (const std::size_t w : watch_.hung_workers()) silent.push_back(workers_[w].rank);
   const std::vector<char> message = proto::encode(proto::Stop{reason});
   for (const WorkerInfo& w : workers_) endpoint_.send(w.rank, message);
-  endpoint_.flush();
+  // a send to a silent rank may never complete
+  endpoint_.flush(silent);
+  return silent;
 }
 
 }  // namespace springbok::master

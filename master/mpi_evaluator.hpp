@@ -5,7 +5,9 @@
 // while it evaluates the current one) and gets a new one as each answer comes
 // in, so a slow worker never holds up the others. Within a batch the largest
 // bodies go out first, so it ends on small ones. Which worker gets what,
-// copies and retries: master/schedule.hpp.
+// copies and retries: master/schedule.hpp. A worker silent past its time
+// limit (master/hang_watch.hpp) is reported, gets no more work until it
+// answers, and what it holds goes to the others.
 // How many candidates a request holds: master/request_size.hpp. Results are
 // matched to candidates by id: the outcome does not depend on which worker
 // answered, or when.
@@ -27,6 +29,7 @@
 #include "evolution/evaluator.hpp"
 #include "evolution/genome_space.hpp"
 #include "master/dispatch_stats.hpp"
+#include "master/hang_watch.hpp"
 #include "master/schedule.hpp"
 #include "mpi/endpoint.hpp"
 #include "proto/messages.hpp"
@@ -43,6 +46,12 @@ class RankFailure : public std::runtime_error {
   int rank_;
 };
 
+// Every worker is silent past its time limit: the run cannot go on.
+class WorkersSilent : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct DispatchOptions {
   int in_flight = 2;               // requests outstanding per worker
   double target_request_s = 0.05;  // pack candidates until a request takes about this long
@@ -55,6 +64,7 @@ struct WorkerInfo {
   std::string host;
   std::string simd;  // the SIMD target it simulates on
   std::size_t lanes = 1;  // robots its SIMD target steps side by side at most
+  std::int64_t pid = 0;   // its process id on `host`
 };
 
 class MpiEvaluator final : public Evaluator {
@@ -71,8 +81,10 @@ class MpiEvaluator final : public Evaluator {
   DoneBatch next_done() override;
   void abandon() override;
 
-  // Tells every worker to stop, once each has answered what it holds.
-  void stop(const std::string& reason);
+  // Tells every worker to stop, once each has answered what it holds, except
+  // those silent past their time limit: their ranks are returned, and the
+  // job must be ended with MPI_Abort (MPI_Finalize would wait for them).
+  std::vector<int> stop(const std::string& reason);
 
   // What the workers did since the last call (or since they were set up),
   // over the wall time since then; added to total().
@@ -98,8 +110,12 @@ class MpiEvaluator final : public Evaluator {
   void send(std::size_t w, const Assignment& a);
   // requests, then copies, to every worker that may take one
   void send_work();
-  // the next answer and the index of the worker that sent it
-  std::pair<std::size_t, proto::EvaluationResult> next_answer();
+  // the next answer and the index of the worker that sent it; nullopt when,
+  // before one came, a worker was found silent and dealt with
+  std::optional<std::pair<std::size_t, proto::EvaluationResult>> next_answer();
+  // reports the workers overdue now and hands what they hold to the others;
+  // throws WorkersSilent when every worker is
+  void take_from_silent();
   // an answer's results into their batches, as the schedule decides
   void take(std::size_t w, const proto::EvaluationResult& answer);
   void settle(const Slot& slot, Result result);
@@ -111,6 +127,7 @@ class MpiEvaluator final : public Evaluator {
   std::uint64_t config_hash_ = 0;
   DispatchOptions options_;
   Schedule schedule_;
+  HangWatch watch_;
   int threads_ = 0;                      // the workers' threads, summed
   double seconds_per_candidate_ = 0.0;   // running estimate from the workers' busy times
   std::map<std::uint64_t, Batch> batches_;               // submitted, not yet handed back

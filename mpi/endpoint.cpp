@@ -54,6 +54,7 @@ void Endpoint::post_header(std::size_t slot) {
 
 void Endpoint::send(int peer, std::vector<char> bytes) {
   Outgoing& out = outgoing_.emplace_back();
+  out.peer = peer;
   out.header = {bytes.size(), kHeaderMagic};
   out.bytes = std::move(bytes);
   check(MPI_Isend(&out.header, sizeof(Header), MPI_BYTE, peer, kHeaderTag, comm_, &out.requests[0]), "sending");
@@ -133,9 +134,15 @@ std::optional<Frame> Endpoint::wait(std::chrono::duration<double> timeout) {
   }
 }
 
-void Endpoint::flush() {
+bool Endpoint::flushed(const std::vector<int>& except) const {
+  return std::all_of(outgoing_.begin(), outgoing_.end(), [&](const Outgoing& out) {
+    return std::find(except.begin(), except.end(), out.peer) != except.end();
+  });
+}
+
+void Endpoint::flush(const std::vector<int>& except) {
   auto pause = std::chrono::microseconds(5);
-  for (progress_sends(); !outgoing_.empty(); progress_sends()) {
+  for (progress_sends(); !flushed(except); progress_sends()) {
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(1000));
   }

@@ -46,8 +46,9 @@ class Endpoint {
   // The next message, sleeping between polls; none after `timeout`.
   std::optional<Frame> wait(std::chrono::duration<double> timeout);
 
-  // Waits (sleeping) until every send has completed.
-  void flush();
+  // Waits (sleeping) until every send has completed, but those to `except`
+  // (peers that may never receive them: a stopped process).
+  void flush(const std::vector<int>& except = {});
 
   bool sending() const { return !outgoing_.empty(); }
   const TrafficCounters& traffic() const { return traffic_; }
@@ -64,6 +65,7 @@ class Endpoint {
     bool in_payload = false;    // the header has come; the payload receive is posted
   };
   struct Outgoing {
+    int peer = -1;
     Header header{};
     std::vector<char> bytes;
     MPI_Request requests[2] = {MPI_REQUEST_NULL, MPI_REQUEST_NULL};
@@ -71,6 +73,7 @@ class Endpoint {
 
   void post_header(std::size_t slot);
   void progress_sends();
+  bool flushed(const std::vector<int>& except) const;
 
   MPI_Comm comm_;
   std::vector<Incoming> incoming_;            // one per peer

@@ -46,6 +46,7 @@ struct Ready {
   std::int32_t threads = 1;        // OpenMP threads the worker evaluates with
   std::string host;
   std::string simd;                // the SIMD target it simulates on (core/simd_target.hpp)
+  std::int64_t pid = 0;            // its process id on `host`
 
   template <class Archive>
   void serialize(Archive& ar, std::uint32_t version);
@@ -119,7 +120,7 @@ struct Failure {
 }  // namespace springbok::proto
 
 CEREAL_CLASS_VERSION(springbok::proto::Setup, 2);
-CEREAL_CLASS_VERSION(springbok::proto::Ready, 2);
+CEREAL_CLASS_VERSION(springbok::proto::Ready, 3);
 CEREAL_CLASS_VERSION(springbok::proto::Candidate, 1);
 CEREAL_CLASS_VERSION(springbok::proto::EvaluationRequest, 1);
 CEREAL_CLASS_VERSION(springbok::proto::CandidateResult, 2);

@@ -17,8 +17,8 @@ void Setup::serialize(Archive& ar, std::uint32_t version) {
 
 template <class Archive>
 void Ready::serialize(Archive& ar, std::uint32_t version) {
-  require_version("Ready", version, 2);
-  ar(config_hash, threads, host, simd);
+  require_version("Ready", version, 3);
+  ar(config_hash, threads, host, simd, pid);
 }
 
 template <class Archive>

@@ -1,6 +1,7 @@
 #include "worker/worker.hpp"
 
 #include <omp.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <deque>
@@ -119,7 +120,7 @@ int serve(MPI_Comm comm, int rank, const std::string& host, const Options& optio
             const int threads = config.run.threads > 0 ? config.run.threads : omp_get_max_threads();
             endpoint.send(kMaster, proto::encode(proto::Ready{
                                        setup.config_hash, threads, host,
-                                       std::string(simd_target_name(default_simd_target()))}));
+                                       std::string(simd_target_name(default_simd_target())), getpid()}));
             break;
           }
           case proto::MessageKind::request: {

@@ -7,6 +7,7 @@
 //   setup-fails-on-rank:R  rank R cannot set up
 //   exit-on-rank:R:K       rank R dies (exit code 3) on its K-th request
 //   slow-on-rank:R:MS      rank R takes MS milliseconds longer over every request
+//   hang-on-rank:R:K       rank R never returns from its K-th request (it sleeps)
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -44,12 +45,17 @@ BatchFunctionFactory faulty(const std::string& fault) {
         if (rank == std::stoi(args.substr(0, second)))
           std::this_thread::sleep_for(std::chrono::milliseconds(std::stoi(args.substr(second + 1))));
       }
-      if (kind == "exit-on-rank") {
-        const auto second = args.find(':');
-        if (rank == std::stoi(args.substr(0, second)) && *requests == std::stoi(args.substr(second + 1))) {
-          std::fprintf(stderr, "rank %d: planted exit\n", rank);
-          std::_Exit(3);
-        }
+      const auto second = args.find(':');
+      const bool on_this_request =
+          second != std::string::npos && rank == std::stoi(args.substr(0, second)) &&
+          *requests == std::stoi(args.substr(second + 1));
+      if (kind == "exit-on-rank" && on_this_request) {
+        std::fprintf(stderr, "rank %d: planted exit\n", rank);
+        std::_Exit(3);
+      }
+      if (kind == "hang-on-rank" && on_this_request) {
+        std::fprintf(stderr, "rank %d: planted hang\n", rank);
+        for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
       }
       return real(batch);
     };

@@ -46,19 +46,65 @@ for k in ("file", "files", "written", "written_by"): j.pop(k, None)
 print(json.dumps(j, indent=1))'
 }
 
-# the pid of rank 0 of the job whose command line holds $1, once it has
-# started (/proc, not pgrep: procps is not part of a minimal Debian)
-master_of() {
-  local p
+# rank_pid PATTERN RANK [COMM]: the pid of rank RANK of the job whose command
+# line holds PATTERN, once it has started; COMM is the executable's name
+# (default springbok; /proc, not pgrep: procps is not part of a minimal Debian)
+rank_pid() {
+  local p comm=${3:-springbok}
   for _ in $(seq 1 200); do
     for p in /proc/[0-9]*; do
-      [ "$(cat "$p/comm" 2>/dev/null)" = springbok ] || continue
+      [ "$(cat "$p/comm" 2>/dev/null)" = "$comm" ] || continue
       tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -q -- "$1" || continue
-      grep -qz '^OMPI_COMM_WORLD_RANK=0$' "$p/environ" 2>/dev/null && { echo "${p#/proc/}"; return; }
+      grep -qz "^OMPI_COMM_WORLD_RANK=$2\$" "$p/environ" 2>/dev/null && { echo "${p#/proc/}"; return; }
     done
     sleep 0.05
   done
   return 1
+}
+master_of() { rank_pid "$1" 0; }
+
+# wait_for_line PATTERN LOG: until LOG holds a line matching PATTERN (at most a minute)
+wait_for_line() {
+  for _ in $(seq 1 3000); do
+    grep -q -- "$1" "$2" 2>/dev/null && return
+    sleep 0.02
+  done
+  fail "'$1' never came in $2"
+}
+
+# tiny_gait.toml with a short hang rule, so that a silent worker is noticed in seconds
+hang_config() {
+  cp "$gait" hang.toml
+  printf '\n[workers]\nhang_after = 10\nhang_floor = 2\n' >>hang.toml
+}
+
+# inspect_hung FILE WORKERS: FILE's run counts WORKERS silent workers and at
+# least one request copied from them; its inspect --json without them (and
+# without what differs between files) goes to FILE.inspect.json
+inspect_hung() {
+  "$SPRINGBOK_EXE" inspect --json "$1" >"$1.raw.json"
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import json, sys
+path, workers = sys.argv[1], int(sys.argv[2])
+j = json.load(open(path + ".raw.json"))
+hung, copied = j.pop("hung_workers"), j.pop("hung_requests_copied")
+for k in ("file", "written", "written_by"): j.pop(k)
+if hung != workers or (workers > 0 and copied < 1):
+    sys.exit(f"{path}: {hung} workers reported hung, {copied} requests copied; expected {workers}, and copies")
+print(f"{path}: {hung} worker(s) reported hung, {copied} request(s) copied from them")
+json.dump(j, open(path + ".inspect.json", "w"), indent=1)
+PY
+}
+
+# no process of this case left behind (a stopped rank, say)
+no_rank_left() {
+  local p
+  for p in /proc/[0-9]*; do
+    case "$(cat "$p/comm" 2>/dev/null)" in springbok | mpi_fault_runne*) ;; *) continue ;; esac
+    tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -q -- "$1" || continue
+    grep -q '^State:.*Z' "$p/status" 2>/dev/null && continue
+    fail "a rank of the job was left behind: pid ${p#/proc/} ($(grep '^State' "$p/status"))"
+  done
 }
 
 # the in-process run every distributed one must equal
@@ -120,9 +166,7 @@ case $case_name in
   signal_and_resume)
     # each stop signal, at a random generation: the run ends after that
     # generation with exit 75, and resumed it ends as the run that never stopped
-    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json \
-      --out reference.h5 >reference.log
-    "$SPRINGBOK_EXE" inspect --json reference.h5 | without_file_and_time >reference.inspect.json
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json >reference.log
     set -m   # background jobs keep SIGINT, as a terminal's would
     for sig in INT TERM USR1; do
       at=$((2 + RANDOM % 30))
@@ -316,6 +360,80 @@ echo "$@" >>%s/scontrol.calls
     ranks 2 evolve --resume run.h5 --summary resumed.json >resumed.log
     expect_in "resuming run.h5 after generation" resumed.log
     same reference.json resumed.json
+    ;;
+
+  worker_hangs)
+    # rank 2 never returns from its 3rd request: past its time limit (2 s,
+    # the run lasting longer) the master reports it, hands what it holds to
+    # rank 1, and the run ends as an undisturbed one; rank 2 never answers the
+    # stop either, so once the run file is complete the master ends the job
+    # with MPI_Abort
+    hang_config
+    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 200 --threads 1 --summary reference.json \
+      --out reference.h5 >reference.log
+    inspect_hung reference.h5 0
+    start=$SECONDS
+    set +e
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=hang-on-rank:2:3 \
+      ranks 3 evolve --config hang.toml --generations 200 --out run.h5 --summary s.json >log 2>err
+    code=$?
+    set -e
+    echo "the job took $((SECONDS - start)) s, exit code $code"
+    [ "$code" -eq 0 ] || { cat err >&2; fail "exit code $code, not 0 (124: it hung)"; }
+    expect_in "rank 2: planted hang" err
+    expect_in "rank 2 is silent: it has held request .* past its limit of 2.0 s" err
+    expect_in "rank 2 never answered: the run is complete; ending the job with MPI_Abort" err
+    same reference.json s.json
+    inspect_hung run.h5 1
+    same reference.h5.inspect.json run.h5.inspect.json
+    "$SPRINGBOK_EXE" inspect run.h5 >inspect.txt
+    expect_in "workers silent past their time limit: 1 reported" inspect.txt
+    no_rank_left "hang.toml"
+    ;;
+
+  worker_stopped)
+    # SIGSTOP to rank 2 mid-run, of three ranks: one worker is left, and the
+    # run goes on with it to the end an undisturbed run reaches
+    hang_config
+    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 200 --threads 1 --summary reference.json \
+      --out reference.h5 >reference.log
+    inspect_hung reference.h5 0
+    start=$SECONDS
+    ranks 3 evolve --config hang.toml --generations 200 --out run.h5 --summary s.json >log 2>err &
+    launcher=$!
+    wait_for_line "^gen 3/200" log
+    stopped=$(rank_pid "--out run.h5" 2) || fail "rank 2 not found"
+    kill -STOP "$stopped"
+    trap 'kill -9 "$stopped" 2>/dev/null || true' EXIT   # never leave a stopped process behind
+    code=0
+    wait "$launcher" || code=$?
+    echo "the job took $((SECONDS - start)) s, exit code $code"
+    [ "$code" -eq 0 ] || { cat err >&2; fail "exit code $code, not 0 (124: it hung)"; }
+    expect_in "rank 2 is silent: it has held request" err
+    expect_in "rank 2 never answered: the run is complete; ending the job with MPI_Abort" err
+    same reference.json s.json
+    inspect_hung run.h5 1
+    same reference.h5.inspect.json run.h5.inspect.json
+    no_rank_left "--out run.h5"
+    ;;
+
+  every_worker_hangs)
+    # the only worker never answers: the run stops with a clear error, and
+    # its run file keeps the last checkpoint, from which it resumes to the end
+    hang_config
+    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 8 --threads 1 --summary reference.json >reference.log
+    set +e
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=hang-on-rank:1:3 \
+      ranks 2 evolve --config hang.toml --generations 8 --out run.h5 >log 2>err
+    code=$?
+    set -e
+    [ "$code" -ne 0 ] && [ "$code" -ne 124 ] || fail "exit code $code (124: it hung)"
+    expect_in "every worker is silent past its time limit (ranks 1): the run cannot go on; the run file keeps its last checkpoint" err
+    "$SPRINGBOK_EXE" inspect run.h5 >inspect.txt
+    expect_in "not complete: go on with springbok evolve --resume run.h5" inspect.txt
+    ranks 2 evolve --resume run.h5 --summary resumed.json >resumed.log
+    same reference.json resumed.json
+    no_rank_left "hang.toml"
     ;;
 
   bad_input_ends_every_rank)

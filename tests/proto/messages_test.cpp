@@ -213,11 +213,12 @@ TEST(Messages, IndividualsAndControlMessagesRoundTrip) {
     EXPECT_EQ(back[k].age, sent[k].age);
   }
 
-  const Ready ready = decode<Ready>(encode(Ready{77, 4, "node-12", "avx2"}), 2);
+  const Ready ready = decode<Ready>(encode(Ready{77, 4, "node-12", "avx2", 4242}), 2);
   EXPECT_EQ(ready.config_hash, 77u);
   EXPECT_EQ(ready.threads, 4);
   EXPECT_EQ(ready.host, "node-12");
   EXPECT_EQ(ready.simd, "avx2");
+  EXPECT_EQ(ready.pid, 4242);
   EXPECT_EQ(decode<Stop>(encode(Stop{"done"}), 0).reason, "done");
   const Failure f = decode<Failure>(encode(Failure{3, "cannot build the body"}), 3);
   EXPECT_EQ(f.rank, 3);
