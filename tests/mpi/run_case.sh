@@ -166,7 +166,9 @@ case $case_name in
   signal_and_resume)
     # each stop signal, at a random generation: the run ends after that
     # generation with exit 75, and resumed it ends as the run that never stopped
-    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json >reference.log
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json \
+      --out reference.h5 >reference.log
+    "$SPRINGBOK_EXE" inspect --json reference.h5 | without_file_and_time >reference.inspect.json
     set -m   # background jobs keep SIGINT, as a terminal's would
     for sig in INT TERM USR1; do
       at=$((2 + RANDOM % 30))
@@ -347,7 +349,9 @@ echo "$@" >>%s/scontrol.calls
 
   worker_dies)
     # long enough that mpirun ends the job before the run's end
-    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json >reference.log
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json \
+      --out reference.h5 >reference.log
+    "$SPRINGBOK_EXE" inspect --json reference.h5 | without_file_and_time >reference.inspect.json
     set +e
     SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=exit-on-rank:2:3 \
       ranks 3 evolve --config "$gait" --generations 60 --out run.h5 >log 2>err
@@ -360,6 +364,26 @@ echo "$@" >>%s/scontrol.calls
     ranks 2 evolve --resume run.h5 --summary resumed.json >resumed.log
     expect_in "resuming run.h5 after generation" resumed.log
     same reference.json resumed.json
+
+    # SIGKILL to a worker mid-run: mpirun ends the job and names the rank; the
+    # checkpoint before it is intact, and resumed the run ends as the one that
+    # never stopped, its whole file (history, champion) included
+    ranks 3 evolve --config "$gait" --generations 60 --out killed.h5 >killed.log 2>killed.err &
+    launcher=$!
+    wait_for_line "^gen 5/60" killed.log
+    victim=$(rank_pid "--out killed.h5" 2) || fail "rank 2 not found"
+    kill -9 "$victim"
+    code=0
+    wait "$launcher" || code=$?
+    [ "$code" -ne 0 ] && [ "$code" -ne 124 ] || fail "exit code $code after SIGKILL to a worker (124: it hung)"
+    expect_in "rank 2 with PID .* exited on signal 9" killed.err
+    "$SPRINGBOK_EXE" inspect killed.h5 >killed.inspect.txt
+    expect_in "not complete: go on with springbok evolve --resume killed.h5" killed.inspect.txt
+    ranks 3 evolve --resume killed.h5 --summary killed.json >killed.resumed.log
+    same reference.json killed.json
+    "$SPRINGBOK_EXE" inspect --json killed.h5 | without_file_and_time >killed.inspect.json
+    same reference.inspect.json killed.inspect.json
+    no_rank_left "killed.h5"
     ;;
 
   worker_hangs)
