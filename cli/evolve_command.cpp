@@ -143,7 +143,9 @@ Prepared prepare(const EvolveOptions& o) {
     p.resuming = true;
     apply_overrides(o, p.record.config, true);
     const std::uint32_t done = p.record.archipelago.generation;
-    if (done >= static_cast<std::uint32_t>(p.record.config.run.generations))
+    // killed between its last generation's checkpoint and the run's end, a run
+    // is not complete: resumed, it does no generation and ends (summary, scene)
+    if (done >= static_cast<std::uint32_t>(p.record.config.run.generations) && p.record.complete)
       throw BadInput(o.resume + ": the run has done its " + std::to_string(done) +
                      " generations; pass --generations N with N > " + std::to_string(done) + " to go on");
   } else {

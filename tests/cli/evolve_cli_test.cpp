@@ -1,7 +1,10 @@
 // `springbok evolve` as a user runs it: every example config starts, the
 // same config and seed write the same summary byte for byte at one and two
 // threads, the summary has the documented fields, and bad input exits 2
-// naming the key and line; a resumed run rewrites its champion's scene.
+// naming the key and line; a resumed run rewrites its champion's scene; a run
+// killed at its last checkpoint resumes to its end.
+#include <hdf5.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -135,6 +138,32 @@ TEST(EvolveCli, AResumedRunRewritesTheChampionSceneItWroteBefore) {
   EXPECT_NE((again.out + again.err).find("champion scene " + (moved / "champion.toml").string()), std::string::npos)
       << again.out << again.err;
   fs::remove_all(moved);
+}
+
+// what a kill between the last generation's checkpoint and the run's end leaves
+void mark_not_complete(const fs::path& run) {
+  const hid_t file = H5Fopen(run.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t attribute = H5Aopen(file, "complete", H5P_DEFAULT);
+  const std::int32_t no = 0;
+  H5Awrite(attribute, H5T_NATIVE_INT32, &no);
+  H5Aclose(attribute);
+  H5Fclose(file);
+}
+
+TEST(EvolveCli, ARunKilledAtItsLastCheckpointResumesToItsEnd) {
+  const fs::path run = temp("end.h5"), summary = temp("end.json");
+  fs::remove(run);
+  fs::remove(summary);
+  const Outcome first = springbok("evolve --config " + config("gait.toml") + " --generations 2 --out " + run.string());
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  mark_not_complete(run);
+  const Outcome resumed = springbok("evolve --resume " + run.string() + " --summary " + summary.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(fs::exists(summary)) << "the run did not end";
+  // complete now: there is nothing to resume
+  const Outcome done = springbok("evolve --resume " + run.string());
+  EXPECT_EQ(done.exit_code, 2);
+  EXPECT_NE(done.err.find("the run has done its 2 generations"), std::string::npos) << done.err;
 }
 
 TEST(EvolveCli, EveryExampleConfigStarts) {

@@ -3,7 +3,7 @@ add_executable(mpi_fault_runner fault_runner.cpp)
 target_link_libraries(mpi_fault_runner PRIVATE springbok_cli)
 
 foreach(case determinism_gait determinism_morphology two_ranks three_ranks_resume kill_and_resume
-             signal_and_resume split_run slurm_requeue damaged_checkpoint
+             kill_master_anywhere signal_and_resume split_run slurm_requeue damaged_checkpoint
              worker_throws slow_worker genome_throws worker_setup_fails worker_dies worker_hangs worker_stopped
              every_worker_hangs bad_input_ends_every_rank)
   add_test(NAME mpi_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${case})

@@ -107,6 +107,91 @@ no_rank_left() {
   done
 }
 
+# launched_rank PID RANK: the pid of rank RANK among the children of mpirun
+# PID, once it has started; fails when mpirun has ended (a scan of its
+# children, not of every process: a moment measured in milliseconds)
+launched_rank() {
+  local child
+  for _ in $(seq 1 1000); do
+    for child in $(cat /proc/"$1"/task/*/children 2>/dev/null); do
+      grep -qz "^OMPI_COMM_WORLD_RANK=$2\$" "/proc/$child/environ" 2>/dev/null && { echo "$child"; return; }
+    done
+    kill -0 "$1" 2>/dev/null || return 1
+    sleep 0.01
+  done
+  return 1
+}
+
+# kill_master_after MS TAG EVOLVE_ARGS...: a two-rank evolve, its rank 0
+# killed with SIGKILL MS milliseconds after the launch (unless it has ended)
+kill_master_after() {
+  local ms=$1 tag=$2 launch master waited
+  shift 2
+  launch=$(date +%s%N)
+  "$local_sh" 2 evolve "$@" >"$tag.log" 2>&1 &   # local.sh execs mpirun
+  local launcher=$!
+  master=$(launched_rank "$launcher" 0) || true
+  waited=$((($(date +%s%N) - launch) / 1000000))
+  if [ "$waited" -lt "$ms" ]; then sleep "$(awk "BEGIN { print ($ms - $waited) / 1000 }")"; fi
+  if [ -n "$master" ]; then kill -9 "$master" 2>/dev/null || true; fi
+  wait "$launcher" 2>/dev/null || true
+}
+
+# kill_master_at_checkpoint N DELAY TAG EVOLVE_ARGS...: the same, killed DELAY
+# seconds after the N-th checkpoint write of run.h5 began (run.h5.tmp appeared)
+kill_master_at_checkpoint() {
+  local nth=$1 delay=$2 tag=$3 master
+  shift 3
+  "$local_sh" 2 evolve "$@" >"$tag.log" 2>&1 &
+  local launcher=$!
+  master=$(launched_rank "$launcher" 0) || fail "rank 0 not found"
+  /usr/bin/python3 - "$master" run.h5.tmp "$nth" "$delay" <<'PY' || fail "checkpoint write $nth not seen"
+import os, sys, time
+pid, path, nth, delay = int(sys.argv[1]), sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
+seen, present, deadline = 0, False, time.monotonic() + 60
+while time.monotonic() < deadline:
+    now = os.path.exists(path)
+    if now and not present:
+        seen += 1
+        if seen == nth:
+            if delay:
+                time.sleep(delay)
+            os.kill(pid, 9)
+            sys.exit(0)
+    present = now
+    time.sleep(0.0001)   # a write takes milliseconds; a spinning poll would take a core from the run
+sys.exit(1)
+PY
+  wait "$launcher" 2>/dev/null || true
+}
+
+# resume_or_start GENERATIONS RUNNER ARGS...: RUNNER ARGS --resume run.h5 when
+# a checkpoint is there, else the run from its start (killed before its first)
+resume_or_start() {
+  local generations=$1
+  shift
+  if [ -e run.h5 ]; then
+    "$@" --resume run.h5
+  else
+    "$@" --config "$gait" --generations "$generations" --out run.h5
+  fi
+}
+
+# complete FILE: FILE's run is complete
+complete() { [ -e "$1" ] && [[ $("$SPRINGBOK_EXE" inspect --json "$1") == *'"complete": true'* ]]; }
+
+# resume_until_complete GENERATIONS TAG: resumes run.h5 until it is complete
+# and says how many runs that took
+resume_until_complete() {
+  local n=0
+  while ! complete run.h5; do
+    n=$((n + 1))
+    [ "$n" -le 3 ] || fail "run.h5 not complete after 3 resumes"
+    resume_or_start "$1" ranks 2 evolve >"$2.resume$n.log" 2>&1 || { cat "$2.resume$n.log" >&2; fail "resume $n failed"; }
+  done
+  echo "$n"
+}
+
 # the in-process run every distributed one must equal
 reference() { "$SPRINGBOK_EXE" evolve --config "$1" --threads 1 --summary reference.json >reference.log; }
 
@@ -161,6 +246,48 @@ case $case_name in
     "$SPRINGBOK_EXE" evolve --resume run.h5 --summary resumed.json >resumed.log
     expect_in "resuming run.h5 after generation" resumed.log
     same reference.json resumed.json
+    ;;
+
+  kill_master_anywhere)
+    # SIGKILL to rank 0 of a two-rank run at 20 moments drawn from a seeded
+    # generator over the run's length, and at 4 checkpoint writes (as
+    # run.h5.tmp appears, and 1, 3 and 10 ms into it); every killed run is
+    # resumed, every third one killed again in its first resume, until it is
+    # complete, and each ends as the run that was never killed, bit for bit
+    generations=20
+    start=$(date +%s%N)
+    ranks 2 evolve --config "$gait" --generations "$generations" --out whole.h5 >whole.log
+    length_ms=$((($(date +%s%N) - start) / 1000000))
+    "$SPRINGBOK_EXE" inspect --json whole.h5 | without_file_and_time >whole.inspect.json
+    echo "an uninterrupted run takes $length_ms ms"
+    RANDOM=20261218   # the same moments every time
+    mid_write=0
+    for i in $(seq 1 24); do
+      rm -f run.h5 run.h5.* run.history.h5
+      if [ "$i" -le 20 ]; then
+        at=$((RANDOM * length_ms / 32768))
+        kill_master_after "$at" "$i.first" --config "$gait" --generations "$generations" --out run.h5
+        what="after $at ms"
+      else
+        delays=(0 0.001 0.003 0.010)
+        nth=$((3 + 5 * (i - 21)))
+        delay=${delays[$((i - 21))]}
+        kill_master_at_checkpoint "$nth" "$delay" "$i.first" --config "$gait" --generations "$generations" --out run.h5
+        what="$delay s into checkpoint write $nth"
+      fi
+      [ -e run.h5.tmp ] && mid_write=$((mid_write + 1))
+      again=""
+      if [ $((i % 3)) -eq 0 ]; then
+        again=$((RANDOM * length_ms / 32768))
+        resume_or_start "$generations" kill_master_after "$again" "$i.again"
+        again=", again $again ms into its resume"
+      fi
+      resumes=$(resume_until_complete "$generations" "$i")
+      "$SPRINGBOK_EXE" inspect --json run.h5 | without_file_and_time >"$i.inspect.json"
+      same whole.inspect.json "$i.inspect.json"
+      echo "killed $what$again: complete after $resumes more run(s), the same as the uninterrupted run"
+    done
+    echo "$mid_write of 24 kills left a checkpoint half written (run.h5.tmp) beside the intact one"
     ;;
 
   signal_and_resume)
