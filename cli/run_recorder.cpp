@@ -82,11 +82,15 @@ void RunRecorder::on_generation(const GenerationReport& report, const Archipelag
   last_record_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+void RunRecorder::add_hung(std::uint64_t workers, std::uint64_t requests_copied) {
+  record_.hung_workers += workers;
+  record_.hung_requests_copied += requests_copied;
+}
+
 void RunRecorder::finish(bool complete) {
   check_room(path_, size_of(path_), checkpoints_);
   write(complete);
 }
-
 
 void RunRecorder::write(bool complete) {
   record_.complete = complete;

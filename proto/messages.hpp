@@ -18,7 +18,7 @@
 namespace springbok::proto {
 
 // Bumped whenever a message or a type inside one changes shape.
-constexpr std::uint16_t kProtocolVersion = 1;
+constexpr std::uint16_t kProtocolVersion = 2;
 
 enum class MessageKind : std::uint8_t {
   setup = 1,     // master -> worker: the run's config
@@ -46,6 +46,7 @@ struct Ready {
   std::int32_t threads = 1;        // OpenMP threads the worker evaluates with
   std::string host;
   std::string simd;                // the SIMD target it simulates on (core/simd_target.hpp)
+  std::int64_t pid = 0;            // its process id on `host`
 
   template <class Archive>
   void serialize(Archive& ar, std::uint32_t version);
@@ -118,8 +119,8 @@ struct Failure {
 
 }  // namespace springbok::proto
 
-CEREAL_CLASS_VERSION(springbok::proto::Setup, 1);
-CEREAL_CLASS_VERSION(springbok::proto::Ready, 2);
+CEREAL_CLASS_VERSION(springbok::proto::Setup, 2);
+CEREAL_CLASS_VERSION(springbok::proto::Ready, 3);
 CEREAL_CLASS_VERSION(springbok::proto::Candidate, 1);
 CEREAL_CLASS_VERSION(springbok::proto::EvaluationRequest, 1);
 CEREAL_CLASS_VERSION(springbok::proto::CandidateResult, 2);

@@ -11,14 +11,14 @@ namespace springbok::proto {
 
 template <class Archive>
 void Setup::serialize(Archive& ar, std::uint32_t version) {
-  require_version("Setup", version, 1);
+  require_version("Setup", version, 2);
   ar(config_hash, config);
 }
 
 template <class Archive>
 void Ready::serialize(Archive& ar, std::uint32_t version) {
-  require_version("Ready", version, 2);
-  ar(config_hash, threads, host, simd);
+  require_version("Ready", version, 3);
+  ar(config_hash, threads, host, simd, pid);
 }
 
 template <class Archive>

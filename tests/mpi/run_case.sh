@@ -46,21 +46,152 @@ for k in ("file", "files", "written", "written_by"): j.pop(k, None)
 print(json.dumps(j, indent=1))'
 }
 
-# the pid of rank 0 of the job whose command line holds $1, once it has
-# started (/proc, not pgrep: procps is not part of a minimal Debian)
-master_of() {
-  local p
+# rank_pid PATTERN RANK [COMM]: the pid of rank RANK of the job whose command
+# line holds PATTERN, once it has started; COMM is the executable's name
+# (default springbok; /proc, not pgrep: procps is not part of a minimal Debian)
+rank_pid() {
+  local p comm=${3:-springbok}
   for _ in $(seq 1 200); do
     for p in /proc/[0-9]*; do
-      [ "$(cat "$p/comm" 2>/dev/null)" = springbok ] || continue
+      [ "$(cat "$p/comm" 2>/dev/null)" = "$comm" ] || continue
       # this case's run only, not another test's run of the same command
       [ "$(readlink "$p/cwd" 2>/dev/null)" = "$PWD" ] || continue
       tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -q -- "$1" || continue
-      grep -qz '^OMPI_COMM_WORLD_RANK=0$' "$p/environ" 2>/dev/null && { echo "${p#/proc/}"; return; }
+      grep -qz "^OMPI_COMM_WORLD_RANK=$2\$" "$p/environ" 2>/dev/null && { echo "${p#/proc/}"; return; }
     done
     sleep 0.05
   done
   return 1
+}
+master_of() { rank_pid "$1" 0; }
+
+# wait_for_line PATTERN LOG: until LOG holds a line matching PATTERN (at most a minute)
+wait_for_line() {
+  for _ in $(seq 1 3000); do
+    grep -q -- "$1" "$2" 2>/dev/null && return
+    sleep 0.02
+  done
+  fail "'$1' never came in $2"
+}
+
+# tiny_gait.toml with a short hang rule, so that a silent worker is noticed in seconds
+hang_config() {
+  cp "$gait" hang.toml
+  printf '\n[workers]\nhang_after = 10\nhang_floor = 2\n' >>hang.toml
+}
+
+# inspect_hung FILE WORKERS: FILE's run counts WORKERS silent workers and at
+# least one request copied from them; its inspect --json without them (and
+# without what differs between files) goes to FILE.inspect.json
+inspect_hung() {
+  "$SPRINGBOK_EXE" inspect --json "$1" >"$1.raw.json"
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import json, sys
+path, workers = sys.argv[1], int(sys.argv[2])
+j = json.load(open(path + ".raw.json"))
+hung, copied = j.pop("hung_workers"), j.pop("hung_requests_copied")
+for k in ("file", "written", "written_by"): j.pop(k)
+if hung != workers or (workers > 0 and copied < 1):
+    sys.exit(f"{path}: {hung} workers reported hung, {copied} requests copied; expected {workers}, and copies")
+print(f"{path}: {hung} worker(s) reported hung, {copied} request(s) copied from them")
+json.dump(j, open(path + ".inspect.json", "w"), indent=1)
+PY
+}
+
+# no process of this case left behind (a stopped rank, say)
+no_rank_left() {
+  local p
+  for p in /proc/[0-9]*; do
+    case "$(cat "$p/comm" 2>/dev/null)" in springbok | mpi_fault_runne*) ;; *) continue ;; esac
+    tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -q -- "$1" || continue
+    grep -q '^State:.*Z' "$p/status" 2>/dev/null && continue
+    fail "a rank of the job was left behind: pid ${p#/proc/} ($(grep '^State' "$p/status"))"
+  done
+}
+
+# launched_rank PID RANK: the pid of rank RANK among the children of mpirun
+# PID, once it has started; fails when mpirun has ended (a scan of its
+# children, not of every process: a moment measured in milliseconds)
+launched_rank() {
+  local child
+  for _ in $(seq 1 1000); do
+    for child in $(cat /proc/"$1"/task/*/children 2>/dev/null); do
+      grep -qz "^OMPI_COMM_WORLD_RANK=$2\$" "/proc/$child/environ" 2>/dev/null && { echo "$child"; return; }
+    done
+    kill -0 "$1" 2>/dev/null || return 1
+    sleep 0.01
+  done
+  return 1
+}
+
+# kill_master_after MS TAG EVOLVE_ARGS...: a two-rank evolve, its rank 0
+# killed with SIGKILL MS milliseconds after the launch (unless it has ended)
+kill_master_after() {
+  local ms=$1 tag=$2 launch master waited
+  shift 2
+  launch=$(date +%s%N)
+  "$local_sh" 2 evolve "$@" >"$tag.log" 2>&1 &   # local.sh execs mpirun
+  local launcher=$!
+  master=$(launched_rank "$launcher" 0) || true
+  waited=$((($(date +%s%N) - launch) / 1000000))
+  if [ "$waited" -lt "$ms" ]; then sleep "$(awk "BEGIN { print ($ms - $waited) / 1000 }")"; fi
+  if [ -n "$master" ]; then kill -9 "$master" 2>/dev/null || true; fi
+  wait "$launcher" 2>/dev/null || true
+}
+
+# kill_master_at_checkpoint N DELAY TAG EVOLVE_ARGS...: the same, killed DELAY
+# seconds after the N-th checkpoint write of run.h5 began (run.h5.tmp appeared)
+kill_master_at_checkpoint() {
+  local nth=$1 delay=$2 tag=$3 master
+  shift 3
+  "$local_sh" 2 evolve "$@" >"$tag.log" 2>&1 &
+  local launcher=$!
+  master=$(launched_rank "$launcher" 0) || fail "rank 0 not found"
+  /usr/bin/python3 - "$master" run.h5.tmp "$nth" "$delay" <<'PY' || fail "checkpoint write $nth not seen"
+import os, sys, time
+pid, path, nth, delay = int(sys.argv[1]), sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
+seen, present, deadline = 0, False, time.monotonic() + 60
+while time.monotonic() < deadline:
+    now = os.path.exists(path)
+    if now and not present:
+        seen += 1
+        if seen == nth:
+            if delay:
+                time.sleep(delay)
+            os.kill(pid, 9)
+            sys.exit(0)
+    present = now
+    time.sleep(0.0001)   # a write takes milliseconds; a spinning poll would take a core from the run
+sys.exit(1)
+PY
+  wait "$launcher" 2>/dev/null || true
+}
+
+# resume_or_start GENERATIONS RUNNER ARGS...: RUNNER ARGS --resume run.h5 when
+# a checkpoint is there, else the run from its start (killed before its first)
+resume_or_start() {
+  local generations=$1
+  shift
+  if [ -e run.h5 ]; then
+    "$@" --resume run.h5
+  else
+    "$@" --config "$gait" --generations "$generations" --out run.h5
+  fi
+}
+
+# complete FILE: FILE's run is complete
+complete() { [ -e "$1" ] && [[ $("$SPRINGBOK_EXE" inspect --json "$1") == *'"complete": true'* ]]; }
+
+# resume_until_complete GENERATIONS TAG: resumes run.h5 until it is complete
+# and says how many runs that took
+resume_until_complete() {
+  local n=0
+  while ! complete run.h5; do
+    n=$((n + 1))
+    [ "$n" -le 3 ] || fail "run.h5 not complete after 3 resumes"
+    resume_or_start "$1" ranks 2 evolve >"$2.resume$n.log" 2>&1 || { cat "$2.resume$n.log" >&2; fail "resume $n failed"; }
+  done
+  echo "$n"
 }
 
 # the in-process run every distributed one must equal
@@ -117,6 +248,48 @@ case $case_name in
     "$SPRINGBOK_EXE" evolve --resume run.h5 --summary resumed.json >resumed.log
     expect_in "resuming run.h5 after generation" resumed.log
     same reference.json resumed.json
+    ;;
+
+  kill_master_anywhere)
+    # SIGKILL to rank 0 of a two-rank run at 20 moments drawn from a seeded
+    # generator over the run's length, and at 4 checkpoint writes (as
+    # run.h5.tmp appears, and 1, 3 and 10 ms into it); every killed run is
+    # resumed, every third one killed again in its first resume, until it is
+    # complete, and each ends as the run that was never killed, bit for bit
+    generations=20
+    start=$(date +%s%N)
+    ranks 2 evolve --config "$gait" --generations "$generations" --out whole.h5 >whole.log
+    length_ms=$((($(date +%s%N) - start) / 1000000))
+    "$SPRINGBOK_EXE" inspect --json whole.h5 | without_file_and_time >whole.inspect.json
+    echo "an uninterrupted run takes $length_ms ms"
+    RANDOM=20261218   # the same moments every time
+    mid_write=0
+    for i in $(seq 1 24); do
+      rm -f run.h5 run.h5.* run.history.h5
+      if [ "$i" -le 20 ]; then
+        at=$((RANDOM * length_ms / 32768))
+        kill_master_after "$at" "$i.first" --config "$gait" --generations "$generations" --out run.h5
+        what="after $at ms"
+      else
+        delays=(0 0.001 0.003 0.010)
+        nth=$((3 + 5 * (i - 21)))
+        delay=${delays[$((i - 21))]}
+        kill_master_at_checkpoint "$nth" "$delay" "$i.first" --config "$gait" --generations "$generations" --out run.h5
+        what="$delay s into checkpoint write $nth"
+      fi
+      [ -e run.h5.tmp ] && mid_write=$((mid_write + 1))
+      again=""
+      if [ $((i % 3)) -eq 0 ]; then
+        again=$((RANDOM * length_ms / 32768))
+        resume_or_start "$generations" kill_master_after "$again" "$i.again"
+        again=", again $again ms into its resume"
+      fi
+      resumes=$(resume_until_complete "$generations" "$i")
+      "$SPRINGBOK_EXE" inspect --json run.h5 | without_file_and_time >"$i.inspect.json"
+      same whole.inspect.json "$i.inspect.json"
+      echo "killed $what$again: complete after $resumes more run(s), the same as the uninterrupted run"
+    done
+    echo "$mid_write of 24 kills left a checkpoint half written (run.h5.tmp) beside the intact one"
     ;;
 
   signal_and_resume)
@@ -305,7 +478,9 @@ echo "$@" >>%s/scontrol.calls
 
   worker_dies)
     # long enough that mpirun ends the job before the run's end
-    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json >reference.log
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json \
+      --out reference.h5 >reference.log
+    "$SPRINGBOK_EXE" inspect --json reference.h5 | without_file_and_time >reference.inspect.json
     set +e
     SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=exit-on-rank:2:3 \
       ranks 3 evolve --config "$gait" --generations 60 --out run.h5 >log 2>err
@@ -318,6 +493,100 @@ echo "$@" >>%s/scontrol.calls
     ranks 2 evolve --resume run.h5 --summary resumed.json >resumed.log
     expect_in "resuming run.h5 after generation" resumed.log
     same reference.json resumed.json
+
+    # SIGKILL to a worker mid-run: mpirun ends the job and names the rank; the
+    # checkpoint before it is intact, and resumed the run ends as the one that
+    # never stopped, its whole file (history, champion) included
+    ranks 3 evolve --config "$gait" --generations 60 --out killed.h5 >killed.log 2>killed.err &
+    launcher=$!
+    wait_for_line "^gen 5/60" killed.log
+    victim=$(rank_pid "--out killed.h5" 2) || fail "rank 2 not found"
+    kill -9 "$victim"
+    code=0
+    wait "$launcher" || code=$?
+    [ "$code" -ne 0 ] && [ "$code" -ne 124 ] || fail "exit code $code after SIGKILL to a worker (124: it hung)"
+    expect_in "rank 2 with PID .* exited on signal 9" killed.err
+    "$SPRINGBOK_EXE" inspect killed.h5 >killed.inspect.txt
+    expect_in "not complete: go on with springbok evolve --resume killed.h5" killed.inspect.txt
+    ranks 3 evolve --resume killed.h5 --summary killed.json >killed.resumed.log
+    same reference.json killed.json
+    "$SPRINGBOK_EXE" inspect --json killed.h5 | without_file_and_time >killed.inspect.json
+    same reference.inspect.json killed.inspect.json
+    no_rank_left "killed.h5"
+    ;;
+
+  worker_hangs)
+    # rank 2 never returns from its 3rd request: past its time limit (2 s,
+    # the run lasting longer) the master reports it, hands what it holds to
+    # rank 1, and the run ends as an undisturbed one; rank 2 never answers the
+    # stop either, so once the run file is complete the master ends the job
+    # with MPI_Abort
+    hang_config
+    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 200 --threads 1 --summary reference.json \
+      --out reference.h5 >reference.log
+    inspect_hung reference.h5 0
+    start=$SECONDS
+    set +e
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=hang-on-rank:2:3 \
+      ranks 3 evolve --config hang.toml --generations 200 --out run.h5 --summary s.json >log 2>err
+    code=$?
+    set -e
+    echo "the job took $((SECONDS - start)) s, exit code $code"
+    [ "$code" -eq 0 ] || { cat err >&2; fail "exit code $code, not 0 (124: it hung)"; }
+    expect_in "rank 2: planted hang" err
+    expect_in "rank 2 is silent: it has held request .* past its limit of 2.0 s" err
+    expect_in "rank 2 never answered: the run is complete; ending the job with MPI_Abort" err
+    same reference.json s.json
+    inspect_hung run.h5 1
+    same reference.h5.inspect.json run.h5.inspect.json
+    "$SPRINGBOK_EXE" inspect run.h5 >inspect.txt
+    expect_in "workers silent past their time limit: 1 reported" inspect.txt
+    no_rank_left "hang.toml"
+    ;;
+
+  worker_stopped)
+    # SIGSTOP to rank 2 mid-run, of three ranks: one worker is left, and the
+    # run goes on with it to the end an undisturbed run reaches
+    hang_config
+    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 200 --threads 1 --summary reference.json \
+      --out reference.h5 >reference.log
+    inspect_hung reference.h5 0
+    start=$SECONDS
+    ranks 3 evolve --config hang.toml --generations 200 --out run.h5 --summary s.json >log 2>err &
+    launcher=$!
+    wait_for_line "^gen 3/200" log
+    stopped=$(rank_pid "--out run.h5" 2) || fail "rank 2 not found"
+    kill -STOP "$stopped"
+    trap 'kill -9 "$stopped" 2>/dev/null || true' EXIT   # never leave a stopped process behind
+    code=0
+    wait "$launcher" || code=$?
+    echo "the job took $((SECONDS - start)) s, exit code $code"
+    [ "$code" -eq 0 ] || { cat err >&2; fail "exit code $code, not 0 (124: it hung)"; }
+    expect_in "rank 2 is silent: it has held request" err
+    expect_in "rank 2 never answered: the run is complete; ending the job with MPI_Abort" err
+    same reference.json s.json
+    inspect_hung run.h5 1
+    same reference.h5.inspect.json run.h5.inspect.json
+    no_rank_left "--out run.h5"
+    ;;
+
+  every_worker_hangs)
+    # the only worker never answers: the run stops with a clear error, and
+    # its run file keeps the last checkpoint, from which it resumes to the end
+    hang_config
+    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 8 --threads 1 --summary reference.json >reference.log
+    set +e
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=hang-on-rank:1:3 \
+      ranks 2 evolve --config hang.toml --generations 8 --out run.h5 >log 2>err
+    code=$?
+    set -e
+    [ "$code" -ne 0 ] && [ "$code" -ne 124 ] || fail "exit code $code (124: it hung)"
+    expect_in "every worker is silent past its time limit (ranks 1): the run cannot go on; the run file keeps its last checkpoint" err
+    "$SPRINGBOK_EXE" inspect run.h5 >inspect.txt
+    expect_in "not complete: go on with springbok evolve --resume run.h5" inspect.txt
+    ranks 2 evolve --resume run.h5 --summary resumed.json >resumed.log
+    same reference.json resumed.json
+    no_rank_left "hang.toml"
     ;;
 
   bad_input_ends_every_rank)

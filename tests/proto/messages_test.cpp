@@ -41,6 +41,7 @@ std::vector<Genome> one_genome_of_each_kind() {
 EvolutionConfig unusual_config() {
   EvolutionConfig c;
   c.run = {7, 11, 1234, 3, 9, 2};
+  c.workers = {3.5, 7.25};
   c.algorithm = {Algorithm::hill_climber, 4, 2, 0.3, 0.07, Survival::afpo};
   c.migration = {3, 2, Topology::random, EmigrantPolicy::random, ReplacementPolicy::if_better};
   c.fitness = {0.7, 2.5, true};
@@ -80,6 +81,8 @@ EvolutionConfig unusual_config() {
 }
 
 void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
+  EXPECT_EQ(a.workers.hang_after, b.workers.hang_after);
+  EXPECT_EQ(a.workers.hang_floor, b.workers.hang_floor);
   EXPECT_EQ(a.run.seed, b.run.seed);
   EXPECT_EQ(a.run.generations, b.run.generations);
   EXPECT_EQ(a.run.max_evaluations, b.run.max_evaluations);
@@ -210,11 +213,12 @@ TEST(Messages, IndividualsAndControlMessagesRoundTrip) {
     EXPECT_EQ(back[k].age, sent[k].age);
   }
 
-  const Ready ready = decode<Ready>(encode(Ready{77, 4, "node-12", "avx2"}), 2);
+  const Ready ready = decode<Ready>(encode(Ready{77, 4, "node-12", "avx2", 4242}), 2);
   EXPECT_EQ(ready.config_hash, 77u);
   EXPECT_EQ(ready.threads, 4);
   EXPECT_EQ(ready.host, "node-12");
   EXPECT_EQ(ready.simd, "avx2");
+  EXPECT_EQ(ready.pid, 4242);
   EXPECT_EQ(decode<Stop>(encode(Stop{"done"}), 0).reason, "done");
   const Failure f = decode<Failure>(encode(Failure{3, "cannot build the body"}), 3);
   EXPECT_EQ(f.rank, 3);
