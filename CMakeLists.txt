@@ -15,6 +15,10 @@ option(SPRINGBOK_BUILD_TESTS "Build the GoogleTest suite" ON)
 # The simulator and its tests alone (no MPI, HDF5, logging or CLI): what a
 # cross build for another architecture needs (launch/test_aarch64.sh).
 option(SPRINGBOK_CORE_ONLY "Build only core/ and tests/core/" OFF)
+# libFuzzer targets for every reader of files and messages (tests/fuzz/), with
+# AddressSanitizer and UndefinedBehaviorSanitizer over all of springbok's code:
+# clang only, in a build folder of its own (launch/test_fuzz.sh).
+option(SPRINGBOK_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
 
 # -fno-math-errno lets GCC vectorise sqrt; -ffp-contract=off keeps results
 # identical between builds (no fused multiply-add chosen by the optimiser).
@@ -22,6 +26,16 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-fno-math-errno -ffp-contract=off -Wall -Wextra -Wpedantic)
 if(SPRINGBOK_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(SPRINGBOK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPRINGBOK_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # the libraries get coverage and sanitizer checks; the fuzz targets alone
+  # link libFuzzer's main (tests/fuzz/CMakeLists.txt)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(OpenMP REQUIRED)
@@ -58,6 +72,9 @@ add_subdirectory(bench)
 add_subdirectory(study)
 add_subdirectory(cli)
 
+if(SPRINGBOK_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(SPRINGBOK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of tests/fuzz/ with clang (AddressSanitizer and
+# UndefinedBehaviorSanitizer over all of springbok's code) into build-fuzz/,
+# then runs each over its seed corpus: FUZZ_SECONDS each (8 by default, about
+# a minute in all), or FUZZ_RUNS inputs each when that is set (a longer
+# campaign); FUZZ_TARGETS picks some of them. Prints one line per target with
+# the inputs it ran, and fails when a target finds a crash, a leak, undefined
+# behaviour, a timeout or a broken invariant, naming the input that did it
+# (kept in build-fuzz/fuzz-run/<target>/findings/). The inputs a run adds go to
+# build-fuzz/fuzz-run/<target>/corpus/, never to the committed seeds.
+#
+# The HDF5 library is not instrumented, and mutated files crash or hang it
+# inside its own code (its global heap, its metadata cache): such a finding of
+# the HDF5 targets is set aside in fuzz-run/<target>/hdf5/ and counted, and the
+# target goes on; only findings in springbok's code fail the run.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build="$root/build-fuzz"
+seconds=${FUZZ_SECONDS:-8}
+runs_each=${FUZZ_RUNS:-}
+jobs=${FUZZ_JOBS:-2}
+read -r -a targets <<<"${FUZZ_TARGETS:-scene config message genome run_file run_history migrant_file}"
+hdf5_targets=" run_file run_history migrant_file "
+
+"$root/launch/install-deps.sh"   # the project's own packages
+"$root/launch/install-deps.sh" clang libclang-rt-14-dev libomp-dev
+
+mkdir -p "$build"
+log="$build/build.log"
+echo "building the fuzz targets in $build (log: $log)" >&2
+# RelWithDebInfo without NDEBUG: the debug checks stay on while fuzzing
+if ! { cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+         -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
+         -DSPRINGBOK_FUZZ=ON -DSPRINGBOK_BUILD_TESTS=OFF &&
+       cmake --build "$build" -j"$jobs" --target springbok_fuzzers; } >"$log" 2>&1; then
+  tail -n 40 "$log" >&2
+  echo "building the fuzz targets failed (log: $log)" >&2
+  exit 1
+fi
+
+# True when the finding reported in `report` is the HDF5 library's own: the
+# first frame of its stack outside the sanitizers, libc, libstdc++ and
+# libFuzzer is in libhdf5, and no memory it names was allocated by springbok.
+hdf5s_own() {
+  local report=$1 first
+  first=$(grep -E '^ +#[0-9]+ ' "$report" |
+            grep -v -E '/libc\.so|libstdc\+\+|fuzzer::|__sanitizer|__asan|__interceptor|__ubsan| in (malloc|calloc|realloc|operator new)' |
+            head -n 1)
+  [[ $first == *libhdf5* ]] || return 1
+  ! sed -n '/allocated by thread/,/^$/p' "$report" | grep -q springbok
+}
+
+# Runs target $1 for its share of time or inputs; prints its line; returns 1
+# on a finding of springbok's.
+run_target() {
+  local t=$1 work="$build/fuzz-run/$1" ran=0 in_hdf5=0 start=$SECONDS limit status n found
+  rm -rf "$work"
+  mkdir -p "$work/corpus" "$work/findings" "$work/hdf5" "$work/tmp"
+  while :; do
+    if [ -n "$runs_each" ]; then
+      limit=$((runs_each - ran)) && [ "$limit" -gt 0 ] || break
+      limit="-runs=$limit"
+    else
+      limit=$((seconds - (SECONDS - start))) && [ "$limit" -gt 0 ] || break
+      limit="-max_total_time=$limit"
+    fi
+    status=0
+    # -timeout: one input may take that long; -rss_limit_mb: and that much memory
+    (cd "$work" && TMPDIR="$work/tmp" "$build/tests/fuzz/${t}_fuzzer" "$limit" -timeout=10 -rss_limit_mb=2048 \
+       -print_final_stats=1 -artifact_prefix="$work/findings/" "$work/corpus" "$root/tests/fuzz/corpus/$t") \
+      >"$work/log" 2>&1 || status=$?
+    n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -n 1)
+    ran=$((ran + ${n:-0}))
+    found=$(find "$work/findings" -type f | head -n 1)
+    [ "$status" -eq 0 ] && [ -z "$found" ] && break
+    if [[ $hdf5_targets == *" $t "* ]] && [ -n "$found" ] && hdf5s_own "$work/log"; then
+      cp "$work/log" "$work/hdf5/$(basename "$found").log"
+      mv "$found" "$work/hdf5/"
+      in_hdf5=$((in_hdf5 + 1))
+      continue
+    fi
+    printf '%-13s FAILED after %s inputs: %s (log: %s)\n' "$t" "$ran" "${found:-exit status $status}" "$work/log"
+    grep -m 3 -E 'ERROR|invariant broken|runtime error|uncaught' "$work/log" | sed 's/^/    /' || true
+    return 1
+  done
+  local note=""
+  [ "$in_hdf5" -gt 0 ] && note=" ($in_hdf5 in the HDF5 library itself, set aside in $work/hdf5)"
+  printf '%-13s %9s inputs in %4d s, no crash in springbok%s\n' "$t" "$ran" "$((SECONDS - start))" "$note"
+}
+
+failed=0
+for t in "${targets[@]}"; do
+  run_target "$t" || failed=1
+done
+exit "$failed"

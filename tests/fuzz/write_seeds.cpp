@@ -1,0 +1,180 @@
+// Writes the binary seeds of the fuzz targets into corpus/<target>/: real
+// messages, payloads, genomes, run files, run histories and migrant files of a
+// toy run, written by the project's own writers. The text seeds (scenes,
+// configs) are copies of files of the source tree. Run again after a format
+// change: write_seeds CORPUS_FOLDER
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "../evolution/fixtures.hpp"
+#include "evolution/genome_space.hpp"
+#include "genome_case.hpp"
+#include "history_query.hpp"
+#include "io/migrant_files.hpp"
+#include "io/run_file.hpp"
+#include "proto/codec.hpp"
+#include "proto/messages.hpp"
+#include "proto/serialize_types.hpp"
+
+using namespace springbok;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path corpus;
+
+void seed(const std::string& target, const std::string& name, const std::string& bytes) {
+  fs::create_directories(corpus / target);
+  std::ofstream(corpus / target / name, std::ios::binary) << bytes;
+}
+
+std::string file_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+template <class T>
+std::string message(const T& m) {
+  const std::vector<char> bytes = proto::encode(m);
+  return {bytes.begin(), bytes.end()};
+}
+
+// records every generation into a history, and the checkpoint after each
+struct Recorder final : GenerationObserver {
+  RunRecord record;
+  std::optional<HistoryWriter> history;
+  std::vector<GenerationReport> reports;
+  void on_generation(const GenerationReport& r, const Archipelago& a) override {
+    history->append(r, 0.5);
+    reports.push_back(r);
+    record.archipelago = a.state();
+    record.history = history->length();
+  }
+};
+
+// a toy run of two islands of three, for two generations after the first
+Recorder toy_run(const fs::path& folder) {
+  EvolutionConfig config = test::small_gait_config();
+  config.run.population = 3;
+  config.run.generations = 2;
+  config.algorithm.tournament = 2;
+  config.algorithm.elitism = 1;
+  config.migration.every = 1;
+  config.migration.migrants = 1;
+  auto space = make_genome_space(config.genome, config.body, config.physics);
+  test::ToyEvaluator evaluator(config.genome);
+  Recorder recorder;
+  recorder.record.config = config;
+  recorder.record.config_source = "toy.toml";
+  recorder.record.config_text = "# toy\n";
+  recorder.record.champion_scene = "champion.toml";
+  recorder.record.history_file = (folder / "run.history.h5").string();
+  recorder.record.run_id = proto::config_hash(config);
+  recorder.history = HistoryWriter::create(recorder.record.history_file, recorder.record.run_id,
+                                           islands_of(recorder.record), "m");
+  evolve(config, *space, evaluator, &recorder);
+  return recorder;
+}
+
+void messages(const Recorder& run) {
+  const EvolutionConfig& config = run.record.config;
+  const std::uint64_t hash = proto::config_hash(config);
+  seed("message", "setup", message(proto::Setup{hash, config}));
+  seed("message", "ready", message(proto::Ready{hash, 2, "node-1", "avx2"}));
+  proto::EvaluationRequest request{hash, 7, config.genome.kind, config.fitness, {}};
+  for (const Individual& ind : run.record.archipelago.islands[0].population)
+    request.candidates.push_back({ind.id, ind.genome});
+  seed("message", "request", message(request));
+  proto::EvaluationResult result{7, 1, 0.25, {}};
+  proto::CandidateResult ok;
+  ok.id = 3;
+  ok.fitness.valid = true;
+  ok.fitness.value = 0.5;
+  ok.steps = 1000;
+  proto::CandidateResult invalid;
+  invalid.id = 4;
+  invalid.status = proto::EvaluationStatus::invalid;
+  invalid.cause = "diverged";
+  result.results = {ok, invalid};
+  seed("message", "result", message(result));
+  seed("message", "stop", message(proto::Stop{"done"}));
+  seed("message", "failure", message(proto::Failure{1, "cannot build the body"}));
+  seed("message", "payload-checkpoint", "C" + proto::portable_bytes(config, run.record.archipelago));
+  const auto& population = run.record.archipelago.islands[1].population;
+  seed("message", "payload-migrants", "M" + proto::portable_bytes(population));
+  seed("message", "payload-genome", "G" + proto::portable_bytes(population[0].genome));
+}
+
+void genomes() {
+  const struct {
+    const char* name;
+    std::uint8_t space;
+    std::array<std::uint8_t, 3> cells;
+    std::uint8_t flags;
+  } cases[] = {{"gait", 0, {1, 1, 1}, 0}, {"gait-omega", 0, {2, 1, 1}, 8},
+               {"materials", 1, {2, 1, 1}, 1 | 4}, {"materials-fixed-table", 1, {1, 2, 1}, 3 | 8},
+               {"direct", 2, {2, 2, 1}, 1 | 4}, {"direct-omega", 2, {3, 1, 2}, 2 | 4 | 8},
+               {"spheres", 3, {2, 2, 2}, 1 | 4}, {"spheres-omega", 3, {3, 3, 1}, 3 | 8}};
+  for (const auto& c : cases) {
+    const std::string header = fuzz::genome_case_header(c.space, c.cells, c.flags);
+    const EvolutionConfig config = fuzz::genome_case_config(reinterpret_cast<const std::uint8_t*>(header.data()));
+    const auto space = make_genome_space(config.genome, config.body, config.physics);
+    Rng rng({11, 0, 0, 0, Stream::initial});
+    seed("genome", c.name, header + proto::portable_bytes(space->random(rng)));
+  }
+}
+
+void files(const Recorder& run, const fs::path& folder) {
+  const fs::path run_file = folder / "run.h5";
+  write_run_file(run_file.string(), run.record);
+  seed("run_file", "run", file_bytes(run_file));
+  RunRecord split = run.record;
+  split.group = {1, 2};
+  split.migrants = (folder / "migrants").string();
+  split.migrants_wait = false;
+  split.complete = true;
+  write_run_file(run_file.string(), split);
+  seed("run_file", "split-run", file_bytes(run_file));
+
+  fuzz::HistoryQuery q;
+  q.run_id = run.record.run_id;
+  q.islands = islands_of(run.record);
+  q.length = run.record.history;
+  q.id = run.reports.back().evaluations.back().individual.id;
+  const std::string history = file_bytes(run.record.history_file);
+  seed("run_history", "history", history + fuzz::query_bytes(q));
+  q.length.generations = 1;
+  q.length.migrations = run.reports[0].migrations.size();
+  q.id = run.reports[0].evaluations[0].individual.id;
+  seed("run_history", "history-first-generation", history + fuzz::query_bytes(q));
+
+  const fs::path migrant_file = folder / "migrants.h5";
+  const auto& population = run.record.archipelago.islands[0].population;
+  write_migrant_file(migrant_file.string(), {run.record.run_id, 0, 1, 1, {population[0], population[1]}});
+  seed("migrant_file", "two-migrants", file_bytes(migrant_file));
+  write_migrant_file(migrant_file.string(), {run.record.run_id, 1, 2, 0, {}});
+  seed("migrant_file", "no-migrants", file_bytes(migrant_file));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: write_seeds CORPUS_FOLDER\n";
+    return 2;
+  }
+  corpus = argv[1];
+  const fs::path folder = fs::temp_directory_path() / "springbok_write_seeds";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const Recorder run = toy_run(folder);
+  messages(run);
+  genomes();
+  files(run, folder);
+  fs::remove_all(folder);
+  return 0;
+}
