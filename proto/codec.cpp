@@ -46,6 +46,10 @@ MessageKind peek_kind(std::span<const char> bytes, int from_rank) {
   if (version != kProtocolVersion)
     throw ProtocolError(named + " is of protocol version " + std::to_string(version) + "; this build speaks " +
                         std::to_string(kProtocolVersion) + " (are all ranks the same springbok build?)");
+  // reserved: a message re-encodes to its own bytes
+  if (bytes[7] != 0)
+    throw ProtocolError(named + " has reserved byte 7 of its envelope set to " +
+                        std::to_string(static_cast<unsigned char>(bytes[7])) + ", not 0: not what this build writes");
   if (kind < MessageKind::setup || kind > MessageKind::failure)
     throw ProtocolError("message from " + sender(from_rank) + " is of unknown kind " +
                         std::to_string(static_cast<int>(bytes[6])));

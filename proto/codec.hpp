@@ -2,7 +2,9 @@
 // the message in cereal's portable binary archive (fixed widths, one byte
 // order), so ranks on different machines read each other. decode() refuses a
 // foreign, truncated, over-long or other-version message with a ProtocolError
-// that names the sending rank and the message kind.
+// that names the sending rank and the message kind. Bytes are read through
+// CheckedInputArchive, which refuses lengths past their end and booleans other
+// than 0 or 1.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +16,7 @@
 
 #include <cereal/archives/portable_binary.hpp>
 
+#include "proto/checked_input_archive.hpp"
 #include "proto/messages.hpp"
 #include "proto/version_error.hpp"
 
@@ -48,13 +51,16 @@ std::string portable_bytes(const T&... values) {
   return std::move(out).str();
 }
 
-// Reads portable_bytes(values...) back into `values`; throws what cereal
-// throws (a std::exception) for bytes that do not decode.
+// Reads portable_bytes(values...) back into `values`; throws a std::exception
+// (cereal's, or a ProtocolError for a class of another version) for bytes
+// that do not decode, or that go on after the values.
 template <class... T>
 void read_portable_bytes(std::string_view bytes, T&... values) {
-  std::istringstream in(std::string(bytes), std::ios::binary);
-  cereal::PortableBinaryInputArchive archive(in);
+  CheckedInputArchive archive(bytes);
   archive(values...);
+  if (archive.remaining() != 0)
+    throw cereal::Exception(std::to_string(archive.remaining()) +
+                            " bytes left over after the values: not what this build writes");
 }
 
 template <class T>
@@ -72,17 +78,12 @@ T decode(std::span<const char> bytes, int from_rank) {
   const MessageKind kind = peek_kind(bytes, from_rank);
   if (kind != kind_of<T>())
     throw_undecodable(kind_of<T>(), from_rank, std::string("it is a ") + kind_name(kind) + " message");
-  std::istringstream in(std::string(bytes.begin() + kEnvelopeBytes, bytes.end()), std::ios::binary);
   T message;
   try {
-    cereal::PortableBinaryInputArchive archive(in);
-    archive(message);
+    read_portable_bytes(std::string_view(bytes.data() + kEnvelopeBytes, bytes.size() - kEnvelopeBytes), message);
   } catch (const std::exception& e) {
-    // cereal reports a short message as "Failed to read N bytes from input stream"
     throw_undecodable(kind, from_rank, e.what());
   }
-  if (in.peek() != std::char_traits<char>::eof())
-    throw_undecodable(kind, from_rank, "bytes left over after the message: not what this build writes");
   return message;
 }
 

@@ -285,5 +285,70 @@ TEST(Messages, AnotherClassVersionIsRefusedByName) {
   EXPECT_NE(e.find("rank 1"), std::string::npos) << e;
 }
 
+// Offsets into encode(sample_result()): the envelope, the byte order, the
+// EvaluationResult's version, request_id, worker_rank, busy_s, then the
+// results' length; the first CandidateResult's version, id, status, then its
+// fitness, valid first.
+constexpr std::size_t kResultsLength = kEnvelopeBytes + 1 + 4 + 8 + 4 + 8;
+constexpr std::size_t kFirstValid = kResultsLength + 8 + 4 + 8 + 1;
+
+TEST(Messages, ALengthBeyondTheBytesLeftIsRefusedBeforeAnythingIsAllocated) {
+  // found by tests/fuzz/message_fuzzer: cereal resized the vector to the
+  // length it read, 2^40 results here, before finding the bytes missing
+  std::vector<char> bytes = encode(sample_result());
+  const std::uint64_t huge = std::uint64_t{1} << 40;
+  std::memcpy(bytes.data() + kResultsLength, &huge, 8);
+  const std::string e = error_of(bytes, 6);
+  EXPECT_NE(e.find("a length of 1099511627776 elements"), std::string::npos) << e;
+  EXPECT_NE(e.find("rank 6"), std::string::npos) << e;
+}
+
+TEST(Messages, ABooleanStoredAsOtherThanZeroOrOneIsRefused) {
+  // cereal copied the byte into a bool, a value a bool cannot hold
+  std::vector<char> bytes = encode(sample_result());
+  ASSERT_EQ(bytes[kFirstValid], 1) << "the first result's fitness is valid";
+  bytes[kFirstValid] = 2;
+  const std::string e = error_of(bytes, 1);
+  EXPECT_NE(e.find("a boolean stored as 2"), std::string::npos) << e;
+}
+
+TEST(Messages, TheEnvelopesReservedByteMustBeZero) {
+  // any value was accepted, so such a message did not re-encode to its bytes
+  // (tests/fuzz/message_fuzzer's invariant)
+  std::vector<char> bytes = encode(sample_result());
+  bytes[7] = 1;
+  const std::string e = error_of(bytes, 3);
+  EXPECT_NE(e.find("reserved byte"), std::string::npos) << e;
+  EXPECT_NE(e.find("rank 3"), std::string::npos) << e;
+}
+
+TEST(PortableBytes, BytesLeftOverAreRefused) {
+  // a checkpoint, migrants or a genome with bytes after them was read as if
+  // they were not there (and did not re-encode to its bytes:
+  // tests/fuzz/message_fuzzer's invariant)
+  double back = 0.0;
+  EXPECT_NO_THROW(read_portable_bytes(portable_bytes(2.5), back));
+  EXPECT_EQ(back, 2.5);
+  try {
+    read_portable_bytes(portable_bytes(2.5) + "xy", back);
+    ADD_FAILURE() << "bytes left over were accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("2 bytes left over"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PortableBytes, AByteOrderOtherThanZeroOrOneIsRefused) {
+  // found by tests/fuzz/message_fuzzer: cereal took 0xfc for big-endian
+  std::string bytes = portable_bytes(2.5);
+  bytes[0] = static_cast<char>(0xfc);
+  double back = 0.0;
+  try {
+    read_portable_bytes(bytes, back);
+    ADD_FAILURE() << "a byte order of 0xfc was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("a byte order of 252"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace springbok::proto
