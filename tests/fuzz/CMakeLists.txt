@@ -22,4 +22,4 @@ springbok_add_fuzzer(migrant_file_fuzzer SOURCES migrant_file_fuzzer.cpp LIBS sp
 
 # the binary seeds of corpus/ (write_seeds.cpp says how they are made)
 add_executable(write_seeds write_seeds.cpp)
-target_link_libraries(write_seeds PRIVATE springbok_io springbok_proto)
+target_link_libraries(write_seeds PRIVATE springbok_io springbok_proto HDF5::HDF5)

@@ -3,6 +3,8 @@
 // toy run, written by the project's own writers. The text seeds (scenes,
 // configs) are copies of files of the source tree. Run again after a format
 // change: write_seeds CORPUS_FOLDER
+#include <hdf5.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -36,6 +38,72 @@ std::string file_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
+
+// ---------------------------------------------------------------- compact histories
+
+// Copies every attribute of `from` to `to`, whatever its type.
+void copy_attributes(hid_t from, hid_t to) {
+  H5Aiterate2(
+      from, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+      [](hid_t owner, const char* name, const H5A_info_t*, void* target) -> herr_t {
+        const hid_t attribute = H5Aopen(owner, name, H5P_DEFAULT);
+        const hid_t type = H5Aget_type(attribute), space = H5Aget_space(attribute);
+        std::vector<char> buffer(H5Tget_size(type) * static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+        H5Aread(attribute, type, buffer.data());
+        const hid_t copy = H5Acreate2(*static_cast<hid_t*>(target), name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+        H5Awrite(copy, type, buffer.data());
+        if (H5Tis_variable_str(type) > 0) H5Dvlen_reclaim(type, space, H5P_DEFAULT, buffer.data());
+        H5Aclose(copy);
+        H5Sclose(space);
+        H5Tclose(type);
+        H5Aclose(attribute);
+        return 0;
+      },
+      &to);
+}
+
+// The run history at `from` again at `to`, each table stored contiguous, of
+// the rows it holds, instead of in the writer's growing chunks of 128 to
+// 65536 rows: the same history to a reader, a few tens of kilobytes instead
+// of hundreds.
+void compact_history(const fs::path& from, const fs::path& to) {
+  const hid_t in = H5Fopen(from.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t out = H5Fcreate(to.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  copy_attributes(in, out);
+  for (const char* name : {"history", "migrations", "evaluations"}) {
+    const hid_t group = H5Gopen2(in, name, H5P_DEFAULT);
+    hid_t copy = H5Gcreate2(out, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Literate(
+        group, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+        [](hid_t owner, const char* table, const H5L_info_t*, void* target) -> herr_t {
+          const hid_t dataset = H5Dopen2(owner, table, H5P_DEFAULT);
+          const hid_t type = H5Dget_type(dataset), space = H5Dget_space(dataset);
+          const int rank = H5Sget_simple_extent_ndims(space);
+          hsize_t dims[2] = {0, 0};
+          H5Sget_simple_extent_dims(space, dims, nullptr);
+          std::vector<char> rows(H5Tget_size(type) * static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+          if (!rows.empty()) H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data());
+          const hid_t new_space = H5Screate_simple(rank, dims, nullptr);
+          const hid_t target_table = H5Dcreate2(*static_cast<hid_t*>(target), table, type, new_space, H5P_DEFAULT,
+                                                H5P_DEFAULT, H5P_DEFAULT);
+          if (!rows.empty()) H5Dwrite(target_table, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data());
+          copy_attributes(dataset, target_table);
+          H5Dclose(target_table);
+          H5Sclose(new_space);
+          H5Sclose(space);
+          H5Tclose(type);
+          H5Dclose(dataset);
+          return 0;
+        },
+        &copy);
+    H5Gclose(copy);
+    H5Gclose(group);
+  }
+  H5Fclose(out);
+  H5Fclose(in);
+}
+
+// ---------------------------------------------------------------- seeds
 
 template <class T>
 std::string message(const T& m) {
@@ -145,7 +213,9 @@ void files(const Recorder& run, const fs::path& folder) {
   q.islands = islands_of(run.record);
   q.length = run.record.history;
   q.id = run.reports.back().evaluations.back().individual.id;
-  const std::string history = file_bytes(run.record.history_file);
+  const fs::path compact = folder / "compact.history.h5";
+  compact_history(run.record.history_file, compact);
+  const std::string history = file_bytes(compact);
   seed("run_history", "history", history + fuzz::query_bytes(q));
   q.length.generations = 1;
   q.length.migrations = run.reports[0].migrations.size();
