@@ -382,8 +382,20 @@ void read_migrations(hid_t file, hsize_t M, std::vector<GenerationReport>& repor
   }
 }
 
+// The bytes [offset, offset + size) of the byte table `name` of `g`, which
+// holds `bytes` bytes for the checkpoint: refused when they lie past them, so
+// that a damaged size is not allocated.
+std::vector<std::uint8_t> read_text(hid_t g, const char* name, std::uint64_t offset, std::uint32_t size,
+                                    std::uint64_t bytes, const char* what, IndividualId id, const std::string& path) {
+  if (size > bytes || offset > bytes - size)
+    throw RunFileError("run history " + path + ": the " + what + " of " + id_name(id) + " (" + std::to_string(size) +
+                       " bytes at " + std::to_string(offset) + ") lies past the " + std::to_string(bytes) +
+                       " bytes of " + name + " the checkpoint goes with");
+  return read_rows<std::uint8_t>(g, name, offset, size, 0, path);
+}
+
 // The evaluation in row `row` of the evaluations group `g`, its genome decoded.
-EvaluationRecord read_evaluation(hid_t g, hsize_t row, const std::string& path) {
+EvaluationRecord read_evaluation(hid_t g, hsize_t row, const HistoryLength& length, const std::string& path) {
   const auto value = [&]<class T>(const char* name, T) { return read_rows<T>(g, name, row, 1, 0, path)[0]; };
   EvaluationRecord e;
   Individual& ind = e.individual;
@@ -395,14 +407,14 @@ EvaluationRecord read_evaluation(hid_t g, hsize_t row, const std::string& path) 
   ind.fitness.value = value("fitness", 0.0);
   ind.fitness.distance = value("distance", 0.0);
   ind.fitness.body_length = value("body_length", 0.0);
-  const auto cause = read_rows<std::uint8_t>(g, "causes", value("cause_offset", std::uint64_t{}),
-                                             value("cause_size", std::uint32_t{}), 0, path);
+  const auto cause = read_text(g, "causes", value("cause_offset", std::uint64_t{}), value("cause_size", std::uint32_t{}),
+                               length.cause_bytes, "cause", ind.id, path);
   ind.fitness.cause.assign(cause.begin(), cause.end());
   e.worker = value("worker", std::uint32_t{});
   e.cost.thread_s = value("thread_s", 0.0);
   e.cost.steps = value("steps", std::uint64_t{});
-  const auto bytes = read_rows<std::uint8_t>(g, "genomes", value("genome_offset", std::uint64_t{}),
-                                             value("genome_size", std::uint32_t{}), 0, path);
+  const auto bytes = read_text(g, "genomes", value("genome_offset", std::uint64_t{}),
+                               value("genome_size", std::uint32_t{}), length.genome_bytes, "genome", ind.id, path);
   try {
     proto::read_portable_bytes(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), ind.genome);
   } catch (const std::exception& error) {
@@ -439,7 +451,7 @@ std::optional<EvaluationRecord> find_evaluation(const std::string& path, std::ui
     const auto ids = read_rows<std::uint64_t>(g.get(), "id", 0, length.evaluations, 0, path);
     const auto found = std::find(ids.begin(), ids.end(), id);
     if (found == ids.end()) return std::nullopt;
-    return read_evaluation(g.get(), static_cast<hsize_t>(found - ids.begin()), path);
+    return read_evaluation(g.get(), static_cast<hsize_t>(found - ids.begin()), length, path);
   });
 }
 

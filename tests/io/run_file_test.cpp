@@ -289,5 +289,42 @@ TEST(RunHistory, EveryEvaluationIsRecordedWithItsGenome) {
   EXPECT_FALSE(find_evaluation(runs.record.history_file, hash, make_id(0, 4, 0), runs.record.history).has_value());
 }
 
+// sets row `row` of the uint32 table `name` of the evaluations group
+void set_evaluation_u32(const std::string& path, const char* name, hsize_t row, std::uint32_t value) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t group = H5Gopen2(file, "evaluations", H5P_DEFAULT);
+  const hid_t dataset = H5Dopen2(group, name, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(dataset);
+  const hsize_t count = 1;
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, &row, nullptr, &count, nullptr);
+  const hid_t one = H5Screate_simple(1, &count, nullptr);
+  H5Dwrite(dataset, H5T_NATIVE_UINT32, one, space, H5P_DEFAULT, &value);
+  H5Sclose(one);
+  H5Sclose(space);
+  H5Dclose(dataset);
+  H5Gclose(group);
+  H5Fclose(file);
+}
+
+TEST(RunHistory, AGenomeSizePastTheCheckpointsBytesIsRefusedBeforeItIsAllocated) {
+  // found by tests/fuzz/run_history_fuzzer: a damaged genome_size of 3 GB was
+  // allocated before the genomes table was found shorter
+  const Runs runs = make_runs("genome_size");
+  const Individual& first = runs.record.archipelago.islands[0].population[0];
+  // every row, whichever holds `first`
+  for (hsize_t r = 0; r < runs.record.history.evaluations; ++r)
+    set_evaluation_u32(runs.record.history_file, "genome_size", r, 3'000'000'000u);
+  try {
+    find_evaluation(runs.record.history_file, runs.record.run_id, first.id, runs.record.history);
+    ADD_FAILURE() << "a genome of 3 GB was read";
+  } catch (const RunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("(3000000000 bytes at "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lies past the " + std::to_string(runs.record.history.genome_bytes) +
+                                         " bytes of genomes the checkpoint goes with"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace springbok
