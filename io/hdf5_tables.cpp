@@ -71,13 +71,18 @@ void cut_rows(hid_t owner, const char* name, hsize_t rows, const std::string& pa
   check(H5Dset_extent(t.dataset.get(), t.dims.data()), path, std::string("cannot cut table ") + name);
 }
 
-void read_rows(hid_t owner, const char* name, hid_t memory_type, hsize_t first, hsize_t count, void* out,
-               const std::string& path) {
+void read_rows(hid_t owner, const char* name, hid_t memory_type, hsize_t first, hsize_t count, hsize_t columns,
+               void* out, const std::string& path) {
   const std::string what = std::string("cannot read table ") + name;
   Opened t = open_table(owner, name, path);
-  if (first + count > t.dims[0])
-    fail(path, std::string("table ") + name + " has " + std::to_string(t.dims[0]) + " rows, not " +
-                   std::to_string(first + count));
+  const hsize_t has_columns = t.dims.size() == 2 ? t.dims[1] : 0;
+  if (has_columns != columns)
+    fail(path, std::string("table ") + name + " has " + std::to_string(has_columns) + " columns, not " +
+                   std::to_string(columns));
+  // first + count may wrap around
+  if (count > t.dims[0] || first > t.dims[0] - count)
+    fail(path, std::string("table ") + name + " has " + std::to_string(t.dims[0]) + " rows, fewer than the " +
+                   std::to_string(count) + " from row " + std::to_string(first) + " asked for");
   if (count == 0) return;
   Hid memory = select_rows(t, first, count, path, what);
   check(H5Dread(t.dataset.get(), memory_type, memory.get(), t.space.get(), H5P_DEFAULT, out), path, what);

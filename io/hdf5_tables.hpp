@@ -34,15 +34,18 @@ void append_rows(hid_t owner, const char* name, const std::vector<T>& values, hs
 // Keeps the first `rows` rows.
 void cut_rows(hid_t owner, const char* name, hsize_t rows, const std::string& path);
 
-// Rows [first, first + count) into `out` (count x columns values).
-void read_rows(hid_t owner, const char* name, hid_t memory_type, hsize_t first, hsize_t count, void* out,
-               const std::string& path);
+// Rows [first, first + count) of a table of `columns` columns (0: one value
+// per row) into `out` (count x columns values). Fails, before reading, when
+// the table is of another shape or has fewer rows: a damaged file's table
+// must not write past `out`.
+void read_rows(hid_t owner, const char* name, hid_t memory_type, hsize_t first, hsize_t count, hsize_t columns,
+               void* out, const std::string& path);
 
 template <class T>
 std::vector<T> read_rows(hid_t owner, const char* name, hsize_t first, hsize_t count, hsize_t columns,
                          const std::string& path) {
   std::vector<T> values(count * (columns ? columns : 1));
-  read_rows(owner, name, memory_type<T>(), first, count, values.data(), path);
+  read_rows(owner, name, memory_type<T>(), first, count, columns, values.data(), path);
   return values;
 }
 

@@ -289,6 +289,18 @@ TEST(RunHistory, EveryEvaluationIsRecordedWithItsGenome) {
   EXPECT_FALSE(find_evaluation(runs.record.history_file, hash, make_id(0, 4, 0), runs.record.history).has_value());
 }
 
+TEST(RunHistory, TablesOfAnotherNumberOfColumnsAreRefusedByName) {
+  // found by tests/fuzz/run_history_fuzzer: the history of two islands read
+  // for one wrote its two columns into a buffer of one (a heap overflow)
+  const Runs runs = make_runs("columns");
+  try {
+    read_history(runs.record.history_file, runs.record.run_id, IslandRange{0, 1}, runs.record.history);
+    ADD_FAILURE() << "two columns were read as one";
+  } catch (const RunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("table best has 2 columns, not 1"), std::string::npos) << e.what();
+  }
+}
+
 // sets row `row` of the uint32 table `name` of the evaluations group
 void set_evaluation_u32(const std::string& path, const char* name, hsize_t row, std::uint32_t value) {
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
