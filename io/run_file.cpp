@@ -239,7 +239,10 @@ RunRecord read_run_file(const std::string& path) {
   if (migration != "deterministic" && migration != "asynchronous")
     refuse(path, "its migration is '" + migration + "' (deterministic or asynchronous)");
   r.migrants_wait = migration == "deterministic";
+  // written as a bare file name in the run file's folder
   const std::string history = read_string(file.get(), "history_file", path);
+  if (const std::filesystem::path name(history); name.empty() || name != name.filename() || name == "." || name == "..")
+    refuse(path, "its history_file '" + history + "' is not the name of a file in its folder");
   r.history_file = (std::filesystem::path(path).parent_path() / history).string();
   r.history.generations = read_number<std::uint64_t>(file.get(), "history_generations", path);
   r.history.migrations = read_number<std::uint64_t>(file.get(), "history_migrations", path);

@@ -12,6 +12,7 @@
 #include "../evolution/fixtures.hpp"
 #include "evolution/genome_space.hpp"
 #include "core/build_info.hpp"
+#include "io/hdf5_helpers.hpp"
 #include "io/run_file.hpp"
 #include "proto/codec.hpp"
 #include "../root_attribute.hpp"
@@ -225,6 +226,23 @@ TEST(RunFile, ItsHistoryTablesAreLinksToTheHistoryFile) {
   H5Sclose(space);
   H5Dclose(generation);
   H5Fclose(file);
+}
+
+TEST(RunFile, AHistoryFileThatIsNoFileNameIsRefusedByName) {
+  // found by tests/fuzz/run_file_fuzzer: a run file naming no history file
+  // was read, and could not be written again
+  const Runs runs = make_runs("history_name");
+  const fs::path path = temp("history_name.h5");
+  for (const std::string name : {"", "sub/run.history.h5", ".."}) {
+    write_run_file(path.string(), runs.record);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Adelete(file, "history_file");
+    h5::write_string(file, "history_file", name, path.string());
+    H5Fclose(file);
+    EXPECT_NE(error_reading(path).find("its history_file '" + name + "' is not the name of a file in its folder"),
+              std::string::npos)
+        << error_reading(path);
+  }
 }
 
 TEST(RunHistory, ReopeningCutsItBackToTheCheckpoint) {
