@@ -53,7 +53,9 @@ hdf5s_own() {
 # Runs target $1 for its share of time or inputs; prints its line; returns 1
 # on a finding of springbok's.
 run_target() {
-  local t=$1 work="$build/fuzz-run/$1" ran=0 in_hdf5=0 start=$SECONDS limit status n found
+  local t=$1 work="$build/fuzz-run/$1" ran=0 in_hdf5=0 start=$SECONDS limit status n found timeout=10
+  # an HDF5 input takes milliseconds; its hangs cost less of the target's time
+  [[ $hdf5_targets == *" $t "* ]] && timeout=3
   rm -rf "$work"
   mkdir -p "$work/corpus" "$work/findings" "$work/hdf5" "$work/tmp"
   while :; do
@@ -65,8 +67,8 @@ run_target() {
       limit="-max_total_time=$limit"
     fi
     status=0
-    # -timeout: one input may take that long; -rss_limit_mb: and that much memory
-    (cd "$work" && TMPDIR="$work/tmp" "$build/tests/fuzz/${t}_fuzzer" "$limit" -timeout=10 -rss_limit_mb=2048 \
+    # -timeout: one input may take that long [s]; -rss_limit_mb: and that much memory
+    (cd "$work" && TMPDIR="$work/tmp" "$build/tests/fuzz/${t}_fuzzer" "$limit" -timeout="$timeout" -rss_limit_mb=2048 \
        -print_final_stats=1 -artifact_prefix="$work/findings/" "$work/corpus" "$root/tests/fuzz/corpus/$t") \
       >"$work/log" 2>&1 || status=$?
     n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -n 1)
