@@ -25,6 +25,12 @@ CheckedBytes read_checked_bytes(hid_t owner, const char* name) {
   Hid space(H5Dget_space(dataset.get()), H5Sclose);
   const hssize_t n = space.get() < 0 ? -1 : H5Sget_simple_extent_npoints(space.get());
   if (n < 0) return {"", what + " is unreadable"};
+  // its size is the file's word: a damaged one must not be allocated
+  hsize_t file_bytes = 0;
+  Hid file(H5Iget_file_id(owner), H5Fclose);
+  if (file.get() < 0 || H5Fget_filesize(file.get(), &file_bytes) < 0 || static_cast<hsize_t>(n) > file_bytes)
+    return {"", what + " says it holds " + std::to_string(n) + " bytes, more than the file's " +
+                    std::to_string(file_bytes), true};
   std::string bytes(static_cast<std::size_t>(n), '\0');
   if (n > 0 && H5Dread(dataset.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0)
     return {"", what + " is unreadable (" + hdf5_reason() + ")"};

@@ -15,7 +15,8 @@ void write_checked_bytes(hid_t owner, const char* name, const std::string& bytes
                          const std::string& path);
 
 // The bytes of dataset `name`, or why they cannot be had: "has no /X",
-// "/X is unreadable (why)", or damaged: "its bytes do not match their checksum".
+// "/X is unreadable (why)", or damaged: "its bytes do not match their checksum",
+// or a size more than the file holds (refused before it is allocated).
 struct CheckedBytes {
   std::string bytes;
   std::string problem;   // "" when the bytes are good
