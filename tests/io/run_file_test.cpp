@@ -12,6 +12,7 @@
 #include "../evolution/fixtures.hpp"
 #include "evolution/genome_space.hpp"
 #include "core/build_info.hpp"
+#include "io/hdf5_helpers.hpp"
 #include "io/run_file.hpp"
 #include "proto/codec.hpp"
 #include "../root_attribute.hpp"
@@ -227,6 +228,23 @@ TEST(RunFile, ItsHistoryTablesAreLinksToTheHistoryFile) {
   H5Fclose(file);
 }
 
+TEST(RunFile, AHistoryFileThatIsNoFileNameIsRefusedByName) {
+  // found by tests/fuzz/run_file_fuzzer: a run file naming no history file
+  // was read, and could not be written again
+  const Runs runs = make_runs("history_name");
+  const fs::path path = temp("history_name.h5");
+  for (const std::string name : {"", "sub/run.history.h5", ".."}) {
+    write_run_file(path.string(), runs.record);
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Adelete(file, "history_file");
+    h5::write_string(file, "history_file", name, path.string());
+    H5Fclose(file);
+    EXPECT_NE(error_reading(path).find("its history_file '" + name + "' is not the name of a file in its folder"),
+              std::string::npos)
+        << error_reading(path);
+  }
+}
+
 TEST(RunHistory, ReopeningCutsItBackToTheCheckpoint) {
   const Runs runs = make_runs("cut");
   const auto hash = runs.record.run_id;
@@ -287,6 +305,55 @@ TEST(RunHistory, EveryEvaluationIsRecordedWithItsGenome) {
   EXPECT_EQ(found->individual.fitness.value, champion.fitness.value);
   EXPECT_EQ(test::genome_bits(found->individual.genome), test::genome_bits(champion.genome));
   EXPECT_FALSE(find_evaluation(runs.record.history_file, hash, make_id(0, 4, 0), runs.record.history).has_value());
+}
+
+TEST(RunHistory, TablesOfAnotherNumberOfColumnsAreRefusedByName) {
+  // found by tests/fuzz/run_history_fuzzer: the history of two islands read
+  // for one wrote its two columns into a buffer of one (a heap overflow)
+  const Runs runs = make_runs("columns");
+  try {
+    read_history(runs.record.history_file, runs.record.run_id, IslandRange{0, 1}, runs.record.history);
+    ADD_FAILURE() << "two columns were read as one";
+  } catch (const RunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("table best has 2 columns, not 1"), std::string::npos) << e.what();
+  }
+}
+
+// sets row `row` of the uint32 table `name` of the evaluations group
+void set_evaluation_u32(const std::string& path, const char* name, hsize_t row, std::uint32_t value) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t group = H5Gopen2(file, "evaluations", H5P_DEFAULT);
+  const hid_t dataset = H5Dopen2(group, name, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(dataset);
+  const hsize_t count = 1;
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, &row, nullptr, &count, nullptr);
+  const hid_t one = H5Screate_simple(1, &count, nullptr);
+  H5Dwrite(dataset, H5T_NATIVE_UINT32, one, space, H5P_DEFAULT, &value);
+  H5Sclose(one);
+  H5Sclose(space);
+  H5Dclose(dataset);
+  H5Gclose(group);
+  H5Fclose(file);
+}
+
+TEST(RunHistory, AGenomeSizePastTheCheckpointsBytesIsRefusedBeforeItIsAllocated) {
+  // found by tests/fuzz/run_history_fuzzer: a damaged genome_size of 3 GB was
+  // allocated before the genomes table was found shorter
+  const Runs runs = make_runs("genome_size");
+  const Individual& first = runs.record.archipelago.islands[0].population[0];
+  // every row, whichever holds `first`
+  for (hsize_t r = 0; r < runs.record.history.evaluations; ++r)
+    set_evaluation_u32(runs.record.history_file, "genome_size", r, 3'000'000'000u);
+  try {
+    find_evaluation(runs.record.history_file, runs.record.run_id, first.id, runs.record.history);
+    ADD_FAILURE() << "a genome of 3 GB was read";
+  } catch (const RunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("(3000000000 bytes at "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lies past the " + std::to_string(runs.record.history.genome_bytes) +
+                                         " bytes of genomes the checkpoint goes with"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
