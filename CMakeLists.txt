@@ -24,6 +24,17 @@ if(SPRINGBOK_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# A test build of its own under the compiler's sanitizers, e.g. address,undefined
+# (launch/test_sanitizers.sh) or thread (launch/test_threads.sh): every target,
+# libraries included, is instrumented and linked with the runtime. Empty, the
+# build is unchanged. No recovery: the first finding ends the process, so a test
+# fails on it instead of printing it and passing.
+set(SPRINGBOK_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+if(SPRINGBOK_SANITIZE)
+  add_compile_options(-fsanitize=${SPRINGBOK_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SPRINGBOK_SANITIZE})
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
