@@ -1,6 +1,7 @@
 # Distributed runs under mpirun, started with launch/local.sh as a user would.
 add_executable(mpi_fault_runner fault_runner.cpp)
 target_link_libraries(mpi_fault_runner PRIVATE springbok_cli)
+add_dependencies(springbok_tests springbok mpi_fault_runner)
 
 foreach(case determinism_gait determinism_morphology two_ranks three_ranks_resume kill_and_resume
              signal_and_resume split_run slurm_requeue damaged_checkpoint
