@@ -175,6 +175,8 @@ LatestRun read_latest_run_file(const std::string& path) {
   namespace fs = std::filesystem;
   try {
     return {read_run_file(path), ""};
+  } catch (const ForeignRunFileError&) {
+    throw;   // not damage: the previous checkpoint is no better, and the file stays as it is
   } catch (const RunFileError& latest) {
     const std::string previous = previous_run_file(path);
     if (!fs::exists(previous)) throw;
@@ -204,11 +206,13 @@ RunRecord read_run_file(const std::string& path) {
   if (file.get() < 0) refuse(path, "cannot be opened (" + hdf5_reason() + ")");
   if (!has_attribute(file.get(), "format")) refuse(path, "is not a springbok run file (no 'format' attribute)");
   const std::string format = read_string(file.get(), "format", path);
-  if (format != kFormat) refuse(path, "is not a springbok run file (its format is '" + format + "')");
+  if (format != kFormat)
+    throw ForeignRunFileError("run file " + path + ": is not a springbok run file (its format is '" + format + "')");
   const auto version = read_number<std::int32_t>(file.get(), "format_version", path);
   if (version != kFormatVersion)
-    refuse(path, "is of run-file format version " + std::to_string(version) + "; this build reads " +
-                     std::to_string(kFormatVersion));
+    throw ForeignRunFileError("run file " + path + ": is of run-file format version " + std::to_string(version) +
+                              "; this build reads " + std::to_string(kFormatVersion) +
+                              " (a run continues with the build that began it)");
 
   RunRecord r;
   r.config_source = read_string(file.get(), "config_source", path);

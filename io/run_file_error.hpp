@@ -13,4 +13,12 @@ class RunFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A whole file of another kind or another format version (a newer build's,
+// say): no damage, so nothing to recover from the previous checkpoint, and
+// the file is left as it is.
+class ForeignRunFileError : public RunFileError {
+ public:
+  using RunFileError::RunFileError;
+};
+
 }  // namespace springbok

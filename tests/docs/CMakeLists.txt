@@ -10,3 +10,10 @@ add_test(NAME doc_commands
     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set_tests_properties(doc_commands PROPERTIES
   LABELS docs SKIP_RETURN_CODE 77 TIMEOUT 5400 RUN_SERIAL TRUE)
+
+# docs/RELIABILITY.md's catalogue of bad input: each row's command exits as
+# the row says and prints what it says a user reads.
+add_test(NAME reliability_catalogue
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability_test.py
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reliability)
+set_tests_properties(reliability_catalogue PROPERTIES LABELS docs TIMEOUT 900)

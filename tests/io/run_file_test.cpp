@@ -207,6 +207,31 @@ TEST(RunFile, ADamagedCheckpointFallsBackToThePreviousOneAndIsKept) {
   fs::remove_all(fs::path(path).parent_path());
 }
 
+// A newer build's run file is no damage: it is refused as it is, not set
+// aside for the previous checkpoint (which would be just as foreign).
+TEST(RunFile, AnotherFormatVersionIsRefusedAndLeftAsItIs) {
+  const Runs runs = make_runs("AnotherFormatVersionIsRefusedAndLeftAsItIs");
+  const std::string path = written_twice(runs, "version");
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t attribute = H5Aopen(file, "format_version", H5P_DEFAULT);
+    const std::int32_t version = 99;
+    H5Awrite(attribute, H5T_NATIVE_INT32, &version);
+    H5Aclose(attribute);
+    H5Fclose(file);
+  }
+  try {
+    read_latest_run_file(path);
+    ADD_FAILURE() << "read a file of format version 99";
+  } catch (const ForeignRunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("is of run-file format version 99; this build reads"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(path + ".corrupt"));
+  fs::remove_all(fs::path(path).parent_path());
+}
+
 // the run file's /history, /migrations and /evaluations are the history file's
 TEST(RunFile, ItsHistoryTablesAreLinksToTheHistoryFile) {
   const Runs runs = make_runs("ItsHistoryTablesAreLinksToTheHistoryFile");
