@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: install what is missing, build, run ctest; then the
-# simulator's bit-identity tests cross-built for 64-bit ARM, under QEMU.
+# simulator's bit-identity tests cross-built for 64-bit ARM, under QEMU; the
+# multi-threaded core tests under ThreadSanitizer; and a bounded run of every
+# fuzz target (docs/RELIABILITY.md).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/launch/install-deps.sh"
@@ -11,4 +13,8 @@ status=0
 ctest --test-dir "$root/build" --output-on-failure -j"$(nproc)" || status=$?
 echo "== the same bits on aarch64 (launch/test_aarch64.sh)"
 bash "$root/launch/test_aarch64.sh" || status=$?
+echo "== the multi-threaded core under ThreadSanitizer (launch/test_threads.sh)"
+bash "$root/launch/test_threads.sh" || status=$?
+echo "== every reader fuzzed for a few seconds (launch/test_fuzz.sh)"
+bash "$root/launch/test_fuzz.sh" || status=$?
 exit "$status"
