@@ -1,8 +1,10 @@
-// Reads a text attribute of an HDF5 file's root, for tests of what the writers record.
+// Reads a text attribute of an HDF5 file's root, for tests of what the writers
+// record, and overwrites a number attribute, for tests of what the readers refuse.
 #pragma once
 
 #include <hdf5.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 
@@ -29,6 +31,15 @@ inline std::string root_text_attribute(const std::string& path, const char* name
   }
   H5Fclose(file);
   return out;
+}
+
+// Overwrites the 32-bit integer attribute `name` of the root of the HDF5 file at `path`.
+inline void set_root_int_attribute(const std::string& path, const char* name, std::int32_t value) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t attribute = H5Aopen(file, name, H5P_DEFAULT);
+  H5Awrite(attribute, H5T_NATIVE_INT32, &value);
+  H5Aclose(attribute);
+  H5Fclose(file);
 }
 
 }  // namespace test_files

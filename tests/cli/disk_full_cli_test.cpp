@@ -19,11 +19,8 @@ using cli_test::read;
 using cli_test::springbok;
 
 fs::path folder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("springbok_disk_full_" + name);
-  umount(dir.c_str());   // left mounted by a run that stopped midway
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  umount((fs::temp_directory_path() / ("springbok_disk_full_" + name)).c_str());   // left by a test stopped midway
+  return cli_test::fresh_folder("disk_full_" + name);
 }
 
 TEST(DiskFull, TheRunStopsCleanlyAndResumesOnceThereIsRoom) {

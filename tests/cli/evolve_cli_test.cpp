@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../root_attribute.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -141,14 +142,7 @@ TEST(EvolveCli, AResumedRunRewritesTheChampionSceneItWroteBefore) {
 }
 
 // what a kill between the last generation's checkpoint and the run's end leaves
-void mark_not_complete(const fs::path& run) {
-  const hid_t file = H5Fopen(run.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  const hid_t attribute = H5Aopen(file, "complete", H5P_DEFAULT);
-  const std::int32_t no = 0;
-  H5Awrite(attribute, H5T_NATIVE_INT32, &no);
-  H5Aclose(attribute);
-  H5Fclose(file);
-}
+void mark_not_complete(const fs::path& run) { test_files::set_root_int_attribute(run.string(), "complete", 0); }
 
 TEST(EvolveCli, ARunKilledAtItsLastCheckpointResumesToItsEnd) {
   const fs::path run = temp("end.h5"), summary = temp("end.json");

@@ -24,13 +24,7 @@ using cli_test::Outcome;
 using cli_test::read;
 using cli_test::springbok;
 
-// A fresh folder of this test's own.
-fs::path folder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("springbok_output_paths_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path folder(const std::string& name) { return cli_test::fresh_folder("output_paths_" + name); }
 
 std::string tiny_config() { return std::string(SPRINGBOK_SOURCE_DIR) + "/tests/mpi/tiny_gait.toml"; }
 

@@ -59,6 +59,14 @@ inline void expect_refused(const std::string& command,
   }
 }
 
+// An empty folder of the test's own: TMPDIR/springbok_NAME, made anew.
+inline std::filesystem::path fresh_folder(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("springbok_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // launch/configs/NAME of the source tree
 inline std::string config(const std::string& name) {
   return (std::filesystem::path(SPRINGBOK_SOURCE_DIR) / "launch" / "configs" / name).string();

@@ -130,14 +130,7 @@ TEST(RunFile, ForeignOrDamagedFilesAreRefusedByName) {
   // another format version
   const fs::path newer = temp("newer.h5");
   write_run_file(newer.string(), runs.record);
-  {
-    const hid_t file = H5Fopen(newer.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    const hid_t attribute = H5Aopen(file, "format_version", H5P_DEFAULT);
-    const std::int32_t version = 99;
-    H5Awrite(attribute, H5T_NATIVE_INT32, &version);
-    H5Aclose(attribute);
-    H5Fclose(file);
-  }
+  test_files::set_root_int_attribute(newer.string(), "format_version", 99);
   EXPECT_NE(error_reading(newer).find("run-file format version 99"), std::string::npos);
 }
 
@@ -212,14 +205,7 @@ TEST(RunFile, ADamagedCheckpointFallsBackToThePreviousOneAndIsKept) {
 TEST(RunFile, AnotherFormatVersionIsRefusedAndLeftAsItIs) {
   const Runs runs = make_runs("AnotherFormatVersionIsRefusedAndLeftAsItIs");
   const std::string path = written_twice(runs, "version");
-  {
-    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    const hid_t attribute = H5Aopen(file, "format_version", H5P_DEFAULT);
-    const std::int32_t version = 99;
-    H5Awrite(attribute, H5T_NATIVE_INT32, &version);
-    H5Aclose(attribute);
-    H5Fclose(file);
-  }
+  test_files::set_root_int_attribute(path, "format_version", 99);
   try {
     read_latest_run_file(path);
     ADD_FAILURE() << "read a file of format version 99";

@@ -519,19 +519,20 @@ echo "$@" >>%s/scontrol.calls
     ;;
 
   worker_hangs)
-    # rank 2 never returns from its 3rd request: past its time limit (2 s,
-    # the run lasting longer) the master reports it, hands what it holds to
+    # rank 2 never returns from its 3rd request: past its time limit (2 s;
+    # the run's 600 generations last 6 s on an idle 2-core machine, and a
+    # silence the run outlasts is only seen as it stops) the master reports it, hands what it holds to
     # rank 1, and the run ends as an undisturbed one; rank 2 never answers the
     # stop either, so once the run file is complete the master ends the job
     # with MPI_Abort
     hang_config
-    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 200 --threads 1 --summary reference.json \
+    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 600 --threads 1 --summary reference.json \
       --out reference.h5 >reference.log
     inspect_hung reference.h5 0
     start=$SECONDS
     set +e
     SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=hang-on-rank:2:3 \
-      ranks 3 evolve --config hang.toml --generations 200 --out run.h5 --summary s.json >log 2>err
+      ranks 3 evolve --config hang.toml --generations 600 --out run.h5 --summary s.json >log 2>err
     code=$?
     set -e
     echo "the job took $((SECONDS - start)) s, exit code $code"
@@ -551,13 +552,13 @@ echo "$@" >>%s/scontrol.calls
     # SIGSTOP to rank 2 mid-run, of three ranks: one worker is left, and the
     # run goes on with it to the end an undisturbed run reaches
     hang_config
-    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 200 --threads 1 --summary reference.json \
+    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 600 --threads 1 --summary reference.json \
       --out reference.h5 >reference.log
     inspect_hung reference.h5 0
     start=$SECONDS
-    ranks 3 evolve --config hang.toml --generations 200 --out run.h5 --summary s.json >log 2>err &
+    ranks 3 evolve --config hang.toml --generations 600 --out run.h5 --summary s.json >log 2>err &
     launcher=$!
-    wait_for_line "^gen 3/200" log
+    wait_for_line "^gen 3/600" log
     stopped=$(rank_pid "--out run.h5" 2) || fail "rank 2 not found"
     kill -STOP "$stopped"
     trap 'kill -9 "$stopped" 2>/dev/null || true' EXIT   # never leave a stopped process behind
