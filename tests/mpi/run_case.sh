@@ -80,6 +80,16 @@ hang_config() {
   printf '\n[workers]\nhang_after = 10\nhang_floor = 2\n' >>hang.toml
 }
 
+# the undisturbed run a hang case must equal: 600 generations, 6 s on an idle
+# 2-core machine, so that the 2 s limit falls within the run (a silence the
+# run outlasts is only seen as it stops)
+hang_reference() {
+  hang_config
+  "$SPRINGBOK_EXE" evolve --config hang.toml --generations 600 --threads 1 --summary reference.json \
+    --out reference.h5 >reference.log
+  inspect_hung reference.h5 0
+}
+
 # inspect_hung FILE WORKERS: FILE's run counts WORKERS silent workers and at
 # least one request copied from them; its inspect --json without them (and
 # without what differs between files) goes to FILE.inspect.json
@@ -519,16 +529,12 @@ echo "$@" >>%s/scontrol.calls
     ;;
 
   worker_hangs)
-    # rank 2 never returns from its 3rd request: past its time limit (2 s;
-    # the run's 600 generations last 6 s on an idle 2-core machine, and a
-    # silence the run outlasts is only seen as it stops) the master reports it, hands what it holds to
+    # rank 2 never returns from its 3rd request: past its time limit the
+    # master reports it, hands what it holds to
     # rank 1, and the run ends as an undisturbed one; rank 2 never answers the
     # stop either, so once the run file is complete the master ends the job
     # with MPI_Abort
-    hang_config
-    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 600 --threads 1 --summary reference.json \
-      --out reference.h5 >reference.log
-    inspect_hung reference.h5 0
+    hang_reference
     start=$SECONDS
     set +e
     SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=hang-on-rank:2:3 \
@@ -551,10 +557,7 @@ echo "$@" >>%s/scontrol.calls
   worker_stopped)
     # SIGSTOP to rank 2 mid-run, of three ranks: one worker is left, and the
     # run goes on with it to the end an undisturbed run reaches
-    hang_config
-    "$SPRINGBOK_EXE" evolve --config hang.toml --generations 600 --threads 1 --summary reference.json \
-      --out reference.h5 >reference.log
-    inspect_hung reference.h5 0
+    hang_reference
     start=$SECONDS
     ranks 3 evolve --config hang.toml --generations 600 --out run.h5 --summary s.json >log 2>err &
     launcher=$!
