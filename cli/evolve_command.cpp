@@ -130,8 +130,13 @@ void check_outputs(const EvolveOptions& o) {
       check_not_in_use("--resume", history_file_of(run));
     } else if (!run.empty()) {
       check_output_path({"--out", run, kRunFormat}, o.force);
-      // a history is read through its run file: without one it is left from a run removed
-      check_output_path({"--out", history_file_of(run), kRunHistoryFormat}, o.force || !fs::exists(run));
+      // a history is read through its run file: without one it is left from a
+      // run removed, or killed before its first checkpoint (torn, maybe), and
+      // is replaced unless a run still writes it
+      if (fs::exists(run))
+        check_output_path({"--out", history_file_of(run), kRunHistoryFormat}, o.force);
+      else
+        check_not_in_use("--out", history_file_of(run));
     }
     check_output_path({"--summary", o.summary});
     check_output_path({"--champion-scene", o.champion_scene});

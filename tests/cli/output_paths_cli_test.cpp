@@ -82,6 +82,11 @@ TEST(OutputPaths, ARunIsReplacedOnlyWithForce) {
   EXPECT_NE(read(run), before);
   // a resumed run goes on writing its own file: no --force needed
   EXPECT_EQ(springbok("evolve --resume " + run + " --generations 2").exit_code, 0);
+  // a history without its run file (killed before its first checkpoint, torn) is replaced
+  fs::remove(run);
+  std::ofstream(dir / "run.history.h5") << "torn";
+  const Outcome again = springbok(evolve + " --generations 1");
+  EXPECT_EQ(again.exit_code, 0) << again.err;
   fs::remove_all(dir);
 }
 
