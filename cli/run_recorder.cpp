@@ -75,7 +75,8 @@ void RunRecorder::on_generation(const GenerationReport& report, const Archipelag
   const std::uintmax_t history_before = size_of(history_.path());
   check_room(path_, history_growth_ + (checkpoint ? size_of(path_) : 0), checkpoints_);
   history_.append(report, last_record_s_);
-  history_growth_ = std::max(history_growth_, size_of(history_.path()) - std::min(history_before, size_of(history_.path())));
+  const std::uintmax_t history_after = size_of(history_.path());
+  history_growth_ = std::max(history_growth_, history_after - std::min(history_before, history_after));
   record_.archipelago = archipelago.state();
   record_.history = history_.length();
   if (checkpoint) write(false);

@@ -259,6 +259,13 @@ std::size_t node_count(const PrimitiveParams& params) {
          static_cast<std::size_t>(cells[2] + 1);
 }
 
+// the springs add_cube, add_lattice and add_tetrahedron make (core/primitives.hpp)
+double spring_count(const PrimitiveParams& params) {
+  if (std::holds_alternative<CubeParams>(params)) return 28;
+  if (std::holds_alternative<TetrahedronParams>(params)) return 6;
+  return lattice_springs(std::get<LatticeParams>(params).cells);
+}
+
 template <class Read>
 void collect(const Errors& err, const toml::table& root, std::string_view name,
              std::initializer_list<std::string_view> keys, Read read, std::vector<Primitive>& out) {
@@ -321,8 +328,7 @@ void check_memory(const Errors& err, const toml::table& root, const std::vector<
   const Primitive* largest = &primitives.front();
   for (const Primitive& p : primitives) {
     if (p.node_count > largest->node_count) largest = &p;
-    if (const auto* lattice = std::get_if<LatticeParams>(&p.params)) springs += lattice_springs(lattice->cells);
-    else springs += std::holds_alternative<CubeParams>(p.params) ? 28 : 6;
+    springs += spring_count(p.params);
   }
   const double needed = simulation_bytes(static_cast<double>(masses), springs);
   if (needed <= available) return;
