@@ -1,7 +1,6 @@
 #include "cli/output_paths.hpp"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,6 +9,7 @@
 #include <optional>
 
 #include "io/file_format.hpp"
+#include "io/run_lock.hpp"
 
 namespace springbok {
 
@@ -74,11 +74,7 @@ void make_output_folder(const char* option, const std::string& folder) {
 }
 
 void check_not_in_use(const char* option, const std::string& path) {
-  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return;   // missing: nobody has it open
-  const bool locked = flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
-  close(fd);            // releases the probe's lock, if it took one
-  if (locked)
+  if (file_in_use(path))
     throw OutputPathError(std::string(option) + ": " + path +
                           " is open in another process (a run writing it, or a program reading it); "
                           "wait for it or close it");

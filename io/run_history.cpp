@@ -173,6 +173,7 @@ std::string history_file_of(const std::string& run_file) {
 HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, IslandRange range,
                                     const char* fitness_units) {
   const std::uint32_t islands = range.size();
+  RunLock lock = RunLock::take(path);   // before the truncation below
   QuietErrors quiet;
   // the library's oldest format that holds these tables: the newer ones mark
   // a file open for writing in it, and a writer killed mid-append would leave
@@ -185,11 +186,12 @@ HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, Isla
   create_tables(file.get(), islands, fitness_units, path);
   if (!file.reset()) fail(path, "cannot close the run history");
   sync_to_disk(path, path);
-  return HistoryWriter(std::move(path), range, {});
+  return HistoryWriter(std::move(path), std::move(lock), range, {});
 }
 
 HistoryWriter HistoryWriter::reopen(std::string path, std::uint64_t run_id, IslandRange islands,
                                     HistoryLength keep) {
+  RunLock lock = RunLock::take(path);
   QuietErrors quiet;
   Hid file = open_history(path, H5F_ACC_RDWR);
   check_identity(file.get(), run_id, path);
@@ -198,7 +200,7 @@ HistoryWriter HistoryWriter::reopen(std::string path, std::uint64_t run_id, Isla
                  [&](hid_t group, const char*, const char* name, std::uint64_t rows) { cut_rows(group, name, rows, path); });
   if (!file.reset()) fail(path, "cannot close the run history");
   sync_to_disk(path, path);
-  return HistoryWriter(std::move(path), islands, keep);
+  return HistoryWriter(std::move(path), std::move(lock), islands, keep);
 }
 
 namespace {

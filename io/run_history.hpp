@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "evolution/archipelago.hpp"
+#include "io/run_lock.hpp"
 
 namespace springbok {
 
@@ -29,7 +30,8 @@ std::string history_file_of(const std::string& run_file);
 class HistoryWriter {
  public:
   // A new, empty history at `path` (replacing any) for the run `run_id`
-  // (RunRecord::run_id) of `islands` (all, or a split run's group).
+  // (RunRecord::run_id) of `islands` (all, or a split run's group). Both
+  // throw RunFileError, before any write, when another process writes `path`.
   static HistoryWriter create(std::string path, std::uint64_t run_id, IslandRange islands,
                               const char* fitness_units);
   // The history at `path`, cut back to `keep`. Throws RunFileError when it is
@@ -46,10 +48,12 @@ class HistoryWriter {
   const HistoryLength& length() const { return length_; }
 
  private:
-  HistoryWriter(std::string path, IslandRange islands, HistoryLength length)
-      : path_(std::move(path)), islands_(islands), length_(length) {}
+  HistoryWriter(std::string path, RunLock lock, IslandRange islands, HistoryLength length)
+      : path_(std::move(path)), lock_(std::move(lock)), islands_(islands), length_(length) {}
 
   std::string path_;
+  RunLock lock_;   // held while this writer lives: no other process writes the run
+
   IslandRange islands_;
   HistoryLength length_;
 };

@@ -6,11 +6,16 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/mount.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <chrono>
+#include <csignal>
 #include <fstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -144,6 +149,47 @@ TEST(OutputPaths, ARunAnotherProcessHasOpenIsNotResumed) {
   EXPECT_EQ(read(run), before);
   close(fd);
   EXPECT_EQ(springbok("evolve --resume " + run + " --generations 2").exit_code, 0);
+  fs::remove_all(dir);
+}
+
+// `springbok ARGS` in a process of its own, without a shell, its output
+// discarded; the caller waits for it.
+pid_t start_springbok(const std::vector<std::string>& args) {
+  const pid_t child = fork();
+  if (child == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    std::vector<char*> argv{const_cast<char*>(SPRINGBOK_EXE)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(SPRINGBOK_EXE, argv.data());
+    _exit(127);
+  }
+  return child;
+}
+
+// A second evolve on the files of a run still going, told to replace it or to
+// continue it, is refused before it writes a byte; once the first has ended,
+// the run resumes.
+TEST(OutputPaths, ARunStillGoingIsNeitherReplacedNorResumedByAnother) {
+  const fs::path dir = folder("still_going");
+  const std::string run = (dir / "run.h5").string();
+  const pid_t first = start_springbok({"evolve", "--config", tiny_config(), "--generations", "1000000", "--out", run});
+  // the run file appears at the first checkpoint, after the history (and its lock)
+  for (int i = 0; i < 600 && !fs::exists(run); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(run)) << "the first run wrote no checkpoint in 30 s";
+  const std::string in_use = (dir / "run.history.h5").string() + " is open in another process";
+  expect_refused_early(springbok("evolve --config " + tiny_config() + " --generations 2 --force --out " + run),
+                       "--out: " + in_use);
+  expect_refused_early(springbok("evolve --resume " + run + " --generations 2"), "--resume: " + in_use);
+  int status = 0;
+  ASSERT_EQ(waitpid(first, &status, WNOHANG), 0) << "the first run ended early";
+  kill(first, SIGTERM);   // it stops at its next generation, checkpointed
+  ASSERT_EQ(waitpid(first, &status, 0), first);
+  // stopped, the run is not complete: resumed with a budget it has met, it ends at once
+  const Outcome resumed = springbok("evolve --resume " + run + " --generations 1");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   fs::remove_all(dir);
 }
 

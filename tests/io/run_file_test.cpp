@@ -14,6 +14,7 @@
 #include "core/build_info.hpp"
 #include "io/hdf5_helpers.hpp"
 #include "io/run_file.hpp"
+#include "io/run_lock.hpp"
 #include "proto/codec.hpp"
 #include "../root_attribute.hpp"
 
@@ -365,6 +366,35 @@ TEST(RunHistory, AGenomeSizePastTheCheckpointsBytesIsRefusedBeforeItIsAllocated)
               std::string::npos)
         << e.what();
   }
+}
+
+// A history being written is locked for as long as its writer lives: a second
+// writer (another process, or another description in this one) is refused
+// before it truncates a byte, and the probe the CLI asks sees it.
+TEST(RunHistory, ASecondWriterIsRefusedWhileTheFirstLives) {
+  const std::string path = temp("locked.history.h5").string();
+  const IslandRange islands{0, 2};
+  {
+    const HistoryWriter first = HistoryWriter::create(path, 7, islands, "m");
+    EXPECT_TRUE(file_in_use(path));
+    const auto size = fs::file_size(path);
+    for (const bool reopen : {false, true}) {
+      try {
+        if (reopen)
+          HistoryWriter::reopen(path, 7, islands, {});
+        else
+          HistoryWriter::create(path, 7, islands, "m");
+        ADD_FAILURE() << "a second writer was let in (reopen " << reopen << ")";
+      } catch (const RunFileError& e) {
+        EXPECT_NE(std::string(e.what()).find(path + ": another process is writing this run"), std::string::npos)
+            << e.what();
+      }
+      EXPECT_EQ(fs::file_size(path), size);
+    }
+  }
+  EXPECT_FALSE(file_in_use(path));
+  EXPECT_NO_THROW(HistoryWriter::reopen(path, 7, islands, {}));
+  fs::remove(path);
 }
 
 }  // namespace
