@@ -72,7 +72,8 @@ std::string RunLedger::after_step(const State&, const StepScratch& s) {
   // the state the step started from, unless a frame closed it already
   if (start_.t > last_.t) {
     if (!start_.springs_measured) {
-      assert(s.spring_ledger_time == start_.t);
+      // a model without springs has no spring terms, and no pass measures them
+      assert(s.spring_ledger_time == start_.t || model_.n_springs == 0);
       start_.springs = spring_ledger(s);
     }
     if (!start_.masses_measured) {

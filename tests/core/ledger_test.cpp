@@ -133,5 +133,31 @@ TEST(Ledger, MomentumIsMeasuredOnlyWhereItIsConserved) {
   EXPECT_TRUE(std::isnan(run(build_model(grounded), sg, {}).momentum_drift));
 }
 
+// Masses without a spring between them have no spring terms, and their own
+// are measured all the same: the ledger starts from the state's energy, ends
+// at it, and balances in damped free fall (drift of order g dt t / z) with
+// the damping's work counted once.
+TEST(Ledger, AModelWithoutSpringsIsMeasuredToo) {
+  for (const Integrator integrator : testing::kAllIntegrators) {
+    SCOPED_TRACE(integrator_name(integrator));
+    ModelSpec spec;
+    spec.sim.integrator = integrator;
+    spec.sim.duration = 0.05;
+    spec.ground.enabled = false;
+    spec.sim.damping = 0.999;
+    for (const double z : {1.0, 2.0, 3.0}) spec.masses.push_back({0.1, {0.0, 0.0, z}, {0.5, 0.0, 0.0}});
+    const Model model = build_model(spec);
+    State state = initial_state(spec);
+    const double start = energy_terms(model, state).total();
+    RunOptions o;
+    const RunResult r = run(model, state, o);
+    ASSERT_EQ(r.status, RunStatus::ok) << r.cause;
+    EXPECT_EQ(bits(r.energy.initial), bits(start));
+    EXPECT_EQ(bits(r.energy.final), bits(energy_terms(model, state).total()));
+    EXPECT_GT(r.energy.dissipated, 0.0);
+    EXPECT_LT(r.energy.max_rel_drift, 1e-4);
+  }
+}
+
 }  // namespace
 }  // namespace springbok
