@@ -105,13 +105,16 @@ fi
 
 # baseline: every test the selected mutants run passes unmutated
 all_targets=$(printf '%s\n' "${targets[@]}" | tr ' ' '\n' | sort -u | tr '\n' ' ')
-all_regex=$(printf '(%s)|' "${regexes[@]}")
-all_regex=${all_regex%|}
 # shellcheck disable=SC2086
 build_targets "$logs/baseline.build.log" $all_targets ||
   { echo "baseline build failed: $logs/baseline.build.log" >&2; exit 1; }
-run_tests "$logs/baseline.test.log" "$all_regex" ||
-  { echo "baseline tests fail unmutated: $logs/baseline.test.log" >&2; exit 1; }
+# each regex apart: CMake's regular expressions allow only a few groups
+n=0
+while IFS= read -r regex; do
+  n=$((n + 1))
+  run_tests "$logs/baseline.test.$n.log" "$regex" ||
+    { echo "baseline tests fail unmutated: $logs/baseline.test.$n.log" >&2; exit 1; }
+done < <(printf '%s\n' "${regexes[@]}" | sort -u)
 rm -rf "$clean"
 cp -a "$build" "$clean"
 echo "baseline: $all_targets pass unmutated ($((SECONDS - start)) s)"
