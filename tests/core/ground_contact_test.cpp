@@ -115,6 +115,40 @@ TEST(Friction, RestingCubeStaysPut) {
   EXPECT_LT(rest.result.displacement, 1e-12);
 }
 
+// One mass resting at its penalty depth, pulled sideways by gravity tilted
+// along x: horizontal force m gx, normal load m g, no springs to blur either.
+ModelSpec tilted_block(double gx, double duration, Integrator integrator) {
+  ModelSpec spec;
+  spec.sim.gravity = {gx, 0.0, -g};
+  spec.sim.duration = duration;
+  spec.sim.integrator = integrator;
+  spec.ground.enabled = true;
+  MassSpec block;
+  block.mass = 0.1;
+  block.position = {0.0, 0.0, -block.mass * g / ground_k};  // where the ground carries its weight
+  spec.masses = {block};
+  return spec;
+}
+
+TEST(Friction, ABlockHeldWithinTheStaticConeSlidesBeyondItAtTheKineticRate) {
+  // the default coefficients: mu_s = 1 holds a pull of 0.9 m g that mu_k = 0.8
+  // alone would not; a pull of 1.1 m g breaks loose and accelerates at
+  // gx - mu_k g, as a rigid block does
+  const double mu_s = 1.0, mu_k = 0.8, duration = 0.5;
+  for (const Integrator integrator : testing::kAllIntegrators) {
+    SCOPED_TRACE(integrator_name(integrator));
+    const auto held = testing::simulate(tilted_block(0.9 * mu_s * g, duration, integrator));
+    ASSERT_EQ(held.result.status, RunStatus::ok) << held.result.cause;
+    EXPECT_EQ(held.state.x[0], 0.0);
+    EXPECT_EQ(held.state.vx[0], 0.0);
+    const double gx = 1.1 * mu_s * g, a = gx - mu_k * g;
+    const auto slid = testing::simulate(tilted_block(gx, duration, integrator));
+    ASSERT_EQ(slid.result.status, RunStatus::ok) << slid.result.cause;
+    EXPECT_NEAR(slid.state.vx[0], a * duration, 2e-3 * a * duration);
+    EXPECT_NEAR(slid.state.x[0], 0.5 * a * duration * duration, 2e-3 * 0.5 * a * duration * duration);
+  }
+}
+
 ModelSpec breathing_cube(double duration, Integrator integrator) {
   ModelSpec spec = testing::notes_cube(0.0, duration);
   spec.sim.damping = 0.999;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "evolution/config.hpp"
+#include "evolution/cell_operators.hpp"
 #include "evolution/gait_space.hpp"
 #include "evolution/genome_space.hpp"
 #include "fixtures.hpp"
@@ -191,6 +192,49 @@ TEST(GaitMutation, RateZeroChangesExactlyOneGene) {
     int changed = 0;
     for (std::size_t w = 0; w < before.size(); ++w) changed += before[w] != after[w];
     EXPECT_EQ(changed, 1) << i;
+  }
+}
+
+TEST(GaitMutation, RateOneChangesEverySpringGene) {
+  EvolutionConfig c = default_config();
+  c.genome.kind = GenomeKind::gait;
+  const auto s = make_genome_space(c.genome, c.body, c.physics);
+  for (std::uint32_t i = 0; i < 20; ++i) {
+    Rng init({7, 0, 0, i, Stream::initial}), rng({7, 0, 1, i, Stream::mutation});
+    Genome g = s->random(init);
+    const GaitGenome before = std::get<GaitGenome>(g);
+    s->mutate(g, 1.0, rng);
+    const GaitGenome& after = std::get<GaitGenome>(g);
+    for (std::size_t k = 0; k < before.k.size(); ++k) {
+      EXPECT_NE(after.k[k], before.k[k]) << i << ": spring " << k;
+      EXPECT_NE(after.b[k], before.b[k]) << i << ": spring " << k;
+      EXPECT_NE(after.c[k], before.c[k]) << i << ": spring " << k;
+    }
+  }
+}
+
+TEST(PlaneCrossover, TheChildIsASlabOfEachParent) {
+  // parents that differ in every cell: the child takes cells [0, cut) along one
+  // axis from a and the rest from b, 1 <= cut < n, so both always contribute
+  const std::array<int, 3> dims{3, 2, 4};
+  const std::vector<std::int32_t> a(24, 1), b(24, 2);
+  for (std::uint32_t i = 0; i < 300; ++i) {
+    Rng rng({5, 0, 0, i, Stream::crossover});
+    const std::vector<std::int32_t> child = plane_crossover(a, b, dims, rng);
+    bool slab = false;
+    for (int axis = 0; axis < 3 && !slab; ++axis)
+      for (int cut = 1; cut < dims[axis] && !slab; ++cut) {
+        bool matches = true;
+        for (int k = 0; k < dims[2]; ++k)
+          for (int j = 0; j < dims[1]; ++j)
+            for (int x = 0; x < dims[0]; ++x) {
+              const int coordinate = axis == 0 ? x : axis == 1 ? j : k;
+              const std::size_t c = (static_cast<std::size_t>(k) * dims[1] + j) * dims[0] + x;
+              matches = matches && child[c] == (coordinate < cut ? 1 : 2);
+            }
+        slab = matches;
+      }
+    EXPECT_TRUE(slab) << "draw " << i << ": not a cut of a into b with both sides non-empty";
   }
 }
 
