@@ -160,6 +160,8 @@ Prepared prepare(const EvolveOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw BadInput(e.what());
   }
+  // before a file is read: a run another process is writing is locked
+  check_outputs(o);
   if (!o.resume.empty()) {
     if (!o.config.empty()) throw BadInput("give --config or --resume, not both: a run resumes with its own config");
     try {
@@ -187,7 +189,6 @@ Prepared prepare(const EvolveOptions& o) {
     p.record.run_id = proto::config_hash(p.record.config);
   }
   apply_group(o, p.record, p.resuming);
-  check_outputs(o);
   p.space = make_genome_space(p.record.config.genome, p.record.config.body, p.record.config.physics);
   return p;
 }

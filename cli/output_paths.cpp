@@ -60,8 +60,9 @@ void check_output_path(const OutputPath& o, bool force) {
   check_writable(o, folder);
   if (!fs::exists(status)) return;
   if (!fs::is_regular_file(status)) refuse(o, "is not a regular file");
-  check_replacing(o, force);
+  // first: reading the format of a file a run is writing finds it locked
   check_not_in_use(o.option, o.path);
+  check_replacing(o, force);
 }
 
 void make_output_folder(const char* option, const std::string& folder) {
