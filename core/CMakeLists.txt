@@ -28,6 +28,44 @@ add_library(springbok_core
   scene_writer.cpp
   build_info.cpp
 )
+# A sanitizer build checks the code that runs: compiling SIMD targets the
+# machine cannot run (minutes for AVX-512 under ASan + UBSan) checks nothing.
+option(SPRINGBOK_SIMD_THIS_CPU_ONLY "Compile only the SIMD targets this machine's CPU runs" OFF)
+if(SPRINGBOK_SIMD_THIS_CPU_ONLY AND EXISTS /proc/cpuinfo AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  file(STRINGS /proc/cpuinfo _springbok_flags REGEX "^flags" LIMIT_COUNT 1)
+  set(_springbok_unrunnable "")
+  # the CPU features Highway's targets need (hwy/targets.cc)
+  foreach(_pair "HWY_AVX3:avx512f avx512vl avx512dq avx512bw" "HWY_AVX2:avx2 fma bmi2 f16c"
+                "HWY_SSE4:sse4_2 pclmulqdq aes")
+    string(REPLACE ":" ";" _pair "${_pair}")
+    list(GET _pair 0 _target)
+    list(GET _pair 1 _needs)
+    string(REPLACE " " ";" _needs "${_needs}")
+    foreach(_flag IN LISTS _needs)
+      if(NOT " ${_springbok_flags} " MATCHES " ${_flag} ")
+        list(APPEND _springbok_unrunnable ${_target})
+        break()
+      endif()
+    endforeach()
+  endforeach()
+  if(_springbok_unrunnable)
+    message(STATUS "SIMD targets this CPU cannot run, not compiled: ${_springbok_unrunnable}")
+    list(JOIN _springbok_unrunnable "|" _springbok_unrunnable)
+    set_source_files_properties(lane_kernel.cpp PROPERTIES
+      COMPILE_DEFINITIONS "SPRINGBOK_UNRUNNABLE_SIMD=(${_springbok_unrunnable})")
+  endif()
+endif()
+
+# In the ASan + UBSan build of the tests and fuzzers (launch/asan_build.sh)
+# the step's inner loops, every step of every test, get AddressSanitizer
+# alone, at -O2: the SIMD physics, and implicit Euler's sparse solve (Eigen).
+# UBSan's checks and the fuzzers' coverage counters in them made the tests run
+# 15-30 times slower than a release build, and no fuzzer steps a model.
+if(SPRINGBOK_FUZZ)
+  set_property(SOURCE lane_kernel.cpp implicit_euler.cpp stiffness.cpp APPEND PROPERTY COMPILE_OPTIONS
+               -fno-sanitize=undefined -fno-sanitize=fuzzer-no-link -O2)
+endif()
+
 target_include_directories(springbok_core PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 

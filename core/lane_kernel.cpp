@@ -6,8 +6,14 @@
 // SSSE3 adds nothing to SSE4 for doubles; the SVE targets' sizeless vectors
 // cannot be held in the structs the physics is written with
 // (core/spring_law-inl.h), so aarch64 runs NEON.
+// SPRINGBOK_UNRUNNABLE_SIMD (CMake's SPRINGBOK_SIMD_THIS_CPU_ONLY) drops the
+// targets the build machine cannot run, for sanitizer builds.
+#ifndef SPRINGBOK_UNRUNNABLE_SIMD
+#define SPRINGBOK_UNRUNNABLE_SIMD 0
+#endif
 #ifndef HWY_DISABLED_TARGETS
-#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_SVE | HWY_SVE2 | HWY_SVE_256 | HWY_SVE2_128)
+#define HWY_DISABLED_TARGETS \
+  (HWY_SSSE3 | HWY_SVE | HWY_SVE2 | HWY_SVE_256 | HWY_SVE2_128 | SPRINGBOK_UNRUNNABLE_SIMD)
 #endif
 // every target the compiler can emit, the scalar reference included, even
 // when the build's own flags (-march=native) would make some of them redundant

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The whole test suite: install what is missing, build, run ctest; then the
 # simulator's bit-identity tests cross-built for 64-bit ARM, under QEMU; the
-# multi-threaded core tests under ThreadSanitizer; and a bounded run of every
-# fuzz target (docs/RELIABILITY.md).
+# multi-threaded core tests under ThreadSanitizer; a bounded run of every fuzz
+# target; and the unit, CLI and MPI tests again under AddressSanitizer and
+# UndefinedBehaviorSanitizer (docs/RELIABILITY.md).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/launch/install-deps.sh"
@@ -17,4 +18,6 @@ echo "== the multi-threaded core under ThreadSanitizer (launch/test_threads.sh)"
 bash "$root/launch/test_threads.sh" || status=$?
 echo "== every reader fuzzed for a few seconds (launch/test_fuzz.sh)"
 bash "$root/launch/test_fuzz.sh" || status=$?
+echo "== the tests under ASan + UBSan (launch/test_sanitizers.sh)"
+bash "$root/launch/test_sanitizers.sh" || status=$?
 exit "$status"

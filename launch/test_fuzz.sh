@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz/ with clang (AddressSanitizer and
-# UndefinedBehaviorSanitizer over all of springbok's code) into build-fuzz/,
-# then runs each over its seed corpus: FUZZ_SECONDS each (8 by default, about
+# UndefinedBehaviorSanitizer over all of springbok's code) into build-asan/
+# (launch/asan_build.sh), then runs each over its seed corpus: FUZZ_SECONDS each (8 by default, about
 # a minute in all), or FUZZ_RUNS inputs each when that is set (a longer
 # campaign); FUZZ_TARGETS picks some of them. Prints one line per target with
 # the inputs it ran, and fails when a target finds a crash, a leak, undefined
 # behaviour, a timeout or a broken invariant, naming the input that did it
-# (kept in build-fuzz/fuzz-run/<target>/findings/). The inputs a run adds go to
-# build-fuzz/fuzz-run/<target>/corpus/, never to the committed seeds.
+# (kept in build-asan/fuzz-run/<target>/findings/). The inputs a run adds go to
+# build-asan/fuzz-run/<target>/corpus/, never to the committed seeds.
 #
 # The HDF5 library is not instrumented, and mutated files crash or hang it
 # inside its own code (its global heap, its metadata cache): such a finding of
@@ -15,28 +15,13 @@
 # target goes on; only findings in springbok's code fail the run.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build="$root/build-fuzz"
+build="$root/build-asan"
 seconds=${FUZZ_SECONDS:-8}
 runs_each=${FUZZ_RUNS:-}
-jobs=${FUZZ_JOBS:-2}
 read -r -a targets <<<"${FUZZ_TARGETS:-scene config message genome run_file run_history migrant_file}"
 hdf5_targets=" run_file run_history migrant_file "
 
-"$root/launch/install-deps.sh"   # the project's own packages
-"$root/launch/install-deps.sh" clang libclang-rt-14-dev libomp-dev
-
-mkdir -p "$build"
-log="$build/build.log"
-echo "building the fuzz targets in $build (log: $log)" >&2
-# RelWithDebInfo without NDEBUG: the debug checks stay on while fuzzing
-if ! { cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-         -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
-         -DSPRINGBOK_FUZZ=ON -DSPRINGBOK_BUILD_TESTS=OFF &&
-       cmake --build "$build" -j"$jobs" --target springbok_fuzzers; } >"$log" 2>&1; then
-  tail -n 40 "$log" >&2
-  echo "building the fuzz targets failed (log: $log)" >&2
-  exit 1
-fi
+bash "$root/launch/asan_build.sh"   # the fuzz targets, and the tests beside them
 
 # True when the finding reported in `report` is the HDF5 library's own: the
 # first frame of its stack outside the sanitizers, libc, libstdc++ and

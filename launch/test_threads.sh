@@ -9,8 +9,9 @@
 # Why clang and not the GCC of the other builds: GCC's OpenMP runtime
 # (libgomp) is not built with TSan, so TSan does not see its barriers and
 # reports races that are not there, in race-free loops too (a plain
-# `omp parallel for` writing its own elements, read after the loop: reported
-# in 12 of 20 runs with g++ 12 -fsanitize=thread). Archer, which libomp loads,
+# `omp parallel for` writing its own elements, read after the loop,
+# tests/sanitizers/omp_race_free.cpp: reported in 20 of 20 runs with g++ 12
+# -fsanitize=thread; docs/RELIABILITY.md). Archer, which libomp loads,
 # tells TSan what OpenMP's barriers, tasks and locks order, so what is left to
 # report is the code's own races; libomp itself is left out of the checks
 # (ignore_noninstrumented_modules), as Archer asks.

@@ -9,6 +9,10 @@ work=$WORK_DIR/$case_name
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 local_sh=$src/launch/local.sh
 gait=$src/tests/mpi/tiny_gait.toml
+# a slower build (launch/test_sanitizers.sh) sets fewer: hang runs of fewer
+# generations last as long, and the resume path's code is the same at any kill
+hang_generations=${HANG_GENERATIONS:-600}
+master_kills=${MASTER_KILLS:-20}
 morphology=$src/tests/mpi/tiny_morphology.toml
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -85,7 +89,7 @@ hang_config() {
 # run outlasts is only seen as it stops)
 hang_reference() {
   hang_config
-  "$SPRINGBOK_EXE" evolve --config hang.toml --generations 600 --threads 1 --summary reference.json \
+  "$SPRINGBOK_EXE" evolve --config hang.toml --generations "$hang_generations" --threads 1 --summary reference.json \
     --out reference.h5 >reference.log
   inspect_hung reference.h5 0
 }
@@ -261,7 +265,7 @@ case $case_name in
     ;;
 
   kill_master_anywhere)
-    # SIGKILL to rank 0 of a two-rank run at 20 moments drawn from a seeded
+    # SIGKILL to rank 0 of a two-rank run at 20 (MASTER_KILLS) moments drawn from a seeded
     # generator over the run's length, and at 4 checkpoint writes (as
     # run.h5.tmp appears, and 1, 3 and 10 ms into it); every killed run is
     # resumed, every third one killed again in its first resume, until it is
@@ -274,16 +278,17 @@ case $case_name in
     echo "an uninterrupted run takes $length_ms ms"
     RANDOM=20261218   # the same moments every time
     mid_write=0
-    for i in $(seq 1 24); do
+    kills=$((master_kills + 4))
+    for i in $(seq 1 "$kills"); do
       rm -f run.h5 run.h5.* run.history.h5
-      if [ "$i" -le 20 ]; then
+      if [ "$i" -le "$master_kills" ]; then
         at=$((RANDOM * length_ms / 32768))
         kill_master_after "$at" "$i.first" --config "$gait" --generations "$generations" --out run.h5
         what="after $at ms"
       else
         delays=(0 0.001 0.003 0.010)
-        nth=$((3 + 5 * (i - 21)))
-        delay=${delays[$((i - 21))]}
+        nth=$((3 + 5 * (i - master_kills - 1)))
+        delay=${delays[$((i - master_kills - 1))]}
         kill_master_at_checkpoint "$nth" "$delay" "$i.first" --config "$gait" --generations "$generations" --out run.h5
         what="$delay s into checkpoint write $nth"
       fi
@@ -299,7 +304,7 @@ case $case_name in
       same whole.inspect.json "$i.inspect.json"
       echo "killed $what$again: complete after $resumes more run(s), the same as the uninterrupted run"
     done
-    echo "$mid_write of 24 kills left a checkpoint half written (run.h5.tmp) beside the intact one"
+    echo "$mid_write of $kills kills left a checkpoint half written (run.h5.tmp) beside the intact one"
     ;;
 
   signal_and_resume)
@@ -538,7 +543,7 @@ echo "$@" >>%s/scontrol.calls
     start=$SECONDS
     set +e
     SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=hang-on-rank:2:3 \
-      ranks 3 evolve --config hang.toml --generations 600 --out run.h5 --summary s.json >log 2>err
+      ranks 3 evolve --config hang.toml --generations "$hang_generations" --out run.h5 --summary s.json >log 2>err
     code=$?
     set -e
     echo "the job took $((SECONDS - start)) s, exit code $code"
@@ -559,9 +564,9 @@ echo "$@" >>%s/scontrol.calls
     # run goes on with it to the end an undisturbed run reaches
     hang_reference
     start=$SECONDS
-    ranks 3 evolve --config hang.toml --generations 600 --out run.h5 --summary s.json >log 2>err &
+    ranks 3 evolve --config hang.toml --generations "$hang_generations" --out run.h5 --summary s.json >log 2>err &
     launcher=$!
-    wait_for_line "^gen 3/600" log
+    wait_for_line "^gen 3/$hang_generations" log
     stopped=$(rank_pid "--out run.h5" 2) || fail "rank 2 not found"
     kill -STOP "$stopped"
     trap 'kill -9 "$stopped" 2>/dev/null || true' EXIT   # never leave a stopped process behind
