@@ -31,10 +31,10 @@ if(SPRINGBOK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SPRINGBOK_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  # the libraries get coverage and sanitizer checks; the fuzz targets alone
-  # link libFuzzer's main (tests/fuzz/CMakeLists.txt)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+  # every target gets the sanitizers' checks, the libraries the fuzz targets
+  # read with their coverage too (below); the fuzz targets alone link
+  # libFuzzer's main (tests/fuzz/CMakeLists.txt)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -84,6 +84,9 @@ add_subdirectory(study)
 add_subdirectory(cli)
 
 if(SPRINGBOK_FUZZ)
+  foreach(_fuzzed springbok_core springbok_proto springbok_evolution springbok_io)
+    target_compile_options(${_fuzzed} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
   add_subdirectory(tests/fuzz)
 endif()
 if(SPRINGBOK_BUILD_TESTS)

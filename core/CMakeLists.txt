@@ -57,12 +57,13 @@ if(SPRINGBOK_SIMD_THIS_CPU_ONLY AND EXISTS /proc/cpuinfo AND CMAKE_SYSTEM_PROCES
 endif()
 
 # In the ASan + UBSan build of the tests and fuzzers (launch/asan_build.sh)
-# the step's inner loops, every step of every test, get AddressSanitizer
-# alone, at -O2: the SIMD physics, and implicit Euler's sparse solve (Eigen).
-# UBSan's checks and the fuzzers' coverage counters in them made the tests run
-# 15-30 times slower than a release build, and no fuzzer steps a model.
+# the numerical kernels get AddressSanitizer alone, at -O2: the SIMD physics
+# (every step of every test), implicit Euler's sparse solve and the stability
+# limit's eigenvalues (Eigen). UBSan's checks and the fuzzers' coverage
+# counters in them made the tests run 15-30 times slower than a release build,
+# and a scene whose limit takes 35 ms there take 10 s in the scene fuzzer.
 if(SPRINGBOK_FUZZ)
-  set_property(SOURCE lane_kernel.cpp implicit_euler.cpp stiffness.cpp APPEND PROPERTY COMPILE_OPTIONS
+  set_property(SOURCE lane_kernel.cpp implicit_euler.cpp stiffness.cpp stability.cpp APPEND PROPERTY COMPILE_OPTIONS
                -fno-sanitize=undefined -fno-sanitize=fuzzer-no-link -O2)
 endif()
 

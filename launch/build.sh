@@ -14,15 +14,15 @@ failed() {
   exit 1
 }
 
-# "[ 45%] Building CXX object core/CMakeFiles/springbok_core.dir/lane_kernel.cpp.o"
-# -> "building  45%  core/lane_kernel.cpp"
+# "[45/225] Building CXX object core/CMakeFiles/springbok_core.dir/lane_kernel.cpp.o"
+# -> "building  20%  core/lane_kernel.cpp"
 show_progress() {
   local shown=-10 line percent file
   while IFS= read -r line; do
     printf '%s\n' "$line" >>"$log"
-    [[ $line =~ ^\[\ *([0-9]+)%\]\ Building\ [A-Z]+\ object\ (.*)\.o$ ]] || continue
-    percent=${BASH_REMATCH[1]}
-    file=$(sed -E 's#CMakeFiles/[^/]+\.dir/##' <<<"${BASH_REMATCH[2]}")
+    [[ $line =~ ^\[([0-9]+)/([0-9]+)\]\ Building\ [A-Z]+\ object\ (.*)\.o$ ]] || continue
+    percent=$((100 * BASH_REMATCH[1] / BASH_REMATCH[2]))
+    file=$(sed -E 's#CMakeFiles/[^/]+\.dir/##' <<<"${BASH_REMATCH[3]}")
     if [ -t 2 ]; then
       printf '\r\033[Kbuilding %3d%%  %s' "$percent" "$file" >&2
     elif [ "$percent" -ge $((shown + 10)) ]; then
@@ -36,7 +36,14 @@ show_progress() {
 
 start=$SECONDS
 echo "configuring springbok in $root/build (log: $log)" >&2
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" >"$log" 2>&1 || failed
+# Ninja: a library's users compile while it does (core/lane_kernel.cpp, every
+# SIMD target's physics, is the long pole). A folder configured by another
+# generator cannot be reconfigured by it: it is built anew.
+if [ -f "$root/build/CMakeCache.txt" ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' "$root/build/CMakeCache.txt"; then
+  echo "build/ was configured for another generator: building it anew" >&2
+  find "$root/build" -mindepth 1 -delete
+fi
+cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >"$log" 2>&1 || failed
 set +e
 cmake --build "$root/build" -j"$(nproc)" 2>&1 | show_progress
 status=${PIPESTATUS[0]}

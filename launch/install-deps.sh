@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake ninja-build pkg-config
   libopenmpi-dev openmpi-bin libeigen3-dev libcereal-dev libspdlog-dev libhdf5-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev libhwy-dev
 )

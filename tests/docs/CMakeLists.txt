@@ -3,13 +3,15 @@
 # says which commands are skipped and why). SPRINGBOK_DOC_COMMANDS=all in the
 # environment adds the slow ones (evolutions of minutes, benchmarks, the
 # aarch64 cross test): each command has its own timeout, and the test's
-# timeout leaves room for that set. Run alone: its commands take both cores,
-# render with Chromium and run ctest tests of this tree themselves.
+# timeout leaves room for that set. Its commands start MPI jobs, render with
+# Chromium and run this tree's viewer tests themselves: never beside the MPI
+# cases or the viewer tests. The longest test here: started first (COST), it
+# runs beside the unit tests, not after them.
 add_test(NAME doc_commands
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands_test.py
     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set_tests_properties(doc_commands PROPERTIES
-  LABELS docs SKIP_RETURN_CODE 77 TIMEOUT 5400 RUN_SERIAL TRUE)
+  LABELS docs SKIP_RETURN_CODE 77 TIMEOUT 5400 RESOURCE_LOCK "mpi;chromium" COST 1000)
 
 # docs/RELIABILITY.md's catalogue of bad input: each row's command exits as
 # the row says and prints what it says a user reads.

@@ -11,8 +11,10 @@ foreach(case determinism_gait determinism_morphology two_ranks three_ranks_resum
   set_tests_properties(mpi_${case} PROPERTIES
     LABELS mpi
     TIMEOUT 600
-    # two cores: distributed cases run one at a time, not beside each other
+    # two cores: distributed cases run one at a time, not beside each other;
+    # started before the unit tests (COST), which fill the other core meanwhile
     RESOURCE_LOCK mpi
+    COST 100
     ENVIRONMENT "SPRINGBOK_EXE=$<TARGET_FILE:springbok>;FAULT_RUNNER=$<TARGET_FILE:mpi_fault_runner>;SOURCE_DIR=${PROJECT_SOURCE_DIR};WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cases")
 endforeach()
 

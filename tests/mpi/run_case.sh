@@ -20,6 +20,19 @@ same() { cmp -s "$1" "$2" || { diff <(head -c 3000 "$1") <(head -c 3000 "$2") >&
 # a job must end by itself: a hang is a failure, not a wait
 ranks() { local n=$1; shift; timeout 120 "$local_sh" "$n" "$@"; }
 expect_in() { grep -q -- "$1" "$2" || { cat "$2" >&2; fail "'$1' not in $2"; }; }
+# aborted_job_ok CODE ERR: a job the master ended with MPI_Abort(0) exited
+# cleanly: 0, or Open MPI 4.1's mpirun crashing in its own PMIx teardown after
+# the abort (SIGSEGV in PMIx_server_finalize, its backtrace in ERR), once the
+# run was complete; what the run wrote is checked after either way
+aborted_job_ok() {
+  [ "$1" -eq 0 ] && return 0
+  if [ "$1" -eq 139 ] && grep -q "PMIx_server_finalize" "$2"; then
+    echo "mpirun crashed in PMIx_server_finalize after MPI_Abort (Open MPI's teardown, not the run's)"
+    return 0
+  fi
+  cat "$2" >&2
+  fail "exit code $1, not 0 (124: it hung)"
+}
 
 # stop_at_generation PID GEN SIG LOG CODE [TARGET]: once LOG shows generation
 # GEN, sends SIG to TARGET (default PID) and expects PID to exit with CODE
@@ -547,7 +560,7 @@ echo "$@" >>%s/scontrol.calls
     code=$?
     set -e
     echo "the job took $((SECONDS - start)) s, exit code $code"
-    [ "$code" -eq 0 ] || { cat err >&2; fail "exit code $code, not 0 (124: it hung)"; }
+    aborted_job_ok "$code" err
     expect_in "rank 2: planted hang" err
     expect_in "rank 2 is silent: it has held request .* past its limit of 2.0 s" err
     expect_in "rank 2 never answered: the run is complete; ending the job with MPI_Abort" err
@@ -573,7 +586,7 @@ echo "$@" >>%s/scontrol.calls
     code=0
     wait "$launcher" || code=$?
     echo "the job took $((SECONDS - start)) s, exit code $code"
-    [ "$code" -eq 0 ] || { cat err >&2; fail "exit code $code, not 0 (124: it hung)"; }
+    aborted_job_ok "$code" err
     expect_in "rank 2 is silent: it has held request" err
     expect_in "rank 2 never answered: the run is complete; ending the job with MPI_Abort" err
     same reference.json s.json
