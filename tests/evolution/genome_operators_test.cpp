@@ -179,10 +179,15 @@ TEST(GenomeCheck, CatchesBrokenGenomes) {
   EXPECT_NE(spheres->check(outside).find("centre z"), std::string::npos);
 }
 
-TEST(GaitMutation, RateZeroChangesExactlyOneGene) {
+// the default config's gait genomes
+std::unique_ptr<GenomeSpace> gait_space() {
   EvolutionConfig c = default_config();
   c.genome.kind = GenomeKind::gait;
-  const auto s = make_genome_space(c.genome, c.body, c.physics);
+  return make_genome_space(c.genome, c.body, c.physics);
+}
+
+TEST(GaitMutation, RateZeroChangesExactlyOneGene) {
+  const auto s = gait_space();
   for (std::uint32_t i = 0; i < 100; ++i) {
     Rng init({7, 0, 0, i, Stream::initial}), rng({7, 0, 1, i, Stream::mutation});
     Genome g = s->random(init);
@@ -196,9 +201,7 @@ TEST(GaitMutation, RateZeroChangesExactlyOneGene) {
 }
 
 TEST(GaitMutation, RateOneChangesEverySpringGene) {
-  EvolutionConfig c = default_config();
-  c.genome.kind = GenomeKind::gait;
-  const auto s = make_genome_space(c.genome, c.body, c.physics);
+  const auto s = gait_space();
   for (std::uint32_t i = 0; i < 20; ++i) {
     Rng init({7, 0, 0, i, Stream::initial}), rng({7, 0, 1, i, Stream::mutation});
     Genome g = s->random(init);
