@@ -24,12 +24,13 @@ hdf5_targets=" run_file run_history migrant_file "
 bash "$root/launch/asan_build.sh"   # the fuzz targets, and the tests beside them
 
 # True when the finding reported in `report` is the HDF5 library's own: the
-# first frame of its stack outside the sanitizers, libc, libstdc++ and
-# libFuzzer is in libhdf5, and no memory it names was allocated by springbok.
+# first frame of its stack outside the sanitizers (their allocators and the
+# libc string functions they intercept), libc, libstdc++ and libFuzzer is in
+# libhdf5, and no memory it names was allocated by springbok.
 hdf5s_own() {
   local report=$1 first
   first=$(grep -E '^ +#[0-9]+ ' "$report" |
-            grep -v -E '/libc\.so|libstdc\+\+|fuzzer::|__sanitizer|__asan|__interceptor|__ubsan| in (malloc|calloc|realloc|operator new)' |
+            grep -v -E '/libc\.so|libstdc\+\+|fuzzer::|__sanitizer|__asan|__interceptor|__ubsan| in (malloc|calloc|realloc|operator new|strn?dup|mem(cpy|move|set|cmp|chr)|str(n?len|n?cmp|n?cpy|n?cat|r?chr|str)) ' |
             head -n 1)
   [[ $first == *libhdf5* ]] || return 1
   ! sed -n '/allocated by thread/,/^$/p' "$report" | grep -q springbok
