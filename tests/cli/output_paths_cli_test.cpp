@@ -152,30 +152,13 @@ TEST(OutputPaths, ARunAnotherProcessHasOpenIsNotResumed) {
   fs::remove_all(dir);
 }
 
-// `springbok ARGS` in a process of its own, without a shell, its output
-// discarded; the caller waits for it.
-pid_t start_springbok(const std::vector<std::string>& args) {
-  const pid_t child = fork();
-  if (child == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    dup2(null, 2);
-    std::vector<char*> argv{const_cast<char*>(SPRINGBOK_EXE)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(SPRINGBOK_EXE, argv.data());
-    _exit(127);
-  }
-  return child;
-}
-
 // A second evolve on the files of a run still going, told to replace it or to
 // continue it, is refused before it writes a byte; once the first has ended,
 // the run resumes.
 TEST(OutputPaths, ARunStillGoingIsNeitherReplacedNorResumedByAnother) {
   const fs::path dir = folder("still_going");
   const std::string run = (dir / "run.h5").string();
-  const pid_t first = start_springbok({"evolve", "--config", tiny_config(), "--generations", "1000000", "--out", run});
+  const pid_t first = cli_test::start_springbok({"evolve", "--config", tiny_config(), "--generations", "1000000", "--out", run});
   // the run file appears at the first checkpoint, after the history (and its lock)
   for (int i = 0; i < 600 && !fs::exists(run); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_TRUE(fs::exists(run)) << "the first run wrote no checkpoint in 30 s";

@@ -2,6 +2,7 @@
 // and captures what it printed and how it exited.
 #pragma once
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <iterator>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -57,6 +59,24 @@ inline void expect_refused(const std::string& command,
     EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
     EXPECT_LT(o.err.size(), 200u) << o.err;
   }
+}
+
+// `springbok ARGS` in a process of its own, without a shell (so that a signal
+// sent to it reaches springbok itself), stdout and stderr to the files
+// named; the caller waits for it.
+inline pid_t start_springbok(const std::vector<std::string>& args, const std::string& out = "/dev/null",
+                             const std::string& err = "/dev/null") {
+  const pid_t child = fork();
+  if (child == 0) {
+    dup2(open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
+    dup2(open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
+    std::vector<char*> argv{const_cast<char*>(SPRINGBOK_EXE)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(SPRINGBOK_EXE, argv.data());
+    _exit(127);
+  }
+  return child;
 }
 
 // An empty folder of the test's own: TMPDIR/springbok_NAME, made anew.

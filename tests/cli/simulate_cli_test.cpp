@@ -131,16 +131,7 @@ TEST(SimulateCli, EnergyTheIntegratorMadeIsADivergence) {
 Outcome run_and_signal(const std::vector<std::string>& args, const fs::path& wait_for, int signal) {
   const fs::path out = fs::temp_directory_path() / ("springbok_signal_out_" + std::to_string(getpid()));
   const fs::path err = fs::temp_directory_path() / ("springbok_signal_err_" + std::to_string(getpid()));
-  const pid_t child = fork();
-  if (child == 0) {
-    dup2(open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
-    dup2(open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
-    std::vector<char*> argv{const_cast<char*>(SPRINGBOK_EXE)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(SPRINGBOK_EXE, argv.data());
-    _exit(127);
-  }
+  const pid_t child = cli_test::start_springbok(args, out.string(), err.string());
   for (int i = 0; i < 200 && !fs::exists(wait_for); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::seconds(1));
   kill(child, signal);
