@@ -61,7 +61,8 @@ endif()
 # (every step of every test), implicit Euler's sparse solve and the stability
 # limit's eigenvalues (Eigen). UBSan's checks and the fuzzers' coverage
 # counters in them made the tests run 15-30 times slower than a release build,
-# and a scene whose limit takes 35 ms there take 10 s in the scene fuzzer.
+# and a scene whose limit the release build finds in 35 ms took the scene
+# fuzzer 10 s.
 if(SPRINGBOK_FUZZ)
   set_property(SOURCE lane_kernel.cpp implicit_euler.cpp stiffness.cpp stability.cpp APPEND PROPERTY COMPILE_OPTIONS
                -fno-sanitize=undefined -fno-sanitize=fuzzer-no-link -O2)
