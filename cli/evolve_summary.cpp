@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "evolution/cppn.hpp"
+
 namespace springbok {
 
 namespace {
@@ -10,6 +12,26 @@ namespace {
 nlohmann::json fitness_value(const Fitness& f) { return f.valid ? nlohmann::json(f.value) : nlohmann::json(); }
 
 nlohmann::json table_json(const MaterialTable& t) { return {{"k", t.k}, {"b", t.b}, {"c", t.c}}; }
+
+// ids as strings: JSON readers hold numbers as doubles, exact to 2^53 only
+nlohmann::json cppn_nodes_json(const CppnGenome& g) {
+  nlohmann::json nodes = nlohmann::json::array();
+  for (std::size_t n = 0; n < g.node_id.size(); ++n)
+    nodes.push_back({{"id", std::to_string(g.node_id[n])},
+                     {"activation", name_of(static_cast<CppnActivation>(g.node_activation[n]))}});
+  return nodes;
+}
+
+nlohmann::json cppn_links_json(const CppnGenome& g) {
+  nlohmann::json links = nlohmann::json::array();
+  for (std::size_t l = 0; l < g.link_innovation.size(); ++l)
+    links.push_back({{"innovation", std::to_string(g.link_innovation[l])},
+                     {"from", std::to_string(g.link_from[l])},
+                     {"to", std::to_string(g.link_to[l])},
+                     {"weight", g.link_weight[l]},
+                     {"enabled", g.link_enabled[l] != 0}});
+  return links;
+}
 
 }  // namespace
 
@@ -39,10 +61,14 @@ nlohmann::json genome_json(const Genome& genome) {
         else if constexpr (std::is_same_v<G, VoxelGenome>)
           return {{"kind", kind(GenomeKind::morphology)}, {"encoding", encoding(MorphologyEncoding::direct)},
                   {"table", table_json(g.table)}, {"cells", g.cells}, {"omega", g.omega}};
-        else
+        else if constexpr (std::is_same_v<G, SphereGenome>)
           return {{"kind", kind(GenomeKind::morphology)}, {"encoding", encoding(MorphologyEncoding::spheres)},
                   {"table", table_json(g.table)},
                   {"x", g.x}, {"y", g.y}, {"z", g.z}, {"radius", g.radius}, {"material", g.material},
+                  {"omega", g.omega}};
+        else
+          return {{"kind", kind(GenomeKind::morphology)}, {"encoding", encoding(MorphologyEncoding::cppn)},
+                  {"table", table_json(g.table)}, {"nodes", cppn_nodes_json(g)}, {"links", cppn_links_json(g)},
                   {"omega", g.omega}};
       },
       genome);

@@ -12,6 +12,8 @@ add_library(springbok_evolution
   material_space.cpp
   voxel_space.cpp
   sphere_space.cpp
+  cppn.cpp
+  cppn_space.cpp
   genome_space.cpp
   fitness.cpp
   evaluator.cpp

@@ -110,6 +110,10 @@ Problem check_genome(const GenomeConfig& g) {
   for (int a = 0; a < 3; ++a)
     if (auto p = check_int("genome.grid", g.grid[a], 1, kMaxGridCells)) return p;
   if (g.encoding == MorphologyEncoding::direct) return check_real("genome.fill", g.fill, 0.0, 1.0, true);
+  if (g.encoding == MorphologyEncoding::cppn) {
+    if (auto p = check_range("genome.weight", g.weight, -1e3, 1e3)) return p;
+    return check_int("genome.hidden_nodes", g.hidden_nodes, 0, kMaxCppnHiddenNodes);
+  }
   if (auto p = check_int("genome.spheres", g.min_spheres, 1, 64)) return bad(p->field, "min " + p->problem);
   if (auto p = check_int("genome.spheres", g.max_spheres, g.min_spheres, 64))
     return bad(p->field, "max " + p->problem);

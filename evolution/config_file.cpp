@@ -132,7 +132,7 @@ void read_physics(const Errors& err, const toml::table& root, PhysicsConfig& p) 
 void read_genome(const Errors& err, const toml::table& root, GenomeConfig& g) {
   const TableReader t = top_level_table(err, root, "genome",
                                         {"kind", "k", "b", "c", "omega", "sigma", "materials", "evolve_table",
-                                         "encoding", "grid", "fill", "spheres", "radius"});
+                                         "encoding", "grid", "fill", "spheres", "radius", "weight", "hidden_nodes"});
   if (!t.present()) err.fail(kStartOfFile, "genome", "missing required table [genome] (it needs kind)");
   if (!t.has("kind")) err.fail(t.position(), "genome.kind", "missing required key (gait, materials or morphology)");
   g.kind = t.choice("kind", g.kind, "value", std::span<const NameTable<GenomeKind>>(kGenomeKindNames));
@@ -149,22 +149,31 @@ void read_genome(const Errors& err, const toml::table& root, GenomeConfig& g) {
   g.evolve_table = t.boolean("evolve_table", g.evolve_table);
 
   if (g.kind != GenomeKind::morphology) {
-    for (const auto key : {"encoding", "grid", "fill", "spheres", "radius"})
+    for (const auto key : {"encoding", "grid", "fill", "spheres", "radius", "weight", "hidden_nodes"})
       t.forbid(key, "used by kind \"morphology\" only (the body is [body] cells)");
     return;
   }
   g.encoding = t.choice("encoding", g.encoding, "value",
                         std::span<const NameTable<MorphologyEncoding>>(kMorphologyEncodingNames));
   g.grid = int3(t, "grid", g.grid);
-  if (g.encoding == MorphologyEncoding::direct) {
+  if (g.encoding != MorphologyEncoding::direct) t.forbid("fill", "used by encoding \"direct\" only");
+  if (g.encoding != MorphologyEncoding::spheres)
     for (const auto key : {"spheres", "radius"}) t.forbid(key, "used by encoding \"spheres\" only");
-    g.fill = t.number("fill", g.fill);
-  } else {
-    t.forbid("fill", "used by encoding \"direct\" only");
-    const auto [lo, hi] = int_pair(t, "spheres", {g.min_spheres, g.max_spheres});
-    g.min_spheres = lo;
-    g.max_spheres = hi;
-    g.radius = range(t, "radius", g.radius);
+  if (g.encoding != MorphologyEncoding::cppn)
+    for (const auto key : {"weight", "hidden_nodes"}) t.forbid(key, "used by encoding \"cppn\" only");
+  switch (g.encoding) {
+    case MorphologyEncoding::direct: g.fill = t.number("fill", g.fill); break;
+    case MorphologyEncoding::spheres: {
+      const auto [lo, hi] = int_pair(t, "spheres", {g.min_spheres, g.max_spheres});
+      g.min_spheres = lo;
+      g.max_spheres = hi;
+      g.radius = range(t, "radius", g.radius);
+      break;
+    }
+    case MorphologyEncoding::cppn:
+      g.weight = range(t, "weight", g.weight);
+      g.hidden_nodes = t.small_integer("hidden_nodes", g.hidden_nodes);
+      break;
   }
 }
 

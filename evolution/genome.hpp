@@ -56,6 +56,24 @@ struct SphereGenome {
   double omega = 2.0 * std::numbers::pi;     // [rad/s]
 };
 
-using Genome = std::variant<GaitGenome, MaterialGenome, VoxelGenome, SphereGenome>;
+// Morphology and control, CPPN: a small feed-forward network over a cell's
+// position (x, y, z, distance from the grid's centre, a bias input) whose
+// outputs say whether the cell is filled and with which material
+// (evolution/cppn.hpp). Nodes and links carry innovation numbers, so that two
+// genomes' networks align gene by gene in crossover.
+struct CppnGenome {
+  MaterialTable table;
+  // the nodes other than the inputs: the outputs first (ids in output order),
+  // then the hidden nodes
+  std::vector<std::uint64_t> node_id;
+  std::vector<std::int32_t> node_activation;   // a CppnActivation
+  // the links, each with the innovation number of its (from, to) pair
+  std::vector<std::uint64_t> link_innovation, link_from, link_to;
+  std::vector<double> link_weight;
+  std::vector<std::uint8_t> link_enabled;      // 0: disabled by a node inserted on it
+  double omega = 2.0 * std::numbers::pi;       // [rad/s]
+};
+
+using Genome = std::variant<GaitGenome, MaterialGenome, VoxelGenome, SphereGenome, CppnGenome>;
 
 }  // namespace springbok

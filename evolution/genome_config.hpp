@@ -28,11 +28,12 @@ constexpr std::string_view name_of(GenomeKind kind) { return name_in(kGenomeKind
 enum class MorphologyEncoding {
   direct,    // the cell array itself
   spheres,   // cells take the material of the spheres they lie in
+  cppn,      // a network over a cell's position says whether it is filled, and with what
 };
 
 // Each encoding's name in configs, summaries and genomes' JSON.
 inline constexpr NameTable<MorphologyEncoding> kMorphologyEncodingNames[] = {
-    {"direct", MorphologyEncoding::direct}, {"spheres", MorphologyEncoding::spheres}};
+    {"direct", MorphologyEncoding::direct}, {"spheres", MorphologyEncoding::spheres}, {"cppn", MorphologyEncoding::cppn}};
 
 constexpr std::string_view name_of(MorphologyEncoding encoding) { return name_in(kMorphologyEncodingNames, encoding); }
 
@@ -73,10 +74,13 @@ struct GenomeConfig {
   double fill = 0.5;               // direct: chance a random genome's cell is filled
   int min_spheres = 1, max_spheres = 8;
   Range radius{0.9, 2.5};          // [cells]
+  Range weight{-3.0, 3.0};         // cppn: a link's weight
+  int hidden_nodes = 16;           // cppn: hidden nodes at most
 };
 
-constexpr int kMaxGridCells = 6;          // per axis: a morphology grid of 6 x 6 x 6 at most
+constexpr int kMaxGridCells = 10;         // per axis: a morphology grid of 10 x 10 x 10 at most
 constexpr int kMaxBlockCells = 20;        // per axis: a gait or materials block of 20 x 20 x 20 at most
 constexpr int kMaxMaterials = 16;
+constexpr int kMaxCppnHiddenNodes = 64;
 
 }  // namespace springbok

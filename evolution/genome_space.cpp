@@ -1,6 +1,7 @@
 #include "evolution/genome_space.hpp"
 
 #include "core/primitives.hpp"
+#include "evolution/cppn_space.hpp"
 #include "evolution/gait_space.hpp"
 #include "evolution/material_space.hpp"
 #include "evolution/sphere_space.hpp"
@@ -32,9 +33,11 @@ std::unique_ptr<GenomeSpace> make_genome_space(const GenomeConfig& genome, const
     case GenomeKind::gait: return std::make_unique<GaitSpace>(gait_body(body), genome, physics);
     case GenomeKind::materials: return std::make_unique<MaterialSpace>(genome, body, physics);
     case GenomeKind::morphology:
-      if (genome.encoding == MorphologyEncoding::spheres)
-        return std::make_unique<SphereSpace>(genome, body, physics);
-      return std::make_unique<VoxelSpace>(genome, body, physics);
+      switch (genome.encoding) {
+        case MorphologyEncoding::direct: return std::make_unique<VoxelSpace>(genome, body, physics);
+        case MorphologyEncoding::spheres: return std::make_unique<SphereSpace>(genome, body, physics);
+        case MorphologyEncoding::cppn: return std::make_unique<CppnSpace>(genome, body, physics);
+      }
   }
   return nullptr;
 }

@@ -76,6 +76,12 @@ void serialize(Archive& ar, SphereGenome& g) {
 }
 
 template <class Archive>
+void serialize(Archive& ar, CppnGenome& g) {
+  ar(g.table, g.node_id, g.node_activation, g.link_innovation, g.link_from, g.link_to, g.link_weight,
+     g.link_enabled, g.omega);
+}
+
+template <class Archive>
 void serialize(Archive& ar, Fitness& f) {
   ar(f.valid, f.value, f.distance, f.body_length, f.cause);
 }
@@ -130,7 +136,7 @@ void serialize(Archive& ar, PhysicsConfig& p) {
 template <class Archive>
 void serialize(Archive& ar, GenomeConfig& g) {
   ar(g.kind, g.k, g.b, g.c, g.omega, g.sigma, g.materials, g.evolve_table, g.encoding, g.grid, g.fill,
-     g.min_spheres, g.max_spheres, g.radius);
+     g.min_spheres, g.max_spheres, g.radius, g.weight, g.hidden_nodes);
 }
 
 template <class Archive>

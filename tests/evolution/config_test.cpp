@@ -91,7 +91,7 @@ TEST(ConfigFile, ValidationPointsAtTheBadField) {
             "run.toml:6:11: algorithm.elitism: must be in [0, 3], got 4");
   EXPECT_NE(error_of("[genome]\nkind = \"gait\"\nb = [0.0, 1.5]\n").find("run.toml:3:5: genome.b: hi must be in"),
             std::string::npos);
-  EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\ngrid = [7, 2, 2]\n").find("genome.grid: must be in [1, 6], got 7"),
+  EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\ngrid = [11, 2, 2]\n").find("genome.grid: must be in [1, 10], got 11"),
             std::string::npos);
   EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\nencoding = \"spheres\"\nradius = [0.5, 2.0]\n").find("genome.radius"),
             std::string::npos);
@@ -121,10 +121,29 @@ TEST(ConfigFile, WorkersTableSetsTheHangRule) {
             "run.toml:4:1: workers.hang: unknown key (valid keys: hang_after, hang_floor)");
 }
 
+TEST(ConfigFile, CppnEncodingReadsItsKeys) {
+  const EvolutionConfig c = parse("[genome]\nkind = \"morphology\"\nencoding = \"cppn\"\ngrid = [10, 10, 10]\n"
+                                  "weight = [-2.0, 2.5]\nhidden_nodes = 8\n");
+  EXPECT_EQ(c.genome.encoding, MorphologyEncoding::cppn);
+  EXPECT_EQ(c.genome.grid, (std::array<int, 3>{10, 10, 10}));
+  EXPECT_EQ(c.genome.weight.lo, -2.0);
+  EXPECT_EQ(c.genome.weight.hi, 2.5);
+  EXPECT_EQ(c.genome.hidden_nodes, 8);
+}
+
 TEST(ConfigFile, KeysMustApplyToTheKind) {
   EXPECT_NE(error_of("[genome]\nkind = \"gait\"\ngrid = [2, 2, 2]\n").find("run.toml:3:8: genome.grid: used by kind \"morphology\" only"),
             std::string::npos);
   EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\nspheres = [1, 3]\n").find("genome.spheres: used by encoding \"spheres\" only"),
+            std::string::npos);
+  EXPECT_EQ(error_of("[genome]\nkind = \"morphology\"\nencoding = \"cppn\"\nfill = 0.5\n"),
+            "run.toml:4:8: genome.fill: used by encoding \"direct\" only");
+  EXPECT_EQ(error_of("[genome]\nkind = \"morphology\"\nweight = [-1.0, 1.0]\n"),
+            "run.toml:3:10: genome.weight: used by encoding \"cppn\" only");
+  EXPECT_EQ(error_of("[genome]\nkind = \"morphology\"\nencoding = \"spheres\"\nhidden_nodes = 4\n"),
+            "run.toml:4:16: genome.hidden_nodes: used by encoding \"cppn\" only");
+  EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\nencoding = \"cppn\"\nhidden_nodes = 65\n")
+                .find("genome.hidden_nodes: must be in [0, 64], got 65"),
             std::string::npos);
   EXPECT_NE(error_of("[genome]\nkind = \"materials\"\n").find("body.cells: missing required key"), std::string::npos);
   EXPECT_NE(error_of("[genome]\nkind = \"morphology\"\n[body]\ncells = [2, 2, 2]\n").find("body.cells"), std::string::npos);

@@ -28,6 +28,10 @@ inline void put(std::vector<std::uint64_t>& out, const std::vector<std::int32_t>
   out.push_back(v.size());
   for (auto x : v) out.push_back(static_cast<std::uint64_t>(static_cast<std::int64_t>(x)));
 }
+inline void put(std::vector<std::uint64_t>& out, const std::vector<std::uint64_t>& v) {
+  out.push_back(v.size());
+  out.insert(out.end(), v.begin(), v.end());
+}
 inline void put(std::vector<std::uint64_t>& out, const MaterialTable& t) {
   put(out, t.k);
   put(out, t.b);
@@ -50,6 +54,15 @@ inline std::vector<std::uint64_t> genome_bits(const Genome& genome) {
         } else if constexpr (std::is_same_v<G, VoxelGenome>) {
           put(out, g.table);
           put(out, g.cells);
+        } else if constexpr (std::is_same_v<G, CppnGenome>) {
+          put(out, g.table);
+          put(out, g.node_id);
+          put(out, g.node_activation);
+          put(out, g.link_innovation);
+          put(out, g.link_from);
+          put(out, g.link_to);
+          put(out, g.link_weight);
+          out.insert(out.end(), g.link_enabled.begin(), g.link_enabled.end());
         } else {
           put(out, g.table);
           put(out, g.x);

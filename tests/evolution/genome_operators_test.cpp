@@ -52,6 +52,15 @@ std::vector<Kind> kinds() {
   spheres.genome.min_spheres = 1;
   spheres.genome.max_spheres = 4;
   out.push_back({"spheres", spheres});
+
+  EvolutionConfig cppn = default_config();
+  cppn.genome.kind = GenomeKind::morphology;
+  cppn.genome.encoding = MorphologyEncoding::cppn;
+  cppn.genome.grid = {4, 3, 5};
+  cppn.genome.materials = 3;
+  cppn.genome.hidden_nodes = 6;   // chains of mutations reach the limit
+  cppn.genome.omega = {3.0, 9.0};
+  out.push_back({"cppn", cppn});
   return out;
 }
 
@@ -84,7 +93,10 @@ TEST_P(Operators, MutationKeepsGenomesValidAndChangesThem) {
         const auto before = test::genome_bits(g);
         s->mutate(g, rate, rng);
         ASSERT_EQ(s->check(g), "") << "rate " << rate << " genome " << i << " step " << step;
-        if (GetParam().name != "single_cell" && GetParam().name != "spheres") {
+        // a single cell has nothing else to be; a sphere added and one
+        // removed, or a cppn's structural gene with nothing to add, may
+        // leave the genome as it was
+        if (GetParam().name != "single_cell" && GetParam().name != "spheres" && GetParam().name != "cppn") {
           EXPECT_NE(test::genome_bits(g), before) << "rate " << rate << " genome " << i << " step " << step;
         }
       }

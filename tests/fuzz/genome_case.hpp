@@ -16,20 +16,25 @@ namespace springbok::fuzz {
 constexpr std::size_t kGenomeHeaderBytes = 5;
 
 // header[0]: 0 gait on a block, 1 materials on a block, 2 direct morphology,
-// 3 sphere morphology; header[1..3]: the block's or grid's cells along x, y,
+// 3 sphere morphology, 4 cppn morphology; header[1..3]: the block's or grid's cells along x, y,
 // z (1 to 3); header[4]: bits 0-1 materials - 1, bit 2 the table evolves,
 // bit 3 omega evolves
 inline EvolutionConfig genome_case_config(const std::uint8_t* header) {
   EvolutionConfig c = default_config();
   const std::array<int, 3> cells{1 + header[1] % 3, 1 + header[2] % 3, 1 + header[3] % 3};
-  switch (header[0] % 4) {
+  switch (header[0] % 5) {
     case 0: c.genome.kind = GenomeKind::gait; break;
     case 1: c.genome.kind = GenomeKind::materials; break;
     case 2: c.genome.kind = GenomeKind::morphology; break;
-    default:
+    case 3:
       c.genome.kind = GenomeKind::morphology;
       c.genome.encoding = MorphologyEncoding::spheres;
       c.genome.max_spheres = 4;
+      break;
+    default:
+      c.genome.kind = GenomeKind::morphology;
+      c.genome.encoding = MorphologyEncoding::cppn;
+      c.genome.hidden_nodes = 4;
       break;
   }
   if (c.genome.kind == GenomeKind::morphology)

@@ -186,13 +186,18 @@ void genomes() {
   } cases[] = {{"gait", 0, {1, 1, 1}, 0}, {"gait-omega", 0, {2, 1, 1}, 8},
                {"materials", 1, {2, 1, 1}, 1 | 4}, {"materials-fixed-table", 1, {1, 2, 1}, 3 | 8},
                {"direct", 2, {2, 2, 1}, 1 | 4}, {"direct-omega", 2, {3, 1, 2}, 2 | 4 | 8},
-               {"spheres", 3, {2, 2, 2}, 1 | 4}, {"spheres-omega", 3, {3, 3, 1}, 3 | 8}};
+               {"spheres", 3, {2, 2, 2}, 1 | 4}, {"spheres-omega", 3, {3, 3, 1}, 3 | 8},
+               {"cppn", 4, {3, 3, 3}, 1 | 4}, {"cppn-omega", 4, {2, 3, 2}, 3 | 8}};
   for (const auto& c : cases) {
     const std::string header = fuzz::genome_case_header(c.space, c.cells, c.flags);
     const EvolutionConfig config = fuzz::genome_case_config(reinterpret_cast<const std::uint8_t*>(header.data()));
     const auto space = make_genome_space(config.genome, config.body, config.physics);
     Rng rng({11, 0, 0, 0, Stream::initial});
-    seed("genome", c.name, header + proto::portable_bytes(space->random(rng)));
+    Genome genome = space->random(rng);
+    // a cppn with hidden nodes and links between them, as evolution grows them
+    if (c.space == 4)
+      for (int step = 0; step < 12; ++step) space->mutate(genome, 0.3, rng);
+    seed("genome", c.name, header + proto::portable_bytes(genome));
   }
 }
 

@@ -34,7 +34,16 @@ std::vector<Genome> one_genome_of_each_kind() {
   MaterialGenome materials{table, {0, 1, 1}, 6.1};
   VoxelGenome voxels{table, {0, 1, 2, 0, 0, 1, 2, 2}, 6.2};
   SphereGenome spheres{table, {0.5, 1.5}, {1.0, 2.0}, {0.25, 0.75}, {1.1, 2.2}, {1, 0}, 6.3};
-  return {gait, materials, voxels, spheres};
+  CppnGenome cppn{table,
+                  {5, 6, 7, 0x8000000000000123},
+                  {0, 4, 2, 1},
+                  {11, 12, 13},
+                  {0, 4, 0x8000000000000123},
+                  {5, 0x8000000000000123, 7},
+                  {-1.5, 0.25, 2.75},
+                  {1, 0, 1},
+                  6.4};
+  return {gait, materials, voxels, spheres, cppn};
 }
 
 // every field set away from its default
@@ -68,6 +77,8 @@ EvolutionConfig unusual_config() {
   c.genome.min_spheres = 2;
   c.genome.max_spheres = 6;
   c.genome.radius = {0.8, 2.0};
+  c.genome.weight = {-2.5, 1.5};
+  c.genome.hidden_nodes = 9;
   c.body.scene = "body.toml";
   c.body.scene_body = test::cube_body();
   c.body.scene_body.masses[3].fixed = true;
@@ -120,6 +131,7 @@ void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
   same_range(a.genome.c, b.genome.c, "genome.c");
   same_range(a.genome.omega, b.genome.omega, "genome.omega");
   same_range(a.genome.radius, b.genome.radius, "genome.radius");
+  same_range(a.genome.weight, b.genome.weight, "genome.weight");
   EXPECT_EQ(a.genome.sigma, b.genome.sigma);
   EXPECT_EQ(a.genome.materials, b.genome.materials);
   EXPECT_EQ(a.genome.evolve_table, b.genome.evolve_table);
@@ -128,6 +140,7 @@ void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
   EXPECT_EQ(a.genome.fill, b.genome.fill);
   EXPECT_EQ(a.genome.min_spheres, b.genome.min_spheres);
   EXPECT_EQ(a.genome.max_spheres, b.genome.max_spheres);
+  EXPECT_EQ(a.genome.hidden_nodes, b.genome.hidden_nodes);
   EXPECT_EQ(a.body.scene, b.body.scene);
   EXPECT_EQ(spec_bits(a.body.scene_body), spec_bits(b.body.scene_body));
   ASSERT_EQ(a.body.scene_body.masses.size(), b.body.scene_body.masses.size());
