@@ -15,6 +15,7 @@ add_library(springbok_evolution
   cppn.cpp
   cppn_space.cpp
   genome_space.cpp
+  perturbation.cpp
   fitness.cpp
   evaluator.cpp
   individual.cpp

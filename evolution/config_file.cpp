@@ -92,10 +92,29 @@ void read_migration(const Errors& err, const toml::table& root, MigrationConfig&
 }
 
 void read_fitness(const Errors& err, const toml::table& root, FitnessConfig& f) {
-  const TableReader t = top_level_table(err, root, "fitness", {"settle", "duration", "per_body_length"});
+  const TableReader t =
+      top_level_table(err, root, "fitness", {"settle", "duration", "per_body_length", "robust"});
   f.settle = t.number("settle", f.settle);
   f.duration = t.number("duration", f.duration);
   f.per_body_length = t.boolean("per_body_length", f.per_body_length);
+  const toml::node* robust = t.find("robust");
+  if (!robust) return;
+  const auto* list = robust->as_array();
+  if (!list) t.fail("robust", "expected an array of perturbations (" + names_in(kPerturbationNames) + "), got " + type_name(*robust));
+  f.robust.clear();
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::node& entry = *list->get(i);
+    const std::string path = index_path(t.path_of("robust"), i);
+    const auto name = entry.value<std::string>();
+    const auto p = name ? value_in(kPerturbationNames, *name) : std::nullopt;
+    if (!p)
+      t.errors().fail(t.position_of(entry), path,
+                      "expected one of " + names_in(kPerturbationNames) + ", got " +
+                          (name ? "\"" + *name + "\"" : type_name(entry)));
+    if (std::find(f.robust.begin(), f.robust.end(), *p) != f.robust.end())
+      t.errors().fail(t.position_of(entry), path, "\"" + *name + "\" is listed twice");
+    f.robust.push_back(*p);
+  }
 }
 
 void read_physics(const Errors& err, const toml::table& root, PhysicsConfig& p) {

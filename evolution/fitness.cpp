@@ -34,10 +34,9 @@ namespace {
 
 double thread_seconds(double wall_s, int threads) { return wall_s * std::max(threads, 1); }
 
-}  // namespace
-
-std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
-                                     const BatchOptions& options, std::vector<EvaluationCost>* costs) {
+// every spec as it is: the settle and the measured phase
+std::vector<Fitness> measure_as_given(std::span<const ModelSpec> specs, const FitnessConfig& config,
+                                      const BatchOptions& options, std::vector<EvaluationCost>* costs) {
   std::vector<Fitness> out(specs.size());
   std::vector<EvaluationCost> cost(specs.size());
 
@@ -104,6 +103,41 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
     f.valid = true;
     f.distance = e.displacement;
     f.value = config.per_body_length ? e.displacement / f.body_length : e.displacement;
+  }
+  if (costs) *costs = std::move(cost);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
+                                     const BatchOptions& options, std::vector<EvaluationCost>* costs) {
+  if (config.robust.empty()) return measure_as_given(specs, config, options, costs);
+  // spec i is all[i * per], its perturbed copies follow it
+  const std::size_t per = 1 + config.robust.size();
+  std::vector<ModelSpec> all;
+  all.reserve(specs.size() * per);
+  for (const ModelSpec& spec : specs) {
+    all.push_back(spec);
+    for (const Perturbation p : config.robust) all.push_back(perturbed(spec, p));
+  }
+  std::vector<EvaluationCost> all_costs;
+  const std::vector<Fitness> measured = measure_as_given(all, config, options, &all_costs);
+  std::vector<Fitness> out(specs.size());
+  std::vector<EvaluationCost> cost(specs.size());
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    out[i] = measured[i * per];
+    cost[i] = all_costs[i * per];   // the robot as given: its lanes
+    for (std::size_t v = 1; v < per; ++v) {
+      const Fitness& f = measured[i * per + v];
+      cost[i].steps += all_costs[i * per + v].steps;
+      cost[i].thread_s += all_costs[i * per + v].thread_s;
+      if (!out[i].valid) continue;
+      if (!f.valid)
+        out[i] = Fitness::invalid("under " + std::string(name_of(config.robust[v - 1])) + ": " + f.cause);
+      else if (f.value < out[i].value)
+        out[i] = f;
+    }
   }
   if (costs) *costs = std::move(cost);
   return out;

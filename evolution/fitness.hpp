@@ -11,6 +11,7 @@
 
 #include "core/batch.hpp"
 #include "core/model_spec.hpp"
+#include "evolution/perturbation.hpp"
 
 namespace springbok {
 
@@ -18,6 +19,10 @@ struct FitnessConfig {
   double settle = 0.5;            // simulated before measuring; breathing ramps in over it [s]
   double duration = 3.0;          // T, the measured time [s]
   bool per_body_length = false;   // divide the distance by the body length
+  // A robust fitness: the robot is also measured under each of these, and its
+  // fitness is the least of its distances; diverging under one makes it
+  // invalid. Each costs one more evaluation (dt/2: two).
+  std::vector<Perturbation> robust;
 };
 
 // What a fitness is measured in: "body lengths" or "m".
@@ -53,9 +58,10 @@ double body_length(const ModelSpec& spec);
 
 // One Fitness per spec, in order; each spec's sim.duration and
 // sim.breathing_ramp are replaced by the settle and measured phases'. Runs
-// the settle phase of every model, then the measured phase with
-// evaluate_batch from the settled states; bit-identical whatever
-// options.threads is. `costs`, when given, receives one cost per spec.
+// the settle phase of every model (and of its perturbed copies, for a robust
+// fitness), then the measured phase with evaluate_batch from the settled
+// states; bit-identical whatever options.threads is. `costs`, when given,
+// receives one cost per spec, its perturbed copies' included.
 std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
                                      const BatchOptions& options, std::vector<EvaluationCost>* costs = nullptr);
 

@@ -8,7 +8,6 @@ add_library(springbok_study
   work_precision.cpp
   stability_study.cpp
   fitness_fidelity.cpp
-  spring_noise.cpp
   audit.cpp
   csv_table.cpp
   study_report.cpp

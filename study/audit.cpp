@@ -43,7 +43,7 @@ AuditReport run_audit(const ModelSpec& robot, const AuditConfig& config) {
   std::vector<Variant> variants;
   variants.push_back({"dt/4", "dt " + seconds(robot.sim.dt) + " -> " + seconds(robot.sim.dt / 4.0) + ", damping per second held",
                       "integration error", {at_time_step(robot, robot.sim.dt / 4.0)}});
-  const Integrator other = robot.sim.integrator == Integrator::verlet ? Integrator::rk4 : Integrator::verlet;
+  const Integrator other = cross_check_integrator(robot.sim.integrator);
   ModelSpec second = robot;
   second.sim.integrator = other;
   variants.push_back({std::string(integrator_name(other)),
@@ -55,13 +55,11 @@ AuditReport run_audit(const ModelSpec& robot, const AuditConfig& config) {
   for (int d = 0; d < config.noise_draws; ++d)
     noise.specs.push_back(with_spring_noise(robot, config.noise, config.seed, static_cast<std::uint32_t>(d)));
   variants.push_back(std::move(noise));
-  ModelSpec reading = robot;
   const bool applied = robot.ground.normal == FrictionNormal::applied;
-  reading.ground.normal = applied ? FrictionNormal::reaction : FrictionNormal::applied;
   variants.push_back({applied ? "normal=reaction" : "normal=applied",
                       applied ? "friction normal force: applied -> reaction (K_G depth)"
                               : "friction normal force: reaction -> applied",
-                      "the friction rule", {reading}});
+                      "the friction rule", {with_other_friction_normal(robot)}});
 
   // 2. one batch: the robot, then every variant's specs
   std::vector<ModelSpec> all{robot};

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/model_spec.hpp"
-#include "study/spring_noise.hpp"
+#include "evolution/perturbation.hpp"
 
 namespace springbok::study {
 
@@ -18,7 +18,7 @@ struct AuditConfig {
   double settle = 0.5;          // simulated before measuring [s]
   double duration = 3.0;        // the measured phase [s]
   int noise_draws = 8;          // draws of the spring noise
-  double noise = 0.01;          // relative standard deviation of k, b, c [-]
+  double noise = kSpringNoise;  // relative standard deviation of k, b, c [-]
   std::uint64_t seed = 1;       // of the noise draws
   double tolerance = 0.1;       // a check holds when |relative change| <= this [-]
   int threads = 0;              // measure_fitness's batch; 0: OpenMP's default

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "evolution/random.hpp"
-#include "study/spring_noise.hpp"
+#include "evolution/perturbation.hpp"
 #include "study/statistics.hpp"
 #include "study/time_step.hpp"
 

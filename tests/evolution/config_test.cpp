@@ -131,6 +131,18 @@ TEST(ConfigFile, CppnEncodingReadsItsKeys) {
   EXPECT_EQ(c.genome.hidden_nodes, 8);
 }
 
+TEST(ConfigFile, RobustFitnessNamesItsPerturbations) {
+  const EvolutionConfig c = parse("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"friction_normal\", \"dt/2\"]\n");
+  EXPECT_EQ(c.fitness.robust, (std::vector<Perturbation>{Perturbation::friction_normal, Perturbation::half_dt}));
+  EXPECT_TRUE(parse("[genome]\nkind = \"gait\"\n").fitness.robust.empty());
+  EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/3\"]\n"),
+            "run.toml:4:11: fitness.robust[0]: expected one of dt/2, integrator, spring_noise, friction_normal, got \"dt/3\"");
+  EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/2\", \"dt/2\"]\n"),
+            "run.toml:4:19: fitness.robust[1]: \"dt/2\" is listed twice");
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = \"dt/2\"\n").find("fitness.robust: expected an array"),
+            std::string::npos);
+}
+
 TEST(ConfigFile, KeysMustApplyToTheKind) {
   EXPECT_NE(error_of("[genome]\nkind = \"gait\"\ngrid = [2, 2, 2]\n").find("run.toml:3:8: genome.grid: used by kind \"morphology\" only"),
             std::string::npos);

@@ -56,7 +56,7 @@ TEST(Fitness, TheWalkingCubeWalksAndAStillCubeDoesNot) {
   ASSERT_EQ(w.space->check(w.gait), "");
   GaitGenome still = w.gait;
   std::fill(still.b.begin(), still.b.end(), 0.0);
-  const FitnessConfig fitness{0.5, 3.0, false};
+  const FitnessConfig fitness{0.5, 3.0, false, {}};
   const std::vector<ModelSpec> specs{w.space->decode(w.gait), w.space->decode(still)};
   const auto f = measure_fitness(specs, fitness, {});
   ASSERT_TRUE(f[0].valid && f[1].valid);
@@ -75,8 +75,8 @@ TEST(Fitness, MeasuresFromTheSettledStateNotFromTheStart) {
   pushed.sim = notes_physics().sim;
   pushed.ground = notes_physics().ground;
   const std::vector<ModelSpec> specs{pushed};
-  const auto short_settle = measure_fitness(specs, {0.0, 1.0, false}, {});
-  const auto long_settle = measure_fitness(specs, {1.0, 1.0, false}, {});
+  const auto short_settle = measure_fitness(specs, {0.0, 1.0, false, {}}, {});
+  const auto long_settle = measure_fitness(specs, {1.0, 1.0, false, {}}, {});
   ASSERT_TRUE(short_settle[0].valid && long_settle[0].valid);
   std::cout << "[ measured ] pushed cube: " << short_settle[0].distance << " m measured from t = 0, "
             << long_settle[0].distance << " m from t = 1 s\n";
@@ -87,8 +87,8 @@ TEST(Fitness, MeasuresFromTheSettledStateNotFromTheStart) {
 TEST(Fitness, PerBodyLengthDividesByTheHorizontalExtent) {
   const Walker w = walker();
   const std::vector<ModelSpec> specs{w.space->decode(w.gait)};
-  const auto metres = measure_fitness(specs, {0.5, 1.0, false}, {});
-  const auto lengths = measure_fitness(specs, {0.5, 1.0, true}, {});
+  const auto metres = measure_fitness(specs, {0.5, 1.0, false, {}}, {});
+  const auto lengths = measure_fitness(specs, {0.5, 1.0, true, {}}, {});
   EXPECT_EQ(metres[0].distance, lengths[0].distance);
   EXPECT_DOUBLE_EQ(lengths[0].value, metres[0].value / 0.1);
 }
@@ -106,7 +106,7 @@ TEST(Fitness, ADivergingGenomeIsInvalidAndLeavesTheOthersAlone) {
   GaitGenome soft = w.gait;
   std::fill(soft.k.begin(), soft.k.end(), 2000.0);
 
-  LocalEvaluator evaluator(space, {0.2, 1.0, false}, {});
+  LocalEvaluator evaluator(space, {0.2, 1.0, false, {}}, {});
   const std::vector<Candidate> batch{{7, soft}, {8, planted}, {9, soft}};
   const auto results = evaluator.evaluate(batch);
   ASSERT_EQ(results.size(), 3u);
@@ -128,7 +128,7 @@ TEST(Fitness, BitIdenticalOnOneAndTwoThreads) {
     Rng rng({31, 0, 0, i, Stream::initial});
     batch.push_back({i, w.space->random(rng)});
   }
-  const FitnessConfig fitness{0.2, 0.5, false};
+  const FitnessConfig fitness{0.2, 0.5, false, {}};
   LocalEvaluator one(*w.space, fitness, {.threads = 1});
   LocalEvaluator two(*w.space, fitness, {.threads = 2});
   const auto a = one.evaluate(batch), b = two.evaluate(batch);
@@ -138,11 +138,71 @@ TEST(Fitness, BitIdenticalOnOneAndTwoThreads) {
   }
   // every model spread over two threads (the path of large models); short, as
   // threads synchronise every step
-  const FitnessConfig brief{0.05, 0.05, false};
+  const FitnessConfig brief{0.05, 0.05, false, {}};
   const std::span<const Candidate> two_candidates(batch.data(), 2);
   const auto serial = LocalEvaluator(*w.space, brief, {.threads = 1}).evaluate(two_candidates);
   const auto spread = LocalEvaluator(*w.space, brief, {.threads = 2, .parallel_min_springs = 1}).evaluate(two_candidates);
   for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(test::hex(serial[i].fitness.value), test::hex(spread[i].fitness.value));
+}
+
+}  // namespace
+}  // namespace springbok
+
+namespace springbok {
+namespace {
+
+TEST(RobustFitness, IsTheLeastOfTheRobotsDistancesAsGivenAndPerturbed) {
+  const Walker w = walker();
+  const ModelSpec robot = w.space->decode(w.gait);
+  const FitnessConfig plain{0.5, 3.0, false, {}};
+  FitnessConfig robust = plain;
+  robust.robust = {Perturbation::friction_normal, Perturbation::spring_noise, Perturbation::half_dt};
+  const std::vector<ModelSpec> alone{robot, perturbed(robot, Perturbation::friction_normal),
+                                     perturbed(robot, Perturbation::spring_noise),
+                                     perturbed(robot, Perturbation::half_dt)};
+  const auto each = measure_fitness(alone, plain, {});
+  std::vector<EvaluationCost> costs;
+  const std::vector<ModelSpec> specs{robot};
+  const auto f = measure_fitness(specs, robust, {}, &costs);
+  double least = each[0].value;
+  for (const Fitness& e : each) {
+    ASSERT_TRUE(e.valid);
+    least = std::min(least, e.value);
+  }
+  ASSERT_TRUE(f[0].valid);
+  EXPECT_EQ(f[0].value, least);
+  // the perturbations change the walk, so the rule has something to choose
+  EXPECT_NE(each[1].value, each[0].value);
+  EXPECT_NE(each[2].value, each[0].value);
+  std::cout << "[ measured ] walking cube: " << each[0].distance << " m as given, " << each[1].distance
+            << " with the other friction normal, " << each[2].distance << " with 1% spring noise, "
+            << each[3].distance << " at dt/2\n";
+  // one evaluation and three more, dt/2 twice the steps of the others
+  std::vector<EvaluationCost> one;
+  measure_fitness(specs, plain, {}, &one);
+  EXPECT_EQ(costs[0].steps, 5 * one[0].steps);
+}
+
+TEST(RobustFitness, PerturbationsAreWhatTheySayAndPure) {
+  const Walker w = walker();
+  const ModelSpec robot = w.space->decode(w.gait);
+  const ModelSpec half = perturbed(robot, Perturbation::half_dt);
+  EXPECT_EQ(half.sim.dt, robot.sim.dt / 2);
+  EXPECT_DOUBLE_EQ(std::pow(half.sim.damping, 2.0), robot.sim.damping);   // the damping per second held
+  EXPECT_NE(perturbed(robot, Perturbation::integrator).sim.integrator, robot.sim.integrator);
+  EXPECT_NE(perturbed(robot, Perturbation::friction_normal).ground.normal, robot.ground.normal);
+  const ModelSpec noisy = perturbed(robot, Perturbation::spring_noise), again = perturbed(robot, Perturbation::spring_noise);
+  ASSERT_EQ(noisy.springs.size(), robot.springs.size());
+  for (std::size_t s = 0; s < robot.springs.size(); ++s) {
+    EXPECT_EQ(noisy.springs[s].k, again.springs[s].k);
+    EXPECT_NE(noisy.springs[s].k, robot.springs[s].k);
+    EXPECT_NEAR(noisy.springs[s].k / robot.springs[s].k, 1.0, 5 * kSpringNoise);
+  }
+  // another robot, another draw
+  ModelSpec other = robot;
+  other.springs[0].k += 1.0;
+  EXPECT_NE(perturbed(other, Perturbation::spring_noise).springs[1].k, noisy.springs[1].k);
+  for (const auto& [name, p] : kPerturbationNames) EXPECT_EQ(name_of(p), name);
 }
 
 }  // namespace

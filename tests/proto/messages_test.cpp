@@ -53,7 +53,7 @@ EvolutionConfig unusual_config() {
   c.workers = {3.5, 7.25};
   c.algorithm = {Algorithm::hill_climber, 4, 2, 0.3, 0.07, Survival::afpo};
   c.migration = {3, 2, Topology::random, EmigrantPolicy::random, ReplacementPolicy::if_better};
-  c.fitness = {0.7, 2.5, true};
+  c.fitness = {0.7, 2.5, true, {Perturbation::spring_noise, Perturbation::half_dt}};
   c.physics.sim.dt = 2e-4;
   c.physics.sim.duration = 9.0;
   c.physics.sim.integrator = Integrator::verlet;
@@ -114,6 +114,7 @@ void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
   EXPECT_EQ(a.fitness.settle, b.fitness.settle);
   EXPECT_EQ(a.fitness.duration, b.fitness.duration);
   EXPECT_EQ(a.fitness.per_body_length, b.fitness.per_body_length);
+  EXPECT_EQ(a.fitness.robust, b.fitness.robust);
   ModelSpec sa, sb;   // the physics, compared through a spec's bits
   sa.sim = a.physics.sim, sa.ground = a.physics.ground;
   sb.sim = b.physics.sim, sb.ground = b.physics.ground;
@@ -166,7 +167,7 @@ TEST(Messages, SetupKeepsEveryConfigField) {
 }
 
 TEST(Messages, RequestKeepsEveryGenomeBitForBit) {
-  EvaluationRequest request{0xfeedu, 42, GenomeKind::morphology, {0.25, 1.5, true}, {}};
+  EvaluationRequest request{0xfeedu, 42, GenomeKind::morphology, {0.25, 1.5, true, {Perturbation::friction_normal}}, {}};
   const auto genomes = one_genome_of_each_kind();
   for (std::size_t i = 0; i < genomes.size(); ++i) request.candidates.push_back({make_id(1, 2, i), genomes[i]});
   const auto back = decode<EvaluationRequest>(encode(request), 0);
@@ -176,6 +177,7 @@ TEST(Messages, RequestKeepsEveryGenomeBitForBit) {
   EXPECT_EQ(back.fitness.settle, 0.25);
   EXPECT_EQ(back.fitness.duration, 1.5);
   EXPECT_TRUE(back.fitness.per_body_length);
+  EXPECT_EQ(back.fitness.robust, std::vector<Perturbation>{Perturbation::friction_normal});
   ASSERT_EQ(back.candidates.size(), genomes.size());
   for (std::size_t i = 0; i < genomes.size(); ++i) {
     EXPECT_EQ(back.candidates[i].id, make_id(1, 2, i));
