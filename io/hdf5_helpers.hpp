@@ -213,9 +213,15 @@ std::optional<T> read_number_attribute(hid_t owner, const char* name) {
 
 // A new file at `file_path` (replacing any) for `path` (the file it will
 // become), its root saying what it is: attributes format and format_version.
+// In HDF5 1.8's format, not 1.0's: its superblock, object headers, groups and
+// B-trees carry checksums, so a damaged file is refused by HDF5 with an error
+// where the older structures would be followed into a crash or an endless
+// loop (as fuzzing found); HDF5 1.8 and later, h5py among them, read it.
 inline Hid create_file(const std::string& file_path, const std::string& path, const char* format,
                        std::int32_t version) {
-  Hid file = checked(H5Fcreate(file_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path,
+  Hid access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18), path, "cannot set the file format");
+  Hid file = checked(H5Fcreate(file_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose, path,
                      "cannot create " + file_path);
   write_string(file.get(), "format", format, path);
   write_int(file.get(), "format_version", version, path);

@@ -12,7 +12,8 @@
 # The HDF5 library is not instrumented, and mutated files crash or hang it
 # inside its own code (its global heap, its metadata cache): such a finding of
 # the HDF5 targets is set aside in fuzz-run/<target>/hdf5/ and counted, and the
-# target goes on; only findings in springbok's code fail the run.
+# target goes on; only findings in springbok's code fail the run. The memory
+# HDF5 loses on a damaged file is not reported (tests/fuzz/hdf5_leaks.supp).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$root/build-asan"
@@ -20,17 +21,21 @@ seconds=${FUZZ_SECONDS:-8}
 runs_each=${FUZZ_RUNS:-}
 read -r -a targets <<<"${FUZZ_TARGETS:-scene config message genome run_file run_history migrant_file}"
 hdf5_targets=" run_file run_history migrant_file "
+# HDF5's own leaks on damaged files are not findings (tests/fuzz/hdf5_leaks.supp)
+declare -A lsan_options
+for t in $hdf5_targets; do lsan_options[$t]="suppressions=$root/tests/fuzz/hdf5_leaks.supp:print_suppressions=0"; done
 
 bash "$root/launch/asan_build.sh"   # the fuzz targets, and the tests beside them
 
 # True when the finding reported in `report` is the HDF5 library's own: the
 # first frame of its stack outside the sanitizers (their allocators and the
-# libc string functions they intercept), libc, libstdc++ and libFuzzer is in
+# libc string functions they intercept, and libc's own variants of those, as
+# __memset_avx512_unaligned_erms), libc, libstdc++ and libFuzzer is in
 # libhdf5, and no memory it names was allocated by springbok.
 hdf5s_own() {
   local report=$1 first
   first=$(grep -E '^ +#[0-9]+ ' "$report" |
-            grep -v -E '/libc\.so|libstdc\+\+|fuzzer::|__sanitizer|__asan|__interceptor|__ubsan| in (malloc|calloc|realloc|operator new|strn?dup|mem(cpy|move|set|cmp|chr)|str(n?len|n?cmp|n?cpy|n?cat|r?chr|str)) ' |
+            grep -v -E '/libc\.so|libstdc\+\+|fuzzer::|__sanitizer|__asan|__interceptor|__ubsan| in (malloc|calloc|realloc|operator new|strn?dup|mem(cpy|move|set|cmp|chr)|str(n?len|n?cmp|n?cpy|n?cat|r?chr|str)) | in __(mem|str)[a-z0-9_]* ' |
             head -n 1)
   [[ $first == *libhdf5* ]] || return 1
   ! sed -n '/allocated by thread/,/^$/p' "$report" | grep -q springbok
@@ -54,7 +59,7 @@ run_target() {
     fi
     status=0
     # -timeout: one input may take that long [s]; -rss_limit_mb: and that much memory
-    (cd "$work" && TMPDIR="$work/tmp" "$build/tests/fuzz/${t}_fuzzer" "$limit" -timeout="$timeout" -rss_limit_mb=2048 \
+    (cd "$work" && TMPDIR="$work/tmp" LSAN_OPTIONS="${lsan_options[$t]:-}" "$build/tests/fuzz/${t}_fuzzer" "$limit" -timeout="$timeout" -rss_limit_mb=2048 \
        -print_final_stats=1 -artifact_prefix="$work/findings/" "$work/corpus" "$root/tests/fuzz/corpus/$t") \
       >"$work/log" 2>&1 || status=$?
     n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -n 1)

@@ -68,7 +68,10 @@ void copy_attributes(hid_t from, hid_t to) {
 // of hundreds.
 void compact_history(const fs::path& from, const fs::path& to) {
   const hid_t in = H5Fopen(from.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t out = H5Fcreate(to.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t access = H5Pcreate(H5P_FILE_ACCESS);   // the file format springbok writes (io/hdf5_helpers.hpp)
+  H5Pset_libver_bounds(access, H5F_LIBVER_V18, H5F_LIBVER_V18);
+  const hid_t out = H5Fcreate(to.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+  H5Pclose(access);
   copy_attributes(in, out);
   for (const char* name : {"history", "migrations", "evaluations"}) {
     const hid_t group = H5Gopen2(in, name, H5P_DEFAULT);
