@@ -151,6 +151,32 @@ launched_rank() {
   return 1
 }
 
+# wait_killed_job LAUNCHER LOG: waits for a job whose rank 0 was killed. Open
+# MPI 4.1's mpirun at times never exits after reporting the killed rank (a
+# PMIx "UNREACHABLE" error in LOG, no rank of its left alive): then, after
+# 30 s, it is killed and the case goes on; a job with a rank still alive is
+# waited for as long as it takes
+wait_killed_job() {
+  local launcher=$1 log=$2 child alive
+  for _ in $(seq 1 300); do
+    kill -0 "$launcher" 2>/dev/null || break
+    sleep 0.1
+  done
+  while kill -0 "$launcher" 2>/dev/null; do
+    alive=0
+    for child in $(cat /proc/"$launcher"/task/*/children 2>/dev/null); do
+      [ "$(awk '{ print $3 }' "/proc/$child/stat" 2>/dev/null)" = Z ] || alive=1
+    done
+    if [ "$alive" -eq 0 ] && grep -q "PMIX ERROR: UNREACHABLE" "$log"; then
+      echo "mpirun hung after reporting its killed rank 0 (Open MPI's PMIx error, every rank gone): killed"
+      kill -9 "$launcher" 2>/dev/null || true
+      break
+    fi
+    sleep 1
+  done
+  wait "$launcher" 2>/dev/null || true
+}
+
 # kill_master_after MS TAG EVOLVE_ARGS...: a two-rank evolve, its rank 0
 # killed with SIGKILL MS milliseconds after the launch (unless it has ended)
 kill_master_after() {
@@ -163,7 +189,7 @@ kill_master_after() {
   waited=$((($(date +%s%N) - launch) / 1000000))
   if [ "$waited" -lt "$ms" ]; then sleep "$(awk "BEGIN { print ($ms - $waited) / 1000 }")"; fi
   if [ -n "$master" ]; then kill -9 "$master" 2>/dev/null || true; fi
-  wait "$launcher" 2>/dev/null || true
+  wait_killed_job "$launcher" "$tag.log"
 }
 
 # kill_master_at_checkpoint N DELAY TAG EVOLVE_ARGS...: the same, killed DELAY
@@ -191,7 +217,7 @@ while time.monotonic() < deadline:
     time.sleep(0.0001)   # a write takes milliseconds; a spinning poll would take a core from the run
 sys.exit(1)
 PY
-  wait "$launcher" 2>/dev/null || true
+  wait_killed_job "$launcher" "$tag.log"
 }
 
 # resume_or_start GENERATIONS RUNNER ARGS...: RUNNER ARGS --resume run.h5 when
@@ -387,19 +413,20 @@ case $case_name in
 
     "$SPRINGBOK_EXE" evolve --config "$gait" --generations 40 --threads 1 --out whole40.h5 >whole40.log
     "$SPRINGBOK_EXE" inspect --json whole40.h5 | without_file_and_time >whole40.inspect.json
-    OMP_NUM_THREADS=1 ranks 2 evolve --config "$gait" --generations 40 --out k.g0.h5 --group 0/2 \
-      --migrants k.migrants >k.g0.log 2>&1 &
-    first=$!
+    # the second job starts alone, so that it is still running when killed
+    # however fast the machine: it waits at its first migration for the
+    # first job's migrants, and is killed there; then the first job starts
+    # and the second is resumed beside it
     OMP_NUM_THREADS=1 ranks 2 evolve --config "$gait" --generations 40 --out k.g1.h5 --group 1/2 \
       --migrants k.migrants >k.g1.log 2>&1 &
     second=$!
-    for _ in $(seq 1 1200); do
-      grep -q "^gen 12/40" k.g1.log 2>/dev/null && break
-      sleep 0.02
-    done
+    wait_for_line "waiting for another job's migrants" k.g1.log
     master=$(master_of "k.g1.h5") || fail "rank 0 of the second job not found"
     kill -9 "$master"
     wait "$second" && fail "the killed job ended well" || true
+    OMP_NUM_THREADS=1 ranks 2 evolve --config "$gait" --generations 40 --out k.g0.h5 --group 0/2 \
+      --migrants k.migrants >k.g0.log 2>&1 &
+    first=$!
     ranks 2 evolve --resume k.g1.h5 >k.g1.resumed.log 2>&1 || { cat k.g1.resumed.log >&2; fail "the resumed job failed"; }
     expect_in "resuming k.g1.h5 after generation" k.g1.resumed.log
     wait "$first" || { cat k.g0.log >&2; fail "the first job failed"; }
