@@ -114,6 +114,24 @@ OPTIONAL_TOOLS = {
     "valgrind": "needs valgrind (Debian valgrind)",
 }
 
+# Why valgrind cannot run springbok's binaries on this machine ("" when it
+# can), found once by main(): Valgrind 3.19 stops with SIGILL on RDTSCP, which
+# libhwy runs as it loads, where the CPU does not report the instruction (a
+# virtual machine may hide it).
+VALGRIND_BLOCKER = ""
+
+
+def valgrind_blocker(build):
+    if shutil.which("valgrind") is None:
+        return ""
+    probe = subprocess.run(["valgrind", "--tool=none", str(build / "springbok"), "--version"],
+                           capture_output=True, text=True)
+    if probe.returncode != 0 and "Unrecognised instruction" in probe.stderr:
+        return ("valgrind cannot run springbok on this CPU: it stops on an instruction "
+                "libhwy runs as it loads (RDTSCP, which the CPU does not report)")
+    return ""
+
+
 # commands that serve until Ctrl-C, and the address they print once serving
 SERVE_PATTERN = re.compile(r"\bspringbok view\b")
 ADDRESS_PATTERN = re.compile(r"http://127\.0\.0\.1:\d+/")
@@ -256,6 +274,8 @@ def classify(command):
     tool = text.split()[0]
     if tool in OPTIONAL_TOOLS and shutil.which(tool) is None:
         return "skip", OPTIONAL_TOOLS[tool], None
+    if tool == "valgrind" and VALGRIND_BLOCKER:
+        return "skip", VALGRIND_BLOCKER, None
     return "run", "", None
 
 
@@ -443,6 +463,8 @@ def main(argv):
         return SKIP_EXIT
     scratch.mkdir(parents=True, exist_ok=True)
     lock = hold_scratch(scratch)                  # held until the process ends
+    global VALGRIND_BLOCKER
+    VALGRIND_BLOCKER = valgrind_blocker(build)
     print("doc commands: " + ("all" if RUN_ALL else
           "the default set (SPRINGBOK_DOC_COMMANDS=all adds the slow ones)"), flush=True)
     began = time.monotonic()
