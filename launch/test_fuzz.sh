@@ -45,8 +45,12 @@ hdf5s_own() {
 # on a finding of springbok's.
 run_target() {
   local t=$1 work="$build/fuzz-run/$1" ran=0 in_hdf5=0 start=$SECONDS limit status n found timeout=10
-  # an HDF5 input takes milliseconds; its hangs cost less of the target's time
-  [[ $hdf5_targets == *" $t "* ]] && timeout=3
+  # an HDF5 input takes milliseconds; its hangs cost less of the target's time,
+  # and so do the huge buffers HDF5 allocates for a damaged size field before
+  # it checks the checksum (springbok's readers allocate no more than a
+  # file's own size, which a seed keeps under a megabyte)
+  local malloc_limit=2048
+  [[ $hdf5_targets == *" $t "* ]] && timeout=3 && malloc_limit=256
   rm -rf "$work"
   mkdir -p "$work/corpus" "$work/findings" "$work/hdf5" "$work/tmp"
   while :; do
@@ -59,7 +63,7 @@ run_target() {
     fi
     status=0
     # -timeout: one input may take that long [s]; -rss_limit_mb: and that much memory
-    (cd "$work" && TMPDIR="$work/tmp" LSAN_OPTIONS="${lsan_options[$t]:-}" "$build/tests/fuzz/${t}_fuzzer" "$limit" -timeout="$timeout" -rss_limit_mb=2048 \
+    (cd "$work" && TMPDIR="$work/tmp" LSAN_OPTIONS="${lsan_options[$t]:-}" "$build/tests/fuzz/${t}_fuzzer" "$limit" -timeout="$timeout" -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" \
        -print_final_stats=1 -artifact_prefix="$work/findings/" "$work/corpus" "$root/tests/fuzz/corpus/$t") \
       >"$work/log" 2>&1 || status=$?
     n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -n 1)
