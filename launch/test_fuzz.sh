@@ -41,38 +41,43 @@ hdf5s_own() {
   ! sed -n '/allocated by thread/,/^$/p' "$report" | grep -q springbok
 }
 
-# Runs target $1 for its share of time or inputs; prints its line; returns 1
-# on a finding of springbok's.
-run_target() {
-  local t=$1 work="$build/fuzz-run/$1" ran=0 in_hdf5=0 start=$SECONDS limit status n found timeout=10
-  # an HDF5 input takes milliseconds; its hangs cost less of the target's time,
-  # and so do the huge buffers HDF5 allocates for a damaged size field before
-  # it checks the checksum (springbok's readers allocate no more than a
-  # file's own size, which a seed keeps under a megabyte)
-  local malloc_limit=2048
+# fuzz T ARGS...: runs target T's fuzzer with ARGS and the limits of its kind
+# (-timeout: one input may take that long [s]; -rss_limit_mb: the process that
+# much memory; -malloc_limit_mb: one allocation that much). An HDF5 input takes
+# milliseconds, so its hangs cost less of the target's time at 3 s, and so do
+# the huge buffers HDF5 allocates for a damaged size field before it checks
+# the checksum at 256 MB (springbok's readers allocate no more than a file's
+# own size, which a seed keeps under a megabyte).
+fuzz() {
+  local t=$1 timeout=10 malloc_limit=2048 work="$build/fuzz-run/$1"
+  shift
   [[ $hdf5_targets == *" $t "* ]] && timeout=3 && malloc_limit=256
-  rm -rf "$work"
-  mkdir -p "$work/corpus" "$work/findings" "$work/hdf5" "$work/tmp"
-  while :; do
-    if [ -n "$runs_each" ]; then
-      limit=$((runs_each - ran)) && [ "$limit" -gt 0 ] || break
-      limit="-runs=$limit"
-    else
-      limit=$((seconds - (SECONDS - start))) && [ "$limit" -gt 0 ] || break
-      limit="-max_total_time=$limit"
-    fi
+  (cd "$work" && TMPDIR="$work/tmp" LSAN_OPTIONS="${lsan_options[$t]:-}" "$build/tests/fuzz/${t}_fuzzer" "$@" \
+     -timeout="$timeout" -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" -artifact_prefix="$work/findings/")
+}
+
+# set_aside T FINDING REPORT: true, and the finding moved to T's hdf5/ with
+# its report, when T reads HDF5 files and the report is HDF5's own finding
+set_aside() {
+  local work="$build/fuzz-run/$1"
+  [[ $hdf5_targets == *" $1 "* ]] && hdf5s_own "$3" || return 1
+  cp "$3" "$work/hdf5/$(basename "$2").log"
+  mv "$2" "$work/hdf5/"
+}
+
+# Runs target $1 for FUZZ_SECONDS, restarting libFuzzer past each finding of
+# HDF5's own; prints its line; returns 1 on a finding of springbok's.
+bounded_run() {
+  local t=$1 work="$build/fuzz-run/$1" ran=0 in_hdf5=0 start=$SECONDS limit status n found
+  while limit=$((seconds - (SECONDS - start))) && [ "$limit" -gt 0 ]; do
     status=0
-    # -timeout: one input may take that long [s]; -rss_limit_mb: and that much memory
-    (cd "$work" && TMPDIR="$work/tmp" LSAN_OPTIONS="${lsan_options[$t]:-}" "$build/tests/fuzz/${t}_fuzzer" "$limit" -timeout="$timeout" -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" \
-       -print_final_stats=1 -artifact_prefix="$work/findings/" "$work/corpus" "$root/tests/fuzz/corpus/$t") \
-      >"$work/log" 2>&1 || status=$?
+    fuzz "$t" -max_total_time="$limit" -print_final_stats=1 "$work/corpus" \
+      "$root/tests/fuzz/corpus/$t" >"$work/log" 2>&1 || status=$?
     n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -n 1)
     ran=$((ran + ${n:-0}))
     found=$(find "$work/findings" -type f | head -n 1)
     [ "$status" -eq 0 ] && [ -z "$found" ] && break
-    if [[ $hdf5_targets == *" $t "* ]] && [ -n "$found" ] && hdf5s_own "$work/log"; then
-      cp "$work/log" "$work/hdf5/$(basename "$found").log"
-      mv "$found" "$work/hdf5/"
+    if [ -n "$found" ] && set_aside "$t" "$found" "$work/log"; then
       in_hdf5=$((in_hdf5 + 1))
       continue
     fi
@@ -80,13 +85,48 @@ run_target() {
     grep -m 3 -E 'ERROR|invariant broken|runtime error|uncaught' "$work/log" | sed 's/^/    /' || true
     return 1
   done
+  report_target "$t" "$ran" "$start" "$in_hdf5"
+}
+
+# Runs target $1 for FUZZ_RUNS inputs in libFuzzer's fork mode, which goes on
+# past a crash, a hang or a leak (a restart over the whole corpus after each
+# of HDF5's would take most of an HDF5 target's time); then runs each input
+# it kept alone for its report: HDF5's own are set aside, any other fails.
+campaign() {
+  local t=$1 work="$build/fuzz-run/$1" start=$SECONDS status=0 ran finding in_hdf5=0 failed=()
+  fuzz "$t" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -runs="$runs_each" \
+    "$work/corpus" "$root/tests/fuzz/corpus/$t" >"$work/log" 2>&1 || status=$?
+  ran=$(sed -n -E 's/^#([0-9]+): cov:.*/\1/p' "$work/log" | tail -n 1)
+  for finding in "$work"/findings/*; do
+    [ -e "$finding" ] || continue
+    fuzz "$t" "$finding" >"$finding.log" 2>&1 || true
+    if set_aside "$t" "$finding" "$finding.log"; then
+      rm -f "$finding.log"
+      in_hdf5=$((in_hdf5 + 1))
+    else
+      failed+=("$finding")
+    fi
+  done
+  if [ "$status" -ne 0 ] || [ ${#failed[@]} -gt 0 ]; then
+    printf '%-13s FAILED after %s inputs: %s (log: %s)\n' "$t" "${ran:-0}" "${failed[*]:-exit status $status}" "$work/log"
+    for finding in "${failed[@]}"; do
+      grep -m 3 -E 'ERROR|invariant broken|runtime error|uncaught' "$finding.log" | sed 's/^/    /' || true
+    done
+    return 1
+  fi
+  report_target "$t" "${ran:-0}" "$start" "$in_hdf5"
+}
+
+report_target() {   # report_target T INPUTS START IN_HDF5
   local note=""
-  [ "$in_hdf5" -gt 0 ] && note=" ($in_hdf5 in the HDF5 library itself, set aside in $work/hdf5)"
-  printf '%-13s %9s inputs in %4d s, no crash in springbok%s\n' "$t" "$ran" "$((SECONDS - start))" "$note"
+  [ "$4" -gt 0 ] && note=" ($4 in the HDF5 library itself, set aside in $build/fuzz-run/$1/hdf5)"
+  printf '%-13s %9s inputs in %4d s, no crash in springbok%s\n' "$1" "$2" "$((SECONDS - $3))" "$note"
 }
 
 failed=0
 for t in "${targets[@]}"; do
-  run_target "$t" || failed=1
+  rm -rf "$build/fuzz-run/$t"
+  mkdir -p "$build/fuzz-run/$t/"{corpus,findings,hdf5,tmp}
+  if [ -n "$runs_each" ]; then campaign "$t" || failed=1; else bounded_run "$t" || failed=1; fi
 done
 exit "$failed"
