@@ -83,6 +83,7 @@ Problem check_migration(const MigrationConfig& m, int population) {
 Problem check_physics(const PhysicsConfig& ph, const FitnessConfig& f) {
   if (auto p = check_real("fitness.settle", f.settle, 0.0, 1e6)) return p;
   if (auto p = check_real("fitness.duration", f.duration, 0.0, 1e6, true)) return p;
+  if (auto p = check_int("fitness.noise_draws", f.noise_draws, 1, kMaxNoiseDraws)) return p;
   const SimulationParams& s = ph.sim;
   if (auto p = check_real("simulation.dt", s.dt, 0.0, 1.0, true)) return p;
   if (const std::string steps = step_count_problem(f.settle + f.duration, s.dt); !steps.empty())

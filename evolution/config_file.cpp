@@ -93,10 +93,11 @@ void read_migration(const Errors& err, const toml::table& root, MigrationConfig&
 
 void read_fitness(const Errors& err, const toml::table& root, FitnessConfig& f) {
   const TableReader t =
-      top_level_table(err, root, "fitness", {"settle", "duration", "per_body_length", "robust"});
+      top_level_table(err, root, "fitness", {"settle", "duration", "per_body_length", "robust", "noise_draws"});
   f.settle = t.number("settle", f.settle);
   f.duration = t.number("duration", f.duration);
   f.per_body_length = t.boolean("per_body_length", f.per_body_length);
+  f.noise_draws = t.small_integer("noise_draws", f.noise_draws);
   const toml::node* robust = t.find("robust");
   if (!robust) return;
   const auto* list = robust->as_array();

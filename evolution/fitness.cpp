@@ -113,13 +113,19 @@ std::vector<Fitness> measure_as_given(std::span<const ModelSpec> specs, const Fi
 std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const FitnessConfig& config,
                                      const BatchOptions& options, std::vector<EvaluationCost>* costs) {
   if (config.robust.empty()) return measure_as_given(specs, config, options, costs);
+  // the robot under each perturbation, a spring-noise draw each its own
+  std::vector<std::pair<Perturbation, std::uint32_t>> variants;
+  for (const Perturbation p : config.robust) {
+    const int draws = p == Perturbation::spring_noise ? config.noise_draws : 1;
+    for (int d = 0; d < draws; ++d) variants.emplace_back(p, static_cast<std::uint32_t>(d));
+  }
   // spec i is all[i * per], its perturbed copies follow it
-  const std::size_t per = 1 + config.robust.size();
+  const std::size_t per = 1 + variants.size();
   std::vector<ModelSpec> all;
   all.reserve(specs.size() * per);
   for (const ModelSpec& spec : specs) {
     all.push_back(spec);
-    for (const Perturbation p : config.robust) all.push_back(perturbed(spec, p));
+    for (const auto& [p, draw] : variants) all.push_back(perturbed(spec, p, draw));
   }
   std::vector<EvaluationCost> all_costs;
   const std::vector<Fitness> measured = measure_as_given(all, config, options, &all_costs);
@@ -134,7 +140,7 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
       cost[i].thread_s += all_costs[i * per + v].thread_s;
       if (!out[i].valid) continue;
       if (!f.valid)
-        out[i] = Fitness::invalid("under " + std::string(name_of(config.robust[v - 1])) + ": " + f.cause);
+        out[i] = Fitness::invalid("under " + std::string(name_of(variants[v - 1].first)) + ": " + f.cause);
       else if (f.value < out[i].value)
         out[i] = f;
     }

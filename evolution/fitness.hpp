@@ -21,9 +21,13 @@ struct FitnessConfig {
   bool per_body_length = false;   // divide the distance by the body length
   // A robust fitness: the robot is also measured under each of these, and its
   // fitness is the least of its distances; diverging under one makes it
-  // invalid. Each costs one more evaluation (dt/2: two).
+  // invalid. Each costs one more evaluation (dt/2: two; spring_noise: one a draw).
   std::vector<Perturbation> robust;
+  int noise_draws = 1;            // draws of spring_noise, each a robot of its own noise
+
 };
+
+constexpr int kMaxNoiseDraws = 16;
 
 // What a fitness is measured in: "body lengths" or "m".
 inline const char* fitness_unit(const FitnessConfig& c) { return c.per_body_length ? "body lengths" : "m"; }

@@ -56,7 +56,7 @@ std::uint64_t springs_seed(const ModelSpec& spec) {
 
 }  // namespace
 
-ModelSpec perturbed(const ModelSpec& spec, Perturbation p) {
+ModelSpec perturbed(const ModelSpec& spec, Perturbation p, std::uint32_t draw) {
   switch (p) {
     case Perturbation::half_dt: return at_time_step(spec, spec.sim.dt / 2.0);
     case Perturbation::integrator: {
@@ -64,7 +64,7 @@ ModelSpec perturbed(const ModelSpec& spec, Perturbation p) {
       out.sim.integrator = cross_check_integrator(spec.sim.integrator);
       return out;
     }
-    case Perturbation::spring_noise: return with_spring_noise(spec, kSpringNoise, springs_seed(spec), 0);
+    case Perturbation::spring_noise: return with_spring_noise(spec, kSpringNoise, springs_seed(spec), draw);
     case Perturbation::friction_normal: return with_other_friction_normal(spec);
   }
   return spec;

@@ -20,7 +20,7 @@ constexpr double kSpringNoise = 0.01;
 enum class Perturbation {
   half_dt,           // dt / 2, the damping per second held
   integrator,        // cross_check_integrator
-  spring_noise,      // kSpringNoise on every spring, one draw seeded by the robot's own springs
+  spring_noise,      // kSpringNoise on every spring, draws seeded by the robot's own springs
   friction_normal,   // the other reading of the friction normal force
 };
 
@@ -31,8 +31,9 @@ inline constexpr NameTable<Perturbation> kPerturbationNames[] = {{"dt/2", Pertur
 
 constexpr std::string_view name_of(Perturbation p) { return name_in(kPerturbationNames, p); }
 
-// The robot under p. Pure: the noise draw is a function of the spec's springs.
-ModelSpec perturbed(const ModelSpec& spec, Perturbation p);
+// The robot under p; `draw` numbers the spring-noise draws (the others have
+// one). Pure: a noise draw is a function of the spec's springs and `draw`.
+ModelSpec perturbed(const ModelSpec& spec, Perturbation p, std::uint32_t draw = 0);
 
 // The spec at time step dt, its damping per step rescaled from spec.sim.dt to
 // dt so that the velocity lost per second is unchanged.

@@ -183,6 +183,25 @@ TEST(RobustFitness, IsTheLeastOfTheRobotsDistancesAsGivenAndPerturbed) {
   EXPECT_EQ(costs[0].steps, 5 * one[0].steps);
 }
 
+TEST(RobustFitness, EachNoiseDrawIsARobotOfItsOwn) {
+  const Walker w = walker();
+  const ModelSpec robot = w.space->decode(w.gait);
+  FitnessConfig robust{0.5, 3.0, false, {Perturbation::spring_noise}};
+  robust.noise_draws = 3;
+  const std::vector<ModelSpec> draws{robot, perturbed(robot, Perturbation::spring_noise, 0),
+                                     perturbed(robot, Perturbation::spring_noise, 1),
+                                     perturbed(robot, Perturbation::spring_noise, 2)};
+  EXPECT_NE(draws[2].springs[0].k, draws[1].springs[0].k);
+  const auto each = measure_fitness(draws, {0.5, 3.0, false, {}}, {});
+  double least = each[0].value;
+  for (const Fitness& e : each) least = std::min(least, e.value);
+  const std::vector<ModelSpec> specs{robot};
+  std::vector<EvaluationCost> costs, one;
+  EXPECT_EQ(measure_fitness(specs, robust, {}, &costs)[0].value, least);
+  measure_fitness(specs, {0.5, 3.0, false, {}}, {}, &one);
+  EXPECT_EQ(costs[0].steps, 4 * one[0].steps);
+}
+
 TEST(RobustFitness, PerturbationsAreWhatTheySayAndPure) {
   const Walker w = walker();
   const ModelSpec robot = w.space->decode(w.gait);
