@@ -47,6 +47,14 @@ std::uint64_t cppn_link_innovation(std::uint64_t from, std::uint64_t to) { retur
 
 std::uint64_t cppn_split_node_id(std::uint64_t innovation) { return mix(innovation) | kCppnHiddenBit; }
 
+void append_cppn_link(CppnGenome& g, std::uint64_t from, std::uint64_t to, double weight) {
+  g.link_innovation.push_back(cppn_link_innovation(from, to));
+  g.link_from.push_back(from);
+  g.link_to.push_back(to);
+  g.link_weight.push_back(weight);
+  g.link_enabled.push_back(1);
+}
+
 std::optional<std::vector<std::size_t>> cppn_evaluation_order(const CppnGenome& g) {
   const auto index = node_index(g);
   if (!index) return std::nullopt;

@@ -62,6 +62,9 @@ std::uint64_t cppn_link_innovation(std::uint64_t from, std::uint64_t to);
 // The id of a hidden node inserted on the link with innovation number `innovation`.
 std::uint64_t cppn_split_node_id(std::uint64_t innovation);
 
+// Appends an enabled link from `from` to `to`, with its innovation number.
+void append_cppn_link(CppnGenome& g, std::uint64_t from, std::uint64_t to, double weight);
+
 // Empty when g's network is well formed for `outputs` outputs: its outputs
 // first and in order, hidden ids unique and at most max_hidden of them,
 // activations known, every link's innovation that of its ends, from an input

@@ -15,14 +15,6 @@ namespace springbok {
 
 namespace {
 
-void append_link(CppnGenome& g, std::uint64_t from, std::uint64_t to, double weight) {
-  g.link_innovation.push_back(cppn_link_innovation(from, to));
-  g.link_from.push_back(from);
-  g.link_to.push_back(to);
-  g.link_weight.push_back(weight);
-  g.link_enabled.push_back(1);
-}
-
 CppnActivation random_activation(Rng& rng) {
   return static_cast<CppnActivation>(uniform_below(rng, static_cast<std::uint64_t>(kCppnActivations)));
 }
@@ -55,7 +47,7 @@ Genome CppnSpace::random(Rng& rng) const {
   }
   for (std::size_t o = 0; o < outputs(); ++o)
     for (std::uint64_t in = 0; in < kCppnInputs; ++in)
-      append_link(g, in, cppn_output_id(o), uniform_real(rng, weight_.lo, weight_.hi));
+      append_cppn_link(g, in, cppn_output_id(o), uniform_real(rng, weight_.lo, weight_.hi));
   g.omega = uniform_real(rng, enc_.omega.lo, enc_.omega.hi);
   return g;
 }
@@ -88,7 +80,7 @@ void CppnSpace::add_link(CppnGenome& g, Rng& rng) const {
         candidates.emplace_back(from, to);
   if (candidates.empty()) return;
   const auto [from, to] = candidates[uniform_below(rng, candidates.size())];
-  append_link(g, from, to, uniform_real(rng, weight_.lo, weight_.hi));
+  append_cppn_link(g, from, to, uniform_real(rng, weight_.lo, weight_.hi));
 }
 
 // a linear node on a random enabled link; none at the node limit, without an
@@ -108,8 +100,8 @@ void CppnSpace::add_node(CppnGenome& g, Rng& rng) const {
   g.node_activation.push_back(static_cast<std::int32_t>(CppnActivation::linear));
   const std::uint64_t from = g.link_from[l], to = g.link_to[l];
   const double old_weight = g.link_weight[l];
-  append_link(g, from, node, std::clamp(1.0, weight_.lo, weight_.hi));
-  append_link(g, node, to, old_weight);
+  append_cppn_link(g, from, node, std::clamp(1.0, weight_.lo, weight_.hi));
+  append_cppn_link(g, node, to, old_weight);
 }
 
 void CppnSpace::mutate(Genome& genome, double rate, Rng& rng) const {

@@ -35,14 +35,6 @@ CppnGenome bare_network(const CppnSpace& space, Rng& rng) {
   return g;
 }
 
-void link(CppnGenome& g, std::uint64_t from, std::uint64_t to, double weight) {
-  g.link_innovation.push_back(cppn_link_innovation(from, to));
-  g.link_from.push_back(from);
-  g.link_to.push_back(to);
-  g.link_weight.push_back(weight);
-  g.link_enabled.push_back(1);
-}
-
 constexpr std::uint64_t kX = 0, kZ = 2, kBias = 4;
 
 // every output of the network at every cell centre of `dims`
@@ -78,9 +70,9 @@ TEST(CppnPaint, PresenceAndMaterialFollowTheNetwork) {
   const auto space = space_of(cppn_config({4, 2, 4}, 2));
   Rng rng({1, 0, 0, 0, Stream::initial});
   CppnGenome g = bare_network(space, rng);
-  link(g, kX, cppn_output_id(0), 1.0);
-  link(g, kZ, cppn_output_id(1), 1.0);
-  link(g, kZ, cppn_output_id(2), -1.0);
+  append_cppn_link(g, kX, cppn_output_id(0), 1.0);
+  append_cppn_link(g, kZ, cppn_output_id(1), 1.0);
+  append_cppn_link(g, kZ, cppn_output_id(2), -1.0);
   ASSERT_EQ(space.check(g), "");
   const VoxelGrid grid = space.paint(g);
   for (int k = 0; k < 4; ++k)
@@ -94,8 +86,8 @@ TEST(CppnPaint, ANetworkThatFillsNothingStillHasOneCell) {
   const auto space = space_of(cppn_config({3, 3, 3}, 2));
   Rng rng({2, 0, 0, 0, Stream::initial});
   CppnGenome g = bare_network(space, rng);
-  link(g, kBias, cppn_output_id(0), -1.0);   // presence -1 + 0.5 d: largest, still negative, at the corners
-  link(g, 3, cppn_output_id(0), 0.5);
+  append_cppn_link(g, kBias, cppn_output_id(0), -1.0);   // presence -1 + 0.5 d: largest, still negative, at the corners
+  append_cppn_link(g, 3, cppn_output_id(0), 0.5);
   const VoxelGrid grid = space.paint(g);
   EXPECT_EQ(grid.occupied(), 1u);
   EXPECT_EQ(grid.cells[0], 1);   // the first corner, material 0 (both material outputs 0: the first)
@@ -110,9 +102,9 @@ TEST(CppnPaint, AHiddenLayerComposes) {
   const std::uint64_t hidden = cppn_split_node_id(12345);
   g.node_id.push_back(hidden);
   g.node_activation.push_back(static_cast<std::int32_t>(CppnActivation::absolute));
-  link(g, kX, hidden, 1.0);
-  link(g, hidden, cppn_output_id(0), 1.0);
-  link(g, kBias, cppn_output_id(0), -0.5);
+  append_cppn_link(g, kX, hidden, 1.0);
+  append_cppn_link(g, hidden, cppn_output_id(0), 1.0);
+  append_cppn_link(g, kBias, cppn_output_id(0), -0.5);
   ASSERT_EQ(space.check(g), "");
   EXPECT_EQ(space.paint(g).cells, (std::vector<std::int32_t>{1, 0, 0, 1}));
 }
@@ -199,7 +191,7 @@ TEST(CppnCheck, CatchesBrokenNetworks) {
     breaks(bad);
     return space.check(bad);
   };
-  EXPECT_EQ(problem([&](CppnGenome& b) { link(b, cppn_output_id(0), hidden, 1.0); }),
+  EXPECT_EQ(problem([&](CppnGenome& b) { append_cppn_link(b, cppn_output_id(0), hidden, 1.0); }),
             "link " + std::to_string(g.link_from.size()) + " (5 -> " + std::to_string(hidden) +
                 "): reads a node that is neither an input nor a hidden node of the genome");
   // the hidden node feeds an output; that output cannot feed it back, nor can
@@ -208,11 +200,11 @@ TEST(CppnCheck, CatchesBrokenNetworks) {
   const std::uint64_t second = cppn_split_node_id(99);
   looped.node_id.push_back(second);
   looped.node_activation.push_back(0);
-  link(looped, hidden, second, 1.0);
-  link(looped, second, hidden, 1.0);
+  append_cppn_link(looped, hidden, second, 1.0);
+  append_cppn_link(looped, second, hidden, 1.0);
   EXPECT_EQ(space.check(looped), "the cppn's links make a cycle");
   EXPECT_NE(problem([](CppnGenome& b) { b.link_innovation[0] ^= 1; }).find("is not its ends'"), std::string::npos);
-  EXPECT_NE(problem([](CppnGenome& b) { link(b, b.link_from[0], b.link_to[0], 0.5); })
+  EXPECT_NE(problem([](CppnGenome& b) { append_cppn_link(b, b.link_from[0], b.link_to[0], 0.5); })
                 .find("a second link between the same nodes"),
             std::string::npos);
   EXPECT_NE(problem([](CppnGenome& b) { b.link_weight[0] = 3.5; }).find("weight"), std::string::npos);
