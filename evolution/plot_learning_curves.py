@@ -28,6 +28,8 @@ NAMES = {"ga": "GA", "hill_climber": "hill climber", "random_search": "random se
          "ga_elitism4": "GA, elitism 4"}
 COLOURS = {"ga": "tab:blue", "hill_climber": "tab:orange", "random_search": "tab:green",
            "ga_elitism4": "tab:purple"}
+# for the names --name gives: each its own colour, in the order drawn
+OTHER_COLOURS = ["tab:red", "tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray"]
 
 
 def name(algorithm):
@@ -75,6 +77,7 @@ def plot(runs, title, out, lines):
     budget = max(p[-1][0] for seeds in runs.values() for p in seeds.values())
     xs = [round(budget * i / 400) for i in range(401)]
     fig, ax = plt.subplots(figsize=(8, 5), dpi=100)
+    others = iter(OTHER_COLOURS)
     for algorithm in ordered(runs):
         seeds = runs[algorithm]
         x_kept, means, lo, hi = [], [], [], []
@@ -84,7 +87,7 @@ def plot(runs, title, out, lines):
                 continue  # plotted only where every seed has a value
             m, se = mean_se(values)
             x_kept.append(x), means.append(m), lo.append(m - se), hi.append(m + se)
-        colour = COLOURS.get(algorithm, "tab:red")
+        colour = COLOURS.get(algorithm) or next(others, "black")
         ax.plot(x_kept, means, color=colour, label=f"{name(algorithm)} ({len(seeds)} seeds)")
         ax.fill_between(x_kept, lo, hi, color=colour, alpha=0.25, linewidth=0)
     for value, label in lines:
