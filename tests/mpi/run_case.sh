@@ -38,9 +38,10 @@ aborted_job_ok() {
 # GEN, sends SIG to TARGET (default PID) and expects PID to exit with CODE
 stop_at_generation() {
   local pid=$1 at=$2 sig=$3 log=$4 want=$5 target=${6:-$1} code=0
-  for _ in $(seq 1 1200); do
+  # a generation of the tiny gait takes milliseconds on a fast machine: poll often
+  for _ in $(seq 1 12000); do
     grep -q "^gen $at/" "$log" 2>/dev/null && break
-    sleep 0.02
+    sleep 0.002
   done
   kill "-$sig" "$target" 2>/dev/null || fail "the run ended before SIG$sig"
   wait "$pid" || code=$?
@@ -349,7 +350,9 @@ case $case_name in
   signal_and_resume)
     # each stop signal, at a random generation: the run ends after that
     # generation with exit 75, and resumed it ends as the run that never stopped
-    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --summary reference.json \
+    # (300 generations, so that a fast machine is still running when the
+    # signal comes, early in the run)
+    "$SPRINGBOK_EXE" evolve --config "$gait" --generations 300 --threads 1 --summary reference.json \
       --out reference.h5 >reference.log
     "$SPRINGBOK_EXE" inspect --json reference.h5 | without_file_and_time >reference.inspect.json
     set -m   # background jobs keep SIGINT, as a terminal's would
@@ -357,7 +360,7 @@ case $case_name in
       at=$((2 + RANDOM % 30))
       echo "SIG$sig after generation $at"
       rm -f run.h5
-      "$SPRINGBOK_EXE" evolve --config "$gait" --generations 60 --threads 1 --out run.h5 >"$sig.log" 2>&1 &
+      "$SPRINGBOK_EXE" evolve --config "$gait" --generations 300 --threads 1 --out run.h5 >"$sig.log" 2>&1 &
       stop_at_generation $! "$at" "$sig" "$sig.log" 75
       expect_in "SIG$sig: the run stops when the generation in flight ends" "$sig.log"
       expect_in "stopped by SIG$sig after generation" "$sig.log"
@@ -374,7 +377,7 @@ case $case_name in
       echo "2 ranks, SIG$sig after generation $at"
       rm -f run.h5
       # not under timeout, which would not pass SIGUSR1 on: local.sh execs mpirun
-      "$local_sh" 2 evolve --config "$gait" --generations 60 --out run.h5 >"mpi$sig.log" 2>&1 &
+      "$local_sh" 2 evolve --config "$gait" --generations 300 --out run.h5 >"mpi$sig.log" 2>&1 &
       launcher=$!
       target=$launcher
       if [ "$sig" = TERM ]; then
