@@ -47,6 +47,12 @@ std::uint64_t cppn_link_innovation(std::uint64_t from, std::uint64_t to) { retur
 
 std::uint64_t cppn_split_node_id(std::uint64_t innovation) { return mix(innovation) | kCppnHiddenBit; }
 
+std::array<double, kCppnInputs> cppn_cell_input(int i, int j, int k, const std::array<int, 3>& dims) {
+  const auto centred = [](int c, int n) { return n > 1 ? (2.0 * c + 1.0) / n - 1.0 : 0.0; };
+  const double x = centred(i, dims[0]), y = centred(j, dims[1]), z = centred(k, dims[2]);
+  return {x, y, z, std::sqrt(x * x + y * y + z * z), 1.0};
+}
+
 void append_cppn_link(CppnGenome& g, std::uint64_t from, std::uint64_t to, double weight) {
   g.link_innovation.push_back(cppn_link_innovation(from, to));
   g.link_from.push_back(from);

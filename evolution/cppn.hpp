@@ -50,6 +50,10 @@ double activate(CppnActivation a, double x);
 // x, y, z in [-1, 1] across the grid, d = |(x, y, z)|, and a constant 1
 constexpr std::uint64_t kCppnInputs = 5;
 
+// The network's input at the centre of cell (i, j, k) of a grid of `dims`
+// cells; an axis of one cell is at 0.
+std::array<double, kCppnInputs> cppn_cell_input(int i, int j, int k, const std::array<int, 3>& dims);
+
 constexpr std::uint64_t cppn_output_id(std::size_t output) { return kCppnInputs + output; }
 
 constexpr std::uint64_t kCppnHiddenBit = std::uint64_t{1} << 63;

@@ -19,9 +19,6 @@ CppnActivation random_activation(Rng& rng) {
   return static_cast<CppnActivation>(uniform_below(rng, static_cast<std::uint64_t>(kCppnActivations)));
 }
 
-// a cell's coordinate along an axis of n cells, in [-1, 1]; 0 for a single cell
-double centred(int i, int n) { return n > 1 ? (2.0 * i + 1.0) / n - 1.0 : 0.0; }
-
 // 1 + the material whose output is largest, the first of equals; a NaN output
 // (weights at a config's extremes can overflow a linear chain) is never the largest
 std::int32_t largest_material_output(const std::vector<double>& out) {
@@ -161,8 +158,7 @@ VoxelGrid CppnSpace::paint(const CppnGenome& g) const {
   for (int k = 0; k < enc_.dims[2]; ++k)
     for (int j = 0; j < enc_.dims[1]; ++j)
       for (int i = 0; i < enc_.dims[0]; ++i) {
-        const double x = centred(i, enc_.dims[0]), y = centred(j, enc_.dims[1]), z = centred(k, enc_.dims[2]);
-        network.evaluate({x, y, z, std::sqrt(x * x + y * y + z * z), 1.0}, out);
+        network.evaluate(cppn_cell_input(i, j, k, enc_.dims), out);
         const std::int32_t material = largest_material_output(out);
         const std::size_t cell = grid.index(i, j, k);
         if (out[0] > 0.0) grid.cells[cell] = material;

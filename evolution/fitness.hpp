@@ -24,7 +24,6 @@ struct FitnessConfig {
   // invalid. Each costs one more evaluation (dt/2: two; spring_noise: one a draw).
   std::vector<Perturbation> robust;
   int noise_draws = 1;            // draws of spring_noise, each a robot of its own noise
-
 };
 
 constexpr int kMaxNoiseDraws = 16;

@@ -44,11 +44,9 @@ AuditReport run_audit(const ModelSpec& robot, const AuditConfig& config) {
   variants.push_back({"dt/4", "dt " + seconds(robot.sim.dt) + " -> " + seconds(robot.sim.dt / 4.0) + ", damping per second held",
                       "integration error", {at_time_step(robot, robot.sim.dt / 4.0)}});
   const Integrator other = cross_check_integrator(robot.sim.integrator);
-  ModelSpec second = robot;
-  second.sim.integrator = other;
   variants.push_back({std::string(integrator_name(other)),
                       std::string(integrator_name(robot.sim.integrator)) + " -> " + std::string(integrator_name(other)),
-                      "the integrator", {second}});
+                      "the integrator", {perturbed(robot, Perturbation::integrator)}});
   Variant noise{"spring noise", std::to_string(config.noise_draws) + " draws of " + percent(config.noise).substr(1) +
                                     " multiplicative noise on every spring's k, b, c",
                 "the exact spring parameters", {}};

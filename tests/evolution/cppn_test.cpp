@@ -44,8 +44,7 @@ std::vector<double> outputs_everywhere(const CppnGenome& g, std::size_t outputs,
   for (int k = 0; k < dims[2]; ++k)
     for (int j = 0; j < dims[1]; ++j)
       for (int i = 0; i < dims[0]; ++i) {
-        const double x = (2.0 * i + 1) / dims[0] - 1, y = (2.0 * j + 1) / dims[1] - 1, z = (2.0 * k + 1) / dims[2] - 1;
-        network.evaluate({x, y, z, std::sqrt(x * x + y * y + z * z), 1.0}, out);
+        network.evaluate(cppn_cell_input(i, j, k, dims), out);
         all.insert(all.end(), out.begin(), out.end());
       }
   return all;
@@ -62,6 +61,15 @@ TEST(CppnActivations, HaveTheirShapes) {
   EXPECT_EQ(activate(CppnActivation::linear, -2.5), -2.5);
   EXPECT_EQ(activate(CppnActivation::absolute, -2.5), 2.5);
   for (const auto& [name, a] : kCppnActivationNames) EXPECT_EQ(name_of(a), name);
+}
+
+TEST(CppnPaint, ACellsInputIsItsCentreScaledToTheGrid) {
+  const auto in = cppn_cell_input(0, 0, 2, {4, 1, 3});   // one cell along y: at 0
+  EXPECT_EQ(in[0], -0.75);
+  EXPECT_EQ(in[1], 0.0);
+  EXPECT_DOUBLE_EQ(in[2], 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(in[3], std::hypot(0.75, 2.0 / 3.0));
+  EXPECT_EQ(in[4], 1.0);
 }
 
 TEST(CppnPaint, PresenceAndMaterialFollowTheNetwork) {
