@@ -99,7 +99,10 @@ void read_fitness(const Errors& err, const toml::table& root, FitnessConfig& f) 
   f.per_body_length = t.boolean("per_body_length", f.per_body_length);
   f.noise_draws = t.small_integer("noise_draws", f.noise_draws);
   const toml::node* robust = t.find("robust");
-  if (!robust) return;
+  if (!robust) {
+    t.forbid("noise_draws", "used when fitness.robust lists \"spring_noise\" only");
+    return;
+  }
   const auto* list = robust->as_array();
   if (!list) t.fail("robust", "expected an array of perturbations (" + names_in(kPerturbationNames) + "), got " + type_name(*robust));
   f.robust.clear();
@@ -116,6 +119,8 @@ void read_fitness(const Errors& err, const toml::table& root, FitnessConfig& f) 
       t.errors().fail(t.position_of(entry), path, "\"" + *name + "\" is listed twice");
     f.robust.push_back(*p);
   }
+  if (std::find(f.robust.begin(), f.robust.end(), Perturbation::spring_noise) == f.robust.end())
+    t.forbid("noise_draws", "used when fitness.robust lists \"spring_noise\" only");
 }
 
 void read_physics(const Errors& err, const toml::table& root, PhysicsConfig& p) {

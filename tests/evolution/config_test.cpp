@@ -135,8 +135,17 @@ TEST(ConfigFile, RobustFitnessNamesItsPerturbations) {
   const EvolutionConfig c = parse("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"friction_normal\", \"dt/2\"]\n");
   EXPECT_EQ(c.fitness.robust, (std::vector<Perturbation>{Perturbation::friction_normal, Perturbation::half_dt}));
   EXPECT_TRUE(parse("[genome]\nkind = \"gait\"\n").fitness.robust.empty());
-  EXPECT_EQ(parse("[genome]\nkind = \"gait\"\n[fitness]\nnoise_draws = 3\n").fitness.noise_draws, 3);
-  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[fitness]\nnoise_draws = 0\n").find("fitness.noise_draws: must be in [1, 16], got 0"),
+  EXPECT_EQ(parse("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"spring_noise\"]\nnoise_draws = 3\n")
+                .fitness.noise_draws,
+            3);
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"spring_noise\"]\nnoise_draws = 0\n")
+                .find("fitness.noise_draws: must be in [1, 16], got 0"),
+            std::string::npos);
+  // draws of a perturbation not listed would be ignored without a word
+  EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[fitness]\nnoise_draws = 3\n"),
+            "run.toml:4:15: fitness.noise_draws: used when fitness.robust lists \"spring_noise\" only");
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/2\"]\nnoise_draws = 3\n")
+                .find("fitness.noise_draws: used when fitness.robust lists"),
             std::string::npos);
   EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/3\"]\n"),
             "run.toml:4:11: fitness.robust[0]: expected one of dt/2, integrator, spring_noise, friction_normal, got \"dt/3\"");
