@@ -43,16 +43,16 @@ hdf5s_own() {
 
 # fuzz T ARGS...: runs target T's fuzzer with ARGS and the limits of its kind
 # (-timeout: one input may take that long [s]; -rss_limit_mb: the process that
-# much memory; -malloc_limit_mb: one allocation that much). An HDF5 input takes
-# milliseconds, so its hangs cost less of the target's time at 3 s, and so do
-# the huge buffers HDF5 allocates for a damaged size field before it checks
-# the checksum at 256 MB (springbok's readers allocate no more than a file's
-# own size, which a seed keeps under a megabyte).
+# much memory; -malloc_limit_mb: one allocation that much). An HDF5 seed takes
+# under 0.2 s, start-up included, and each hang in a damaged global heap costs
+# the target its whole timeout: 1 s. HDF5 allocates huge buffers for a damaged
+# size field before it checks the checksum: 256 MB (springbok's readers
+# allocate no more than a file's own size, which a seed keeps under a megabyte).
 fuzz() {
   local t=$1 timeout=10 malloc_limit=2048 work="$build/fuzz-run/$1"
   shift
-  [[ $hdf5_targets == *" $t "* ]] && timeout=3 && malloc_limit=256
-  (cd "$work" && TMPDIR="$work/tmp" LSAN_OPTIONS="${lsan_options[$t]:-}" "$build/tests/fuzz/${t}_fuzzer" "$@" \
+  [[ $hdf5_targets == *" $t "* ]] && timeout=1 && malloc_limit=256
+  (cd "$work" && TMPDIR="$scratch/$t" LSAN_OPTIONS="${lsan_options[$t]:-}" "$build/tests/fuzz/${t}_fuzzer" "$@" \
      -timeout="$timeout" -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" -artifact_prefix="$work/findings/")
 }
 
@@ -123,10 +123,17 @@ report_target() {   # report_target T INPUTS START IN_HDF5
   printf '%-13s %9s inputs in %4d s, no crash in springbok%s\n' "$1" "$2" "$((SECONDS - $3))" "$note"
 }
 
+# The scratch files each input is written to, and libFuzzer's own, in memory
+# where there is a tmpfs: on disk the HDF5 targets run at a third of the speed.
+scratch_root=/dev/shm
+[ -d "$scratch_root" ] && [ -w "$scratch_root" ] || scratch_root=$build
+scratch=$(mktemp -d "$scratch_root/springbok-fuzz.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+
 failed=0
 for t in "${targets[@]}"; do
   rm -rf "$build/fuzz-run/$t"
-  mkdir -p "$build/fuzz-run/$t/"{corpus,findings,hdf5,tmp}
+  mkdir -p "$build/fuzz-run/$t/"{corpus,findings,hdf5} "$scratch/$t"
   if [ -n "$runs_each" ]; then campaign "$t" || failed=1; else bounded_run "$t" || failed=1; fi
 done
 exit "$failed"
