@@ -81,6 +81,7 @@ COMMANDS = [
     (r"launch/learning_curves\.sh", "skip",
      "a learning-curve set: 15 evolutions of 2,000-10,000 evaluations (28 min to hours)"),
     (r"(^|\s)curves/", "skip", "reads curves/, written by the learning-curve sets"),
+    (r"^launch/gallery\.sh", "slow", "renders and audits every champion of the gallery (~2 min)"),
     (r"launch/test_aarch64\.sh", "slow",
      "cross-builds the core for aarch64 and runs its tests under QEMU (minutes)"),
     (r"^build/springbok bench( --json)?\b", "slow", "a benchmark (~90 s; one target ~50 s)"),
