@@ -4,11 +4,12 @@
     /usr/bin/python3 evolution/gallery_page.py docs/data/gallery docs/img/gallery --root . > docs/GALLERY.md
 
 launch/gallery.sh makes what this reads: for each champion NAME, the scene
-CHAMPIONS/NAME.toml with its title and command in CHAMPIONS/NAME.txt, and
-in OUT: NAME.gif and NAME.audit.csv (`springbok audit --csv`). Fitness is
-stated as evolution measures it: the net horizontal distance of the centre
-of mass from the end of the settle time (the scene's breathing_ramp) to the
-end, in body lengths (the larger of the robot's x and y extents) per second.
+CHAMPIONS/NAME.toml and CHAMPIONS/NAME.txt (a short title, a line on what the
+champion is, then the commands that evolved it), and OUT/NAME.gif and
+OUT/NAME.audit.csv (`springbok audit --csv`). Fitness is stated as evolution
+measures it: the net horizontal distance of the centre of mass from the end
+of the settle time (the scene's breathing_ramp) to the end, in body lengths
+(the larger of the robot's x and y extents) per second.
 """
 import argparse
 import csv
@@ -45,7 +46,8 @@ def materials_lines(springs):
     lines += [f"| {k:.0f} | {b:.3f} | {c:.3f} | {n} |" for (k, b, c), n in common]
     others = len(springs) - sum(n for _, n in common)
     if others:
-        lines.append(f"| {len(kinds) - len(common)} others | | | {others} |")
+        rest = len(kinds) - len(common)
+        lines.append(f"| {rest} other{'' if rest == 1 else 's'} | | | {others} |")
     return lines
 
 
@@ -63,12 +65,12 @@ def audit_cell(row, per_second):
     return text if row["check"] == "baseline" else f"{text} ({float(row['relative']) * 100:+.1f}%)"
 
 
-def champion_section(name, title, command, scene, audit, gif):
+def champion_section(name, title, description, command, scene, audit, gif):
     length, extents, seconds = body(scene)
     per_second = 1.0 / (length * seconds)
     distance = float(audit["baseline"]["fitness"])
     omega = scene["simulation"].get("omega", 0.0)
-    lines = [f"## {title}", "", f"![{name}]({gif})", "",
+    lines = [f"## {title}", "", f"![{name}]({gif})", "", description, "",
              f"Fitness as simulated {distance * per_second:.3f} bl/s: {distance:.3f} m in {seconds:g} s, body length "
              f"{length:.2f} m. Body {len(scene['mass'])} masses and {len(scene['spring'])} springs, "
              f"{extents[0]:.2f} × {extents[1]:.2f} × {extents[2]:.2f} m. "
@@ -92,10 +94,10 @@ def main():
         with open(os.path.join(args.champions, name + ".toml"), "rb") as f:
             scene = tomllib.load(f)
         with open(os.path.join(args.champions, name + ".txt")) as f:
-            title, *command = [line.rstrip("\n") for line in f if line.strip()]
+            title, description, *command = [line.rstrip("\n") for line in f if line.strip()]
         audit = read_audit(os.path.join(args.out, name + ".audit.csv"))
         gif = os.path.relpath(os.path.join(args.out, name + ".gif"), docs)
-        lines, per_second = champion_section(name, title, command, scene, audit, gif)
+        lines, per_second = champion_section(name, title, description, command, scene, audit, gif)
         sections += lines
         verdict = "passes" if all(r.get("holds") in ("yes", "") for r in audit.values()) else "fails"
         rows.append(f"| {title} | " + " | ".join(audit_cell(audit.get(c), per_second) for c, _ in CHECKS)
@@ -106,7 +108,8 @@ def main():
     print("damping per second held, the Verlet integrator, 1% noise on every spring's k, b and c, and the")
     print("other friction normal; a check holds within 10%). Regenerate the page, its pictures and audits")
     print("with `launch/gallery.sh`; a champion is added as `docs/data/gallery/NAME.toml` (its")
-    print("`--champion-scene`) and `NAME.txt` (title, then the command that evolved it).\n")
+    print("`--champion-scene`) and `NAME.txt` (a title, a line on what it is, then the commands that")
+    print("evolved it).\n")
     print("## Audit\n")
     print("Fitness in bl/s, change from as evolved in brackets.\n")
     print("| champion | " + " | ".join(h for _, h in CHECKS) + " | audit |")

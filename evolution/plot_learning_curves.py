@@ -88,7 +88,7 @@ def plot(runs, title, out, lines):
             m, se = mean_se(values)
             x_kept.append(x), means.append(m), lo.append(m - se), hi.append(m + se)
         colour = COLOURS.get(algorithm) or next(others, "black")
-        ax.plot(x_kept, means, color=colour, label=f"{name(algorithm)} ({len(seeds)} seeds)")
+        ax.plot(x_kept, means, color=colour, label=f"{name(algorithm)} ({len(seeds)} seed{'' if len(seeds) == 1 else 's'})")
         ax.fill_between(x_kept, lo, hi, color=colour, alpha=0.25, linewidth=0)
     for value, label in lines:
         ax.axhline(value, color="0.4", linestyle=(0, (4, 3)), linewidth=1)

@@ -5,14 +5,14 @@
 #   launch/gallery.sh [OUT_DIR]
 #
 # A champion is a scene from `springbok evolve --champion-scene`, committed as
-# docs/data/gallery/NAME.toml beside NAME.txt: its title on the first line,
-# then the command that evolved it. For each, `springbok simulate` keeps every
-# 10th millisecond, `springbok render` turns that into OUT_DIR/NAME.gif
-# (default docs/img/gallery/; 480 x 270 at 12 frames/s, springs coloured by
-# stiffness) and `springbok audit` writes OUT_DIR/NAME.audit.csv; then
-# evolution/gallery_page.py writes the page from the scenes and the audits.
-# SPRINGBOK (default build/springbok) comes from the environment; rendering
-# needs the viewer (viewer/install.sh).
+# docs/data/gallery/NAME.toml beside NAME.txt (a short title, a line on what
+# the champion is, then the commands that evolved it). For each, `springbok
+# simulate` keeps a frame every 10 ms, `springbok render` turns them into
+# OUT_DIR/NAME.gif (default docs/img/gallery/; 480 x 270 at 12 frames/s,
+# springs coloured by stiffness) and `springbok audit` writes
+# OUT_DIR/NAME.audit.csv; then evolution/gallery_page.py writes the page from
+# the scenes and the audits. SPRINGBOK (default build/springbok) comes from
+# the environment; rendering needs the viewer (viewer/install.sh).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 springbok=${SPRINGBOK:-$root/build/springbok}
