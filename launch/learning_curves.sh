@@ -61,4 +61,9 @@ run_one() {
 export -f run_one
 export springbok
 
-xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ <"$list"
+# The runs in a process group of their own: stopping this script (Ctrl-C,
+# kill) stops them too, rather than leaving them running unseen.
+setsid xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ <"$list" &
+runs=$!
+trap 'kill -TERM -- -"$runs" 2>/dev/null; rm -f "$list"; exit 130' INT TERM
+wait "$runs"
