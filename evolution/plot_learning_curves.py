@@ -25,9 +25,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 NAMES = {"ga": "GA", "hill_climber": "hill climber", "random_search": "random search",
-         "ga_elitism4": "GA, elitism 4"}
+         "ga_elitism4": "GA, elitism 4", "ga_afpo": "GA, AFPO"}
 COLOURS = {"ga": "tab:blue", "hill_climber": "tab:orange", "random_search": "tab:green",
-           "ga_elitism4": "tab:purple"}
+           "ga_elitism4": "tab:purple", "ga_afpo": "tab:red"}
 # for the names --name gives: each its own colour, in the order drawn
 OTHER_COLOURS = ["tab:red", "tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray"]
 
