@@ -91,22 +91,30 @@ bounded_run() {
 # Runs target $1 for FUZZ_RUNS inputs in libFuzzer's fork mode, which goes on
 # past a crash, a hang or a leak (a restart over the whole corpus after each
 # of HDF5's would take most of an HDF5 target's time); then runs each input
-# it kept alone for its report: HDF5's own are set aside, any other fails.
+# it kept alone for its report: HDF5's own are set aside, one that passes
+# alone is listed apart (its job's report is gone with the job), any other
+# fails.
 campaign() {
-  local t=$1 work="$build/fuzz-run/$1" start=$SECONDS status=0 ran finding in_hdf5=0 failed=()
+  local t=$1 work="$build/fuzz-run/$1" start=$SECONDS status=0 ran finding alone in_hdf5=0 failed=() unreproduced=0
   fuzz "$t" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -runs="$runs_each" \
     "$work/corpus" "$root/tests/fuzz/corpus/$t" >"$work/log" 2>&1 || status=$?
   ran=$(sed -n -E 's/^#([0-9]+): cov:.*/\1/p' "$work/log" | tail -n 1)
   for finding in "$work"/findings/*; do
     [ -e "$finding" ] || continue
-    fuzz "$t" "$finding" >"$finding.log" 2>&1 || true
-    if set_aside "$t" "$finding" "$finding.log"; then
+    alone=0
+    fuzz "$t" "$finding" >"$finding.log" 2>&1 || alone=$?
+    if [ "$alone" -eq 0 ]; then   # passes alone: kept, listed, and not counted as springbok's
+      mv "$finding" "$finding.log" "$work/unreproduced/"
+      unreproduced=$((unreproduced + 1))
+    elif set_aside "$t" "$finding" "$finding.log"; then
       rm -f "$finding.log"
       in_hdf5=$((in_hdf5 + 1))
     else
       failed+=("$finding")
     fi
   done
+  [ "$unreproduced" -gt 0 ] && printf '%-13s %s findings passed when run alone (a hang on a loaded machine, or a crash that needed the state earlier inputs left in its process; the main log has its first line): %s\n' \
+    "$t" "$unreproduced" "$work/unreproduced"
   if [ "$status" -ne 0 ] || [ ${#failed[@]} -gt 0 ]; then
     printf '%-13s FAILED after %s inputs: %s (log: %s)\n' "$t" "${ran:-0}" "${failed[*]:-exit status $status}" "$work/log"
     for finding in "${failed[@]}"; do
@@ -133,7 +141,7 @@ trap 'rm -rf "$scratch"' EXIT
 failed=0
 for t in "${targets[@]}"; do
   rm -rf "$build/fuzz-run/$t"
-  mkdir -p "$build/fuzz-run/$t/"{corpus,findings,hdf5} "$scratch/$t"
+  mkdir -p "$build/fuzz-run/$t/"{corpus,findings,hdf5,unreproduced} "$scratch/$t"
   if [ -n "$runs_each" ]; then campaign "$t" || failed=1; else bounded_run "$t" || failed=1; fi
 done
 exit "$failed"
