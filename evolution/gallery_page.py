@@ -109,7 +109,7 @@ def main():
     print("other friction normal; a check holds within 10%). Regenerate the page, its pictures and audits")
     print("with `launch/gallery.sh`; a champion is added as `docs/data/gallery/NAME.toml` (its")
     print("`--champion-scene`) and `NAME.txt` (a title, a line on what it is, then the commands that")
-    print("evolved it).\n")
+    print("evolved it). [EVOLUTION.md](EVOLUTION.md) audits every champion of the learning-curve sets.\n")
     print("## Audit\n")
     print("Fitness in bl/s, change from as evolved in brackets.\n")
     print("| champion | " + " | ".join(h for _, h in CHECKS) + " | audit |")
