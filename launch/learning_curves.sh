@@ -65,5 +65,5 @@ export springbok
 # kill) stops them too, rather than leaving them running unseen.
 setsid xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ <"$list" &
 runs=$!
-trap 'kill -TERM -- -"$runs" 2>/dev/null; rm -f "$list"; exit 130' INT TERM
+trap 'kill -TERM -- -"$runs" 2>/dev/null; exit 130' INT TERM   # the EXIT trap removes $list
 wait "$runs"

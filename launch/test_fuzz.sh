@@ -132,7 +132,8 @@ report_target() {   # report_target T INPUTS START IN_HDF5
 }
 
 # The scratch files each input is written to, and libFuzzer's own, in memory
-# where there is a tmpfs: on disk the HDF5 targets run at a third of the speed.
+# where there is a tmpfs (15 s of run_file, side by side: 1,629 inputs from
+# /dev/shm, 504 from disk).
 scratch_root=/dev/shm
 [ -d "$scratch_root" ] && [ -w "$scratch_root" ] || scratch_root=$build
 scratch=$(mktemp -d "$scratch_root/springbok-fuzz.XXXXXX")
