@@ -19,6 +19,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$root/build-asan"
 seconds=${FUZZ_SECONDS:-8}
 runs_each=${FUZZ_RUNS:-}
+chunk_seconds=${FUZZ_CHUNK_SECONDS:-1200}
 read -r -a targets <<<"${FUZZ_TARGETS:-scene config message genome run_file run_history migrant_file}"
 hdf5_targets=" run_file run_history migrant_file "
 # HDF5's own leaks on damaged files are not findings (tests/fuzz/hdf5_leaks.supp)
@@ -52,7 +53,9 @@ fuzz() {
   local t=$1 timeout=10 malloc_limit=2048 work="$build/fuzz-run/$1"
   shift
   [[ $hdf5_targets == *" $t "* ]] && timeout=1 && malloc_limit=256
-  (cd "$work" && TMPDIR="$scratch/$t" LSAN_OPTIONS="${lsan_options[$t]:-}" "$build/tests/fuzz/${t}_fuzzer" "$@" \
+  local sanitizer_log=${report_path:+log_path=$report_path}
+  (cd "$work" && TMPDIR="$scratch/$t" LSAN_OPTIONS="${lsan_options[$t]:-}" ASAN_OPTIONS="$sanitizer_log" UBSAN_OPTIONS="$sanitizer_log" \
+     "$build/tests/fuzz/${t}_fuzzer" "$@" \
      -timeout="$timeout" -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" -artifact_prefix="$work/findings/")
 }
 
@@ -89,18 +92,38 @@ bounded_run() {
 }
 
 # Runs target $1 for FUZZ_RUNS inputs in libFuzzer's fork mode, which goes on
-# past a crash, a hang or a leak (a restart over the whole corpus after each
-# of HDF5's would take most of an HDF5 target's time); then runs each input
-# it kept alone for its report: HDF5's own are set aside, one that passes
-# alone is listed apart (its job's report is gone with the job), any other
-# fails.
+# past a crash, a hang or an out-of-memory (a restart over the whole corpus
+# after each of HDF5's would take most of an HDF5 target's time), in chunks of
+# FUZZ_CHUNK_SECONDS over the corpus grown so far: a fork-mode job is given
+# longer as the campaign goes on, up to 300 s, and its rate falls as it runs.
+# A job's log goes with the job, so each sanitizer report is kept apart
+# (log_path, reports/job.<pid>) and sorted by classify_reports. Then each input
+# the campaign kept is run alone for its report (a hang's only when some hang
+# stopped outside HDF5): HDF5's own are set aside, one
+# that passes alone is listed apart (its report is among the jobs'), any
+# other fails.
 campaign() {
-  local t=$1 work="$build/fuzz-run/$1" start=$SECONDS status=0 ran finding alone in_hdf5=0 failed=() unreproduced=0
-  fuzz "$t" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -runs="$runs_each" \
-    "$work/corpus" "$root/tests/fuzz/corpus/$t" >"$work/log" 2>&1 || status=$?
-  ran=$(sed -n -E 's/^#([0-9]+): cov:.*/\1/p' "$work/log" | tail -n 1)
+  local t=$1 work="$build/fuzz-run/$1" start=$SECONDS ran=0 chunk=0 n finding alone in_hdf5=0 failed=() unreproduced=0
+  while [ "$ran" -lt "$runs_each" ]; do
+    chunk=$((chunk + 1))
+    report_path="$work/reports/job" fuzz "$t" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+      -runs=$((runs_each - ran)) -max_total_time="$chunk_seconds" "$work/corpus" "$root/tests/fuzz/corpus/$t" \
+      >"$work/log.$chunk" 2>&1 || true   # fork mode exits with its last job's status
+    n=$(sed -n -E 's/^#([0-9]+): cov:.*/\1/p' "$work/log.$chunk" | tail -n 1)
+    if [ -z "$n" ]; then
+      printf '%-13s FAILED: the fuzzer did not run (log: %s)\n' "$t" "$work/log.$chunk"
+      return 1
+    fi
+    ran=$((ran + n))
+  done
+  classify_reports "$t" || failed+=("$work/reports")
   for finding in "$work"/findings/*; do
     [ -e "$finding" ] || continue
+    if [[ $(basename "$finding") == timeout-* ]] && [ "$hangs_elsewhere" -eq 0 ]; then   # every hang's stack was in HDF5
+      mv "$finding" "$work/hdf5/"
+      in_hdf5=$((in_hdf5 + 1))
+      continue
+    fi
     alone=0
     fuzz "$t" "$finding" >"$finding.log" 2>&1 || alone=$?
     if [ "$alone" -eq 0 ]; then   # passes alone: kept, listed, and not counted as springbok's
@@ -113,16 +136,44 @@ campaign() {
       failed+=("$finding")
     fi
   done
-  [ "$unreproduced" -gt 0 ] && printf '%-13s %s findings passed when run alone (a hang on a loaded machine, or a crash that needed the state earlier inputs left in its process; the main log has its first line): %s\n' \
+  [ "$unreproduced" -gt 0 ] && printf '%-13s %s findings passed when run alone (a hang on a loaded machine, or a crash that needed the state earlier inputs left in its process, whose report is among the jobs'"'"'): %s\n' \
     "$t" "$unreproduced" "$work/unreproduced"
-  if [ "$status" -ne 0 ] || [ ${#failed[@]} -gt 0 ]; then
-    printf '%-13s FAILED after %s inputs: %s (log: %s)\n' "$t" "${ran:-0}" "${failed[*]:-exit status $status}" "$work/log"
+  if [ ${#failed[@]} -gt 0 ]; then
+    printf '%-13s FAILED after %s inputs: %s\n' "$t" "$ran" "${failed[*]}"
     for finding in "${failed[@]}"; do
-      grep -m 3 -E 'ERROR|invariant broken|runtime error|uncaught' "$finding.log" | sed 's/^/    /' || true
+      [ -f "$finding.log" ] && grep -m 3 -E 'ERROR|invariant broken|runtime error|uncaught' "$finding.log" | sed 's/^/    /'
     done
     return 1
   fi
-  report_target "$t" "${ran:-0}" "$start" "$in_hdf5"
+  report_target "$t" "$ran" "$start" "$in_hdf5"
+}
+
+# classify_reports T: sorts the sanitizer reports T's campaign jobs wrote to
+# reports/. HDF5's own go to hdf5/, hangs (libFuzzer's alarm in the stack)
+# among them; a hang stopped elsewhere stays, counted in hangs_elsewhere, for
+# its input to be run alone; any other report is springbok's: named, and the
+# return status 1. Prints the counts.
+classify_reports() {
+  local work="$build/fuzz-run/$1" report in_hdf5=0 hangs_in_hdf5=0 springboks=()
+  hangs_elsewhere=0
+  for report in "$work"/reports/job.*; do
+    [ -e "$report" ] || continue
+    if [[ $hdf5_targets == *" $1 "* ]] && hdf5s_own "$report"; then
+      grep -q 'AlarmCallback' "$report" && hangs_in_hdf5=$((hangs_in_hdf5 + 1))
+      mv "$report" "$work/hdf5/"
+      in_hdf5=$((in_hdf5 + 1))
+    elif grep -q 'AlarmCallback' "$report"; then
+      hangs_elsewhere=$((hangs_elsewhere + 1))
+    else
+      springboks+=("$report")
+    fi
+  done
+  printf '%-13s job reports: %d in HDF5 (%d of them hangs; moved to %s), %d hangs stopped elsewhere, %d in springbok\n' \
+    "$1" "$in_hdf5" "$hangs_in_hdf5" "$work/hdf5" "$hangs_elsewhere" "${#springboks[@]}"
+  for report in "${springboks[@]}"; do
+    printf '    %s: %s\n' "$report" "$(grep -m 1 -E 'ERROR|runtime error|#[0-9]+ ' "$report")"
+  done
+  [ ${#springboks[@]} -eq 0 ]
 }
 
 report_target() {   # report_target T INPUTS START IN_HDF5
@@ -142,7 +193,7 @@ trap 'rm -rf "$scratch"' EXIT
 failed=0
 for t in "${targets[@]}"; do
   rm -rf "$build/fuzz-run/$t"
-  mkdir -p "$build/fuzz-run/$t/"{corpus,findings,hdf5,unreproduced} "$scratch/$t"
+  mkdir -p "$build/fuzz-run/$t/"{corpus,findings,hdf5,unreproduced,reports} "$scratch/$t"
   if [ -n "$runs_each" ]; then campaign "$t" || failed=1; else bounded_run "$t" || failed=1; fi
 done
 exit "$failed"

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fuzz_support.hpp"
+#include "hdf5_support.hpp"
 #include "io/migrant_files.hpp"
 #include "proto/codec.hpp"
 #include "proto/serialize_types.hpp"
@@ -20,6 +21,7 @@ std::string fields(const MigrantFile& m) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const fuzz::NoHdf5ObjectLeftOpen leaves_nothing_open;
   const std::string path = fuzz::write_scratch("i0.g1.to0.migrants.h5", data, size);
   MigrantFile file;
   try {

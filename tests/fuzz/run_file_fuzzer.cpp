@@ -4,6 +4,7 @@
 #include <string>
 
 #include "fuzz_support.hpp"
+#include "hdf5_support.hpp"
 #include "io/file_format.hpp"
 #include "io/run_file.hpp"
 #include "proto/codec.hpp"
@@ -24,6 +25,7 @@ std::string fields(const RunRecord& r) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const fuzz::NoHdf5ObjectLeftOpen leaves_nothing_open;
   const std::string path = fuzz::write_scratch("run.h5", data, size);
   hdf5_file_format(path);
   RunRecord record;

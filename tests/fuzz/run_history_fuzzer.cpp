@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fuzz_support.hpp"
+#include "hdf5_support.hpp"
 #include "history_query.hpp"
 #include "io/run_file_error.hpp"
 #include "io/run_history.hpp"
@@ -12,6 +13,7 @@
 using namespace springbok;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const fuzz::NoHdf5ObjectLeftOpen leaves_nothing_open;
   if (size < fuzz::kQueryBytes) return 0;
   const std::size_t file_bytes = size - fuzz::kQueryBytes;
   const fuzz::HistoryQuery q = fuzz::read_query(data + file_bytes);
