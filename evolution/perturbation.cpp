@@ -59,6 +59,7 @@ std::uint64_t springs_seed(const ModelSpec& spec) {
 ModelSpec perturbed(const ModelSpec& spec, Perturbation p, std::uint32_t draw) {
   switch (p) {
     case Perturbation::half_dt: return at_time_step(spec, spec.sim.dt / 2.0);
+    case Perturbation::quarter_dt: return at_time_step(spec, spec.sim.dt / 4.0);
     case Perturbation::integrator: {
       ModelSpec out = spec;
       out.sim.integrator = cross_check_integrator(spec.sim.integrator);

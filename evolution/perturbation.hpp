@@ -22,9 +22,11 @@ enum class Perturbation {
   integrator,        // cross_check_integrator
   spring_noise,      // kSpringNoise on every spring, draws seeded by the robot's own springs
   friction_normal,   // the other reading of the friction normal force
+  quarter_dt,        // dt / 4, the damping per second held: the audit's finer step
 };
 
 inline constexpr NameTable<Perturbation> kPerturbationNames[] = {{"dt/2", Perturbation::half_dt},
+                                                                 {"dt/4", Perturbation::quarter_dt},
                                                                  {"integrator", Perturbation::integrator},
                                                                  {"spring_noise", Perturbation::spring_noise},
                                                                  {"friction_normal", Perturbation::friction_normal}};

@@ -42,7 +42,7 @@ AuditReport run_audit(const ModelSpec& robot, const AuditConfig& config) {
   // 1. the variants; every one keeps the scene's damping per second
   std::vector<Variant> variants;
   variants.push_back({"dt/4", "dt " + seconds(robot.sim.dt) + " -> " + seconds(robot.sim.dt / 4.0) + ", damping per second held",
-                      "integration error", {at_time_step(robot, robot.sim.dt / 4.0)}});
+                      "integration error", {perturbed(robot, Perturbation::quarter_dt)}});
   const Integrator other = cross_check_integrator(robot.sim.integrator);
   variants.push_back({std::string(integrator_name(other)),
                       std::string(integrator_name(robot.sim.integrator)) + " -> " + std::string(integrator_name(other)),

@@ -148,7 +148,7 @@ TEST(ConfigFile, RobustFitnessNamesItsPerturbations) {
                 .find("fitness.noise_draws: used when fitness.robust lists"),
             std::string::npos);
   EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/3\"]\n"),
-            "run.toml:4:11: fitness.robust[0]: expected one of dt/2, integrator, spring_noise, friction_normal, got \"dt/3\"");
+            "run.toml:4:11: fitness.robust[0]: expected one of dt/2, dt/4, integrator, spring_noise, friction_normal, got \"dt/3\"");
   EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/2\", \"dt/2\"]\n"),
             "run.toml:4:19: fitness.robust[1]: \"dt/2\" is listed twice");
   EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = \"dt/2\"\n").find("fitness.robust: expected an array"),

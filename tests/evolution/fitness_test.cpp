@@ -183,6 +183,23 @@ TEST(RobustFitness, IsTheLeastOfTheRobotsDistancesAsGivenAndPerturbed) {
   EXPECT_EQ(costs[0].steps, 5 * one[0].steps);
 }
 
+TEST(RobustFitness, AtAQuarterOfTheStepIsTheAuditsFinerStepAtFourTimesTheCost) {
+  const Walker w = walker();
+  const ModelSpec robot = w.space->decode(w.gait);
+  const FitnessConfig plain{0.5, 3.0, false, {}};
+  const FitnessConfig robust{0.5, 3.0, false, {Perturbation::quarter_dt}};
+  const std::vector<ModelSpec> alone{robot, at_time_step(robot, robot.sim.dt / 4.0)};
+  const auto each = measure_fitness(alone, plain, {});
+  const std::vector<ModelSpec> specs{robot};
+  std::vector<EvaluationCost> costs, one;
+  const auto f = measure_fitness(specs, robust, {}, &costs);
+  ASSERT_TRUE(f[0].valid);
+  EXPECT_EQ(f[0].value, std::min(each[0].value, each[1].value));
+  EXPECT_NE(each[1].value, each[0].value);
+  measure_fitness(specs, plain, {}, &one);
+  EXPECT_EQ(costs[0].steps, 5 * one[0].steps);
+}
+
 TEST(RobustFitness, EachNoiseDrawIsARobotOfItsOwn) {
   const Walker w = walker();
   const ModelSpec robot = w.space->decode(w.gait);
@@ -208,6 +225,9 @@ TEST(RobustFitness, PerturbationsAreWhatTheySayAndPure) {
   const ModelSpec half = perturbed(robot, Perturbation::half_dt);
   EXPECT_EQ(half.sim.dt, robot.sim.dt / 2);
   EXPECT_DOUBLE_EQ(std::pow(half.sim.damping, 2.0), robot.sim.damping);   // the damping per second held
+  const ModelSpec quarter = perturbed(robot, Perturbation::quarter_dt);
+  EXPECT_EQ(quarter.sim.dt, robot.sim.dt / 4);
+  EXPECT_DOUBLE_EQ(std::pow(quarter.sim.damping, 4.0), robot.sim.damping);
   EXPECT_NE(perturbed(robot, Perturbation::integrator).sim.integrator, robot.sim.integrator);
   EXPECT_NE(perturbed(robot, Perturbation::friction_normal).ground.normal, robot.ground.normal);
   const ModelSpec noisy = perturbed(robot, Perturbation::spring_noise), again = perturbed(robot, Perturbation::spring_noise);
