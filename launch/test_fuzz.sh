@@ -3,7 +3,7 @@
 # UndefinedBehaviorSanitizer over all of springbok's code) into build-asan/
 # (launch/asan_build.sh), then runs each over its seed corpus: FUZZ_SECONDS each (8 by default, about
 # a minute in all), or FUZZ_RUNS inputs each when that is set (a longer
-# campaign); FUZZ_TARGETS picks some of them. Prints one line per target with
+# campaign, FUZZ_JOBS processes side by side); FUZZ_TARGETS picks some of them. Prints one line per target with
 # the inputs it ran, and fails when a target finds a crash, a leak, undefined
 # behaviour, a timeout or a broken invariant, naming the input that did it
 # (kept in build-asan/fuzz-run/<target>/findings/). The inputs a run adds go to
@@ -20,13 +20,16 @@ build="$root/build-asan"
 seconds=${FUZZ_SECONDS:-8}
 runs_each=${FUZZ_RUNS:-}
 chunk_seconds=${FUZZ_CHUNK_SECONDS:-1200}
+jobs=${FUZZ_JOBS:-1}   # a campaign's fuzzing processes side by side
 read -r -a targets <<<"${FUZZ_TARGETS:-scene config message genome run_file run_history migrant_file}"
 hdf5_targets=" run_file run_history migrant_file "
 # HDF5's own leaks on damaged files are not findings (tests/fuzz/hdf5_leaks.supp)
 declare -A lsan_options
 for t in $hdf5_targets; do lsan_options[$t]="suppressions=$root/tests/fuzz/hdf5_leaks.supp:print_suppressions=0"; done
 
-bash "$root/launch/asan_build.sh"   # the fuzz targets, and the tests beside them
+# the fuzz targets, and the tests beside them; FUZZ_BUILD=0 runs those built
+# (a campaign restarted on a tree whose readers have not changed)
+[ "${FUZZ_BUILD:-1}" = 0 ] || bash "$root/launch/asan_build.sh"
 
 # True when the finding reported in `report` is the HDF5 library's own: the
 # first frame of its stack outside the sanitizers (their allocators and the
@@ -106,7 +109,7 @@ campaign() {
   local t=$1 work="$build/fuzz-run/$1" start=$SECONDS ran=0 chunk=0 n finding alone in_hdf5=0 failed=() unreproduced=0
   while [ "$ran" -lt "$runs_each" ]; do
     chunk=$((chunk + 1))
-    report_path="$work/reports/job" fuzz "$t" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+    report_path="$work/reports/job" fuzz "$t" -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
       -runs=$((runs_each - ran)) -max_total_time="$chunk_seconds" "$work/corpus" "$root/tests/fuzz/corpus/$t" \
       >"$work/log.$chunk" 2>&1 || true   # fork mode exits with its last job's status
     n=$(sed -n -E 's/^#([0-9]+): cov:.*/\1/p' "$work/log.$chunk" | tail -n 1)
