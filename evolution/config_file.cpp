@@ -93,14 +93,16 @@ void read_migration(const Errors& err, const toml::table& root, MigrationConfig&
 
 void read_fitness(const Errors& err, const toml::table& root, FitnessConfig& f) {
   const TableReader t =
-      top_level_table(err, root, "fitness", {"settle", "duration", "per_body_length", "robust", "noise_draws"});
+      top_level_table(err, root, "fitness", {"settle", "duration", "per_body_length", "robust", "noise_draws", "robust_rule"});
   f.settle = t.number("settle", f.settle);
   f.duration = t.number("duration", f.duration);
   f.per_body_length = t.boolean("per_body_length", f.per_body_length);
   f.noise_draws = t.small_integer("noise_draws", f.noise_draws);
   const toml::node* robust = t.find("robust");
+  f.robust_rule = t.choice("robust_rule", f.robust_rule, "value", std::span<const NameTable<RobustRule>>(kRobustRuleNames));
   if (!robust) {
     t.forbid("noise_draws", "used when fitness.robust lists \"spring_noise\" only");
+    t.forbid("robust_rule", "used when fitness.robust lists perturbations only");
     return;
   }
   const auto* list = robust->as_array();

@@ -132,8 +132,10 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
   std::vector<Fitness> out(specs.size());
   std::vector<EvaluationCost> cost(specs.size());
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    out[i] = measured[i * per];
+    const Fitness& given = measured[i * per];
+    out[i] = given;
     cost[i] = all_costs[i * per];   // the robot as given: its lanes
+    double largest_change = 0.0;    // of the distance, either way [m]
     for (std::size_t v = 1; v < per; ++v) {
       const Fitness& f = measured[i * per + v];
       cost[i].steps += all_costs[i * per + v].steps;
@@ -141,8 +143,14 @@ std::vector<Fitness> measure_fitness(std::span<const ModelSpec> specs, const Fit
       if (!out[i].valid) continue;
       if (!f.valid)
         out[i] = Fitness::invalid("under " + std::string(name_of(variants[v - 1].first)) + ": " + f.cause);
+      else if (config.robust_rule == RobustRule::symmetric)
+        largest_change = std::max(largest_change, std::abs(f.distance - given.distance));
       else if (f.value < out[i].value)
         out[i] = f;
+    }
+    if (out[i].valid && config.robust_rule == RobustRule::symmetric) {
+      out[i].distance = given.distance - largest_change;
+      out[i].value = config.per_body_length ? out[i].distance / given.body_length : out[i].distance;
     }
   }
   if (costs) *costs = std::move(cost);

@@ -4,6 +4,7 @@
 // neither the landing nor a first violent breath counts as walking.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
@@ -11,19 +12,32 @@
 
 #include "core/batch.hpp"
 #include "core/model_spec.hpp"
+#include "core/name_table.hpp"
 #include "evolution/perturbation.hpp"
 
 namespace springbok {
+
+// How a robust fitness makes one figure of a robot's distances.
+enum class RobustRule : std::uint8_t {
+  least,       // the least of its distances
+  symmetric,   // its distance as given less its largest change under a perturbation, a gain
+               // counted as a loss: the audit fails a robot on either
+};
+
+inline constexpr NameTable<RobustRule> kRobustRuleNames[] = {{"least", RobustRule::least},
+                                                             {"symmetric", RobustRule::symmetric}};
 
 struct FitnessConfig {
   double settle = 0.5;            // simulated before measuring; breathing ramps in over it [s]
   double duration = 3.0;          // T, the measured time [s]
   bool per_body_length = false;   // divide the distance by the body length
   // A robust fitness: the robot is also measured under each of these, and its
-  // fitness is the least of its distances; diverging under one makes it
-  // invalid. Each costs one more evaluation (dt/2: two; spring_noise: one a draw).
+  // fitness is made of its distances by robust_rule; diverging under one makes
+  // it invalid. Each costs one more evaluation (dt/2: two, dt/4: four;
+  // spring_noise: one a draw).
   std::vector<Perturbation> robust;
   int noise_draws = 1;            // draws of spring_noise, each a robot of its own noise
+  RobustRule robust_rule = RobustRule::least;
 };
 
 constexpr int kMaxNoiseDraws = 16;

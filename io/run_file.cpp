@@ -1,5 +1,5 @@
 // On-disk layout:
-//   root attributes: format = "springbok-run", format_version = 6,
+//   root attributes: format = "springbok-run", format_version = 7,
 //     protocol_version, run_id (the config hash the run started with), config_hash,
 //     config_source, config_text, genome_kind, algorithm (ga, hill_climber,
 //     random_search), seed, generation (the last one done), evaluations, complete (0/1),
@@ -44,7 +44,7 @@ namespace {
 using namespace h5;
 
 constexpr const char* kFormat = kRunFormat;
-constexpr std::int32_t kFormatVersion = 6;
+constexpr std::int32_t kFormatVersion = 7;
 
 std::string utc_now_iso8601() {
   const std::time_t now = std::time(nullptr);

@@ -18,7 +18,7 @@
 namespace springbok::proto {
 
 // Bumped whenever a message or a type inside one changes shape.
-constexpr std::uint16_t kProtocolVersion = 5;
+constexpr std::uint16_t kProtocolVersion = 6;
 
 enum class MessageKind : std::uint8_t {
   setup = 1,     // master -> worker: the run's config

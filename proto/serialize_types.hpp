@@ -125,7 +125,7 @@ void serialize(Archive& ar, MigrationConfig& m) {
 
 template <class Archive>
 void serialize(Archive& ar, FitnessConfig& f) {
-  ar(f.settle, f.duration, f.per_body_length, f.robust, f.noise_draws);
+  ar(f.settle, f.duration, f.per_body_length, f.robust, f.noise_draws, f.robust_rule);
 }
 
 template <class Archive>

@@ -142,6 +142,14 @@ TEST(ConfigFile, RobustFitnessNamesItsPerturbations) {
                 .find("fitness.noise_draws: must be in [1, 16], got 0"),
             std::string::npos);
   // draws of a perturbation not listed would be ignored without a word
+  EXPECT_EQ(parse("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/4\"]\nrobust_rule = \"symmetric\"\n")
+                .fitness.robust_rule,
+            RobustRule::symmetric);
+  EXPECT_EQ(parse("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/4\"]\n").fitness.robust_rule, RobustRule::least);
+  EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/4\"]\nrobust_rule = \"median\"\n"),
+            "run.toml:5:15: fitness.robust_rule: unknown value \"median\" (valid: least, symmetric)");
+  EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust_rule = \"symmetric\"\n"),
+            "run.toml:4:15: fitness.robust_rule: used when fitness.robust lists perturbations only");
   EXPECT_EQ(error_of("[genome]\nkind = \"gait\"\n[fitness]\nnoise_draws = 3\n"),
             "run.toml:4:15: fitness.noise_draws: used when fitness.robust lists \"spring_noise\" only");
   EXPECT_NE(error_of("[genome]\nkind = \"gait\"\n[fitness]\nrobust = [\"dt/2\"]\nnoise_draws = 3\n")

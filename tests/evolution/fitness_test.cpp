@@ -200,6 +200,34 @@ TEST(RobustFitness, AtAQuarterOfTheStepIsTheAuditsFinerStepAtFourTimesTheCost) {
   EXPECT_EQ(costs[0].steps, 5 * one[0].steps);
 }
 
+TEST(RobustFitness, TheSymmetricRuleCountsAGainAsALoss) {
+  const Walker w = walker();
+  const ModelSpec robot = w.space->decode(w.gait);
+  const FitnessConfig plain{0.5, 3.0, true, {}};
+  const std::vector<Perturbation> perturbations{Perturbation::friction_normal, Perturbation::spring_noise,
+                                                Perturbation::integrator};
+  std::vector<ModelSpec> alone{robot};
+  for (const Perturbation p : perturbations) alone.push_back(perturbed(robot, p));
+  const auto each = measure_fitness(alone, plain, {});
+  double largest_change = 0.0, least = each[0].distance;
+  for (const Fitness& e : each) {
+    ASSERT_TRUE(e.valid);
+    largest_change = std::max(largest_change, std::abs(e.distance - each[0].distance));
+    least = std::min(least, e.distance);
+  }
+  const std::vector<ModelSpec> specs{robot};
+  const Fitness symmetric =
+      measure_fitness(specs, {0.5, 3.0, true, perturbations, 1, RobustRule::symmetric}, {})[0];
+  ASSERT_TRUE(symmetric.valid);
+  EXPECT_EQ(symmetric.distance, each[0].distance - largest_change);
+  EXPECT_EQ(symmetric.value, symmetric.distance / each[0].body_length);
+  // never above the least distance, and below it when some perturbation gains more than any loses
+  EXPECT_LE(symmetric.distance, least);
+  const Fitness lowest = measure_fitness(specs, {0.5, 3.0, true, perturbations, 1, RobustRule::least}, {})[0];
+  EXPECT_EQ(lowest.distance, least);
+  EXPECT_EQ(symmetric.distance < least, each[0].distance - least < largest_change);
+}
+
 TEST(RobustFitness, EachNoiseDrawIsARobotOfItsOwn) {
   const Walker w = walker();
   const ModelSpec robot = w.space->decode(w.gait);

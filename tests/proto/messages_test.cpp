@@ -53,7 +53,7 @@ EvolutionConfig unusual_config() {
   c.workers = {3.5, 7.25};
   c.algorithm = {Algorithm::hill_climber, 4, 2, 0.3, 0.07, Survival::afpo};
   c.migration = {3, 2, Topology::random, EmigrantPolicy::random, ReplacementPolicy::if_better};
-  c.fitness = {0.7, 2.5, true, {Perturbation::spring_noise, Perturbation::half_dt}, 3};
+  c.fitness = {0.7, 2.5, true, {Perturbation::spring_noise, Perturbation::half_dt}, 3, RobustRule::symmetric};
   c.physics.sim.dt = 2e-4;
   c.physics.sim.duration = 9.0;
   c.physics.sim.integrator = Integrator::verlet;
@@ -116,6 +116,7 @@ void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
   EXPECT_EQ(a.fitness.per_body_length, b.fitness.per_body_length);
   EXPECT_EQ(a.fitness.robust, b.fitness.robust);
   EXPECT_EQ(a.fitness.noise_draws, b.fitness.noise_draws);
+  EXPECT_EQ(a.fitness.robust_rule, b.fitness.robust_rule);
   ModelSpec sa, sb;   // the physics, compared through a spec's bits
   sa.sim = a.physics.sim, sa.ground = a.physics.ground;
   sb.sim = b.physics.sim, sb.ground = b.physics.ground;
