@@ -29,9 +29,15 @@ inline std::string scratch_path(std::string_view name) {
       .string();
 }
 
-// The input as the file `name` (rewritten with every input); its path.
+// The input as the file `name`, a new file for every input; its path. A new
+// file, not the last one rewritten: HDF5 can keep a damaged file it failed to
+// open in its list of open files, found again by device and inode, and the
+// next input written over the same inode would be read through that stale
+// state (run_history's campaign: reads through pointers HDF5 had freed, in
+// inputs that pass alone).
 inline std::string write_scratch(std::string_view name, const std::uint8_t* data, std::size_t size) {
   const std::string path = scratch_path(name);
+  std::filesystem::remove(path);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   require(static_cast<bool>(out.flush()), "the scratch file can be written");
