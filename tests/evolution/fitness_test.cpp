@@ -204,8 +204,8 @@ TEST(RobustFitness, TheSymmetricRuleCountsAGainAsALoss) {
   const Walker w = walker();
   const ModelSpec robot = w.space->decode(w.gait);
   const FitnessConfig plain{0.5, 3.0, true, {}};
-  const std::vector<Perturbation> perturbations{Perturbation::friction_normal, Perturbation::spring_noise,
-                                                Perturbation::integrator};
+  // for this walker dt / 2 gains more than Verlet loses, so the two rules differ
+  const std::vector<Perturbation> perturbations{Perturbation::integrator, Perturbation::half_dt};
   std::vector<ModelSpec> alone{robot};
   for (const Perturbation p : perturbations) alone.push_back(perturbed(robot, p));
   const auto each = measure_fitness(alone, plain, {});
@@ -215,17 +215,16 @@ TEST(RobustFitness, TheSymmetricRuleCountsAGainAsALoss) {
     largest_change = std::max(largest_change, std::abs(e.distance - each[0].distance));
     least = std::min(least, e.distance);
   }
+  ASSERT_GT(largest_change, each[0].distance - least) << "no perturbation gains more than another loses";
   const std::vector<ModelSpec> specs{robot};
   const Fitness symmetric =
       measure_fitness(specs, {0.5, 3.0, true, perturbations, 1, RobustRule::symmetric}, {})[0];
   ASSERT_TRUE(symmetric.valid);
   EXPECT_EQ(symmetric.distance, each[0].distance - largest_change);
   EXPECT_EQ(symmetric.value, symmetric.distance / each[0].body_length);
-  // never above the least distance, and below it when some perturbation gains more than any loses
-  EXPECT_LE(symmetric.distance, least);
   const Fitness lowest = measure_fitness(specs, {0.5, 3.0, true, perturbations, 1, RobustRule::least}, {})[0];
   EXPECT_EQ(lowest.distance, least);
-  EXPECT_EQ(symmetric.distance < least, each[0].distance - least < largest_change);
+  EXPECT_LT(symmetric.distance, lowest.distance);   // the gain costs what a loss as large would
 }
 
 TEST(RobustFitness, EachNoiseDrawIsARobotOfItsOwn) {
