@@ -52,6 +52,7 @@ hdf5s_own() {
 # the target its whole timeout: 1 s. HDF5 allocates huge buffers for a damaged
 # size field before it checks the checksum: 256 MB (springbok's readers
 # allocate no more than a file's own size, which a seed keeps under a megabyte).
+# With report_path set, the sanitizers write their reports to report_path.<pid>.
 fuzz() {
   local t=$1 timeout=10 malloc_limit=2048 work="$build/fuzz-run/$1"
   shift
@@ -113,7 +114,7 @@ campaign() {
       -runs=$((runs_each - ran)) -max_total_time="$chunk_seconds" "$work/corpus" "$root/tests/fuzz/corpus/$t" \
       >"$work/log.$chunk" 2>&1 || true   # fork mode exits with its last job's status
     n=$(sed -n -E 's/^#([0-9]+): cov:.*/\1/p' "$work/log.$chunk" | tail -n 1)
-    if [ -z "$n" ]; then
+    if [ "${n:-0}" -eq 0 ]; then   # no input run: another chunk would do no better
       printf '%-13s FAILED: the fuzzer did not run (log: %s)\n' "$t" "$work/log.$chunk"
       return 1
     fi

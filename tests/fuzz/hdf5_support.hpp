@@ -10,9 +10,9 @@ namespace springbok::fuzz {
 
 // Declared first in a target, checks as the input ends that springbok's
 // readers closed every identifier they opened, on every path: one left open
-// keeps its file open in the library, and the next input, written to the same
-// scratch path, would be read through it. Datatypes are counted against the
-// count at the start, the library's predefined ones being open identifiers too.
+// keeps its file open in the library, as it would in a long-running master.
+// Datatypes are counted against the count at the start, the library's
+// predefined ones being open identifiers too.
 class NoHdf5ObjectLeftOpen {
  public:
   NoHdf5ObjectLeftOpen() : datatypes_at_start_(open_count(H5F_OBJ_DATATYPE)) {}
