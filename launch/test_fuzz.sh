@@ -8,6 +8,7 @@
 # behaviour, a timeout or a broken invariant, naming the input that did it
 # (kept in build-asan/fuzz-run/<target>/findings/). The inputs a run adds go to
 # build-asan/fuzz-run/<target>/corpus/, never to the committed seeds.
+# FUZZ_RESORT=1 sorts a finished campaign's reports again (below).
 #
 # The HDF5 library is not instrumented, and mutated files crash or hang it
 # inside its own code (its global heap, its metadata cache): such a finding of
@@ -27,23 +28,8 @@ hdf5_targets=" run_file run_history migrant_file "
 declare -A lsan_options
 for t in $hdf5_targets; do lsan_options[$t]="suppressions=$root/tests/fuzz/hdf5_leaks.supp:print_suppressions=0"; done
 
-# the fuzz targets, and the tests beside them; FUZZ_BUILD=0 runs those built
-# (a campaign restarted on a tree whose readers have not changed)
-[ "${FUZZ_BUILD:-1}" = 0 ] || bash "$root/launch/asan_build.sh"
-
-# True when the finding reported in `report` is the HDF5 library's own: the
-# first frame of its stack outside the sanitizers (their allocators and the
-# libc string functions they intercept, and libc's own variants of those, as
-# __memset_avx512_unaligned_erms), libc, libstdc++ and libFuzzer is in
-# libhdf5, and no memory it names was allocated by springbok.
-hdf5s_own() {
-  local report=$1 first
-  first=$(grep -E '^ +#[0-9]+ ' "$report" |
-            grep -v -E '/libc\.so|libstdc\+\+|fuzzer::|__sanitizer|__asan|__interceptor|__ubsan| in (malloc|calloc|realloc|operator new|strn?dup|mem(cpy|move|set|cmp|chr)|str(n?len|n?cmp|n?cpy|n?cat|r?chr|str)) | in __(mem|str)[a-z0-9_]* ' |
-            head -n 1)
-  [[ $first == *libhdf5* ]] || return 1
-  ! sed -n '/allocated by thread/,/^$/p' "$report" | grep -q springbok
-}
+# hdf5s_own, sort_reports: which findings are the HDF5 library's own
+source "$root/launch/fuzz_reports.sh"
 
 # fuzz T ARGS...: runs target T's fuzzer with ARGS and the limits of its kind
 # (-timeout: one input may take that long [s]; -rss_limit_mb: the process that
@@ -152,32 +138,11 @@ campaign() {
   report_target "$t" "$ran" "$start" "$in_hdf5"
 }
 
-# classify_reports T: sorts the sanitizer reports T's campaign jobs wrote to
-# reports/. HDF5's own go to hdf5/, hangs (libFuzzer's alarm in the stack)
-# among them; a hang stopped elsewhere stays, counted in hangs_elsewhere, for
-# its input to be run alone; any other report is springbok's: named, and the
-# return status 1. Prints the counts.
+# classify_reports T: sorts the reports of T's campaign (sort_reports)
 classify_reports() {
-  local work="$build/fuzz-run/$1" report in_hdf5=0 hangs_in_hdf5=0 springboks=()
-  hangs_elsewhere=0
-  for report in "$work"/reports/job.*; do
-    [ -e "$report" ] || continue
-    if [[ $hdf5_targets == *" $1 "* ]] && hdf5s_own "$report"; then
-      grep -q 'AlarmCallback' "$report" && hangs_in_hdf5=$((hangs_in_hdf5 + 1))
-      mv "$report" "$work/hdf5/"
-      in_hdf5=$((in_hdf5 + 1))
-    elif grep -q 'AlarmCallback' "$report"; then
-      hangs_elsewhere=$((hangs_elsewhere + 1))
-    else
-      springboks+=("$report")
-    fi
-  done
-  printf '%-13s job reports: %d in HDF5 (%d of them hangs; moved to %s), %d hangs stopped elsewhere, %d in springbok\n' \
-    "$1" "$in_hdf5" "$hangs_in_hdf5" "$work/hdf5" "$hangs_elsewhere" "${#springboks[@]}"
-  for report in "${springboks[@]}"; do
-    printf '    %s: %s\n' "$report" "$(grep -m 1 -E 'ERROR|runtime error|#[0-9]+ ' "$report")"
-  done
-  [ ${#springboks[@]} -eq 0 ]
+  local reads_hdf5=0
+  [[ $hdf5_targets == *" $1 "* ]] && reads_hdf5=1
+  sort_reports "$1" "$build/fuzz-run/$1" "$reads_hdf5"
 }
 
 report_target() {   # report_target T INPUTS START IN_HDF5
@@ -195,6 +160,25 @@ scratch=$(mktemp -d "$scratch_root/springbok-fuzz.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 
 failed=0
+# FUZZ_RESORT=1: sorts again, by the rules of launch/fuzz_reports.sh, the
+# reports the last campaign of each target left in build-asan/fuzz-run/
+# (after a change to the rules), and fails on a finding it could not place.
+if [ "${FUZZ_RESORT:-0}" = 1 ]; then
+  for t in "${targets[@]}"; do
+    work="$build/fuzz-run/$t"
+    for report in "$work"/hdf5/job.*; do [ -e "$report" ] && mv "$report" "$work/reports/"; done
+    classify_reports "$t" || failed=1
+    for finding in "$work"/findings/*; do
+      [ -e "$finding" ] && [[ $finding != *.log ]] && printf '    not placed: %s\n' "$finding" && failed=1
+    done
+  done
+  exit "$failed"
+fi
+
+# the fuzz targets, and the tests beside them; FUZZ_BUILD=0 runs those built
+# (a campaign restarted on a tree whose readers have not changed)
+[ "${FUZZ_BUILD:-1}" = 0 ] || bash "$root/launch/asan_build.sh"
+
 for t in "${targets[@]}"; do
   rm -rf "$build/fuzz-run/$t"
   mkdir -p "$build/fuzz-run/$t/"{corpus,findings,hdf5,unreproduced,reports} "$scratch/$t"

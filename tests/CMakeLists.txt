@@ -10,3 +10,7 @@ add_subdirectory(master)
 add_subdirectory(mpi)
 add_subdirectory(study)
 add_subdirectory(docs)
+
+# how launch/test_fuzz.sh tells HDF5's own findings from springbok's
+add_test(NAME fuzz_report_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/report_rules_test.sh)
+set_tests_properties(fuzz_report_rules PROPERTIES LABELS fuzz_report_rules)
