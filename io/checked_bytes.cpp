@@ -31,6 +31,8 @@ CheckedBytes read_checked_bytes(hid_t owner, const char* name) {
   if (file.get() < 0 || H5Fget_filesize(file.get(), &file_bytes) < 0 || static_cast<hsize_t>(n) > file_bytes)
     return {"", what + " says it holds " + std::to_string(n) + " bytes, more than the file's " +
                     std::to_string(file_bytes), true};
+  if (const std::string shortfall = storage_shortfall(dataset.get()); !shortfall.empty())
+    return {"", what + " " + shortfall, true};
   std::string bytes(static_cast<std::size_t>(n), '\0');
   if (n > 0 && H5Dread(dataset.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0)
     return {"", what + " is unreadable (" + hdf5_reason() + ")"};

@@ -264,4 +264,24 @@ inline void write_dataset(hid_t owner, const char* name, hid_t file_type, hid_t 
   write_string(dataset.get(), "units", units, path);
 }
 
+// Why `dataset` cannot be read whole from what it stores, or "" when it can:
+// HDF5 1.10 reads a compact dataset out of a buffer the size its layout
+// message gives, past that buffer's end when a damaged message gives less
+// than the values take (found by fuzzing). springbok writes its tables in
+// chunks, read from the file chunk by chunk, and its other datasets whole.
+inline std::string storage_shortfall(hid_t dataset) {
+  const Hid properties(H5Dget_create_plist(dataset), H5Pclose);
+  const H5D_layout_t layout = properties.get() < 0 ? H5D_LAYOUT_ERROR : H5Pget_layout(properties.get());
+  if (layout == H5D_CHUNKED) return "";
+  const Hid space(H5Dget_space(dataset), H5Sclose), type(H5Dget_type(dataset), H5Tclose);
+  const hssize_t values = space.get() < 0 ? -1 : H5Sget_simple_extent_npoints(space.get());
+  const std::size_t value_bytes = type.get() < 0 ? 0 : H5Tget_size(type.get());
+  if (layout == H5D_LAYOUT_ERROR || values < 0 || value_bytes == 0) return "has an unreadable layout, shape or type";
+  const hsize_t stored = H5Dget_storage_size(dataset);
+  if (static_cast<hsize_t>(values) > stored / value_bytes)
+    return "stores " + std::to_string(stored) + " bytes, fewer than its " + std::to_string(values) + " values of " +
+           std::to_string(value_bytes) + " bytes take";
+  return "";
+}
+
 }  // namespace springbok::h5

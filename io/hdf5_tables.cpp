@@ -13,6 +13,8 @@ Opened open_table(hid_t owner, const char* name, const std::string& path) {
   const std::string what = std::string("cannot open table ") + name;
   Opened t;
   t.dataset = checked(H5Dopen2(owner, name, H5P_DEFAULT), H5Dclose, path, what);
+  if (const std::string shortfall = storage_shortfall(t.dataset.get()); !shortfall.empty())
+    fail(path, std::string("table ") + name + " " + shortfall);
   t.space = checked(H5Dget_space(t.dataset.get()), H5Sclose, path, what);
   const int rank = H5Sget_simple_extent_ndims(t.space.get());
   if (rank < 1 || rank > 2) fail(path, std::string("table ") + name + " is not one of rows");

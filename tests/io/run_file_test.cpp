@@ -368,6 +368,38 @@ TEST(RunHistory, AGenomeSizePastTheCheckpointsBytesIsRefusedBeforeItIsAllocated)
   }
 }
 
+TEST(RunHistory, ATableThatDoesNotStoreItsRowsIsRefusedBeforeItIsRead) {
+  // found by tests/fuzz/run_history_fuzzer: a damaged compact table of 14 x 2
+  // values claiming a 1-byte buffer made HDF5 read past that buffer. Here
+  // parents is written again contiguous and never filled: it stores 0 bytes.
+  const Runs runs = make_runs("unstored_table");
+  const hid_t file = H5Fopen(runs.record.history_file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t group = H5Gopen2(file, "evaluations", H5P_DEFAULT);
+  const hid_t old = H5Dopen2(group, "parents", H5P_DEFAULT);
+  const hid_t old_space = H5Dget_space(old);
+  hsize_t dims[2];
+  H5Sget_simple_extent_dims(old_space, dims, nullptr);
+  H5Sclose(old_space);
+  H5Dclose(old);
+  H5Ldelete(group, "parents", H5P_DEFAULT);
+  const hid_t space = H5Screate_simple(2, dims, nullptr);  // of fixed size, as a contiguous dataset must be
+  H5Dclose(H5Dcreate2(group, "parents", H5T_STD_U64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Sclose(space);
+  const hsize_t values = dims[0] * dims[1];
+  H5Gclose(group);
+  H5Fclose(file);
+  const Individual& first = runs.record.archipelago.islands[0].population[0];
+  try {
+    find_evaluation(runs.record.history_file, runs.record.run_id, first.id, runs.record.history);
+    ADD_FAILURE() << "a table storing none of its rows was read";
+  } catch (const RunFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("table parents stores 0 bytes, fewer than its " + std::to_string(values) +
+                                         " values of 8 bytes take"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // A history being written is locked for as long as its writer lives: a second
 // writer (another process, or another description in this one) is refused
 // before it truncates a byte, and the probe the CLI asks sees it.
