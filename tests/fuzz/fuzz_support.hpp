@@ -30,11 +30,9 @@ inline std::string scratch_path(std::string_view name) {
 }
 
 // The input as the file `name`, a new file for every input; its path. A new
-// file, not the last one rewritten: HDF5 can keep a damaged file it failed to
-// open in its list of open files, found again by device and inode, and the
-// next input written over the same inode would be read through that stale
-// state (run_history's campaign: reads through pointers HDF5 had freed, in
-// inputs that pass alone).
+// file, not the last one rewritten: HDF5 finds a file it already holds by
+// device and inode, so an input written over the inode of one HDF5 kept open
+// could be read through that file's state instead of its own bytes.
 inline std::string write_scratch(std::string_view name, const std::uint8_t* data, std::size_t size) {
   const std::string path = scratch_path(name);
   std::filesystem::remove(path);
