@@ -79,8 +79,12 @@ sort_reports() {
       springboks+=("$report")
     fi
   done
-  printf '%-13s job reports: %d in HDF5 (%d of them hangs, %d on a block springbok had freed, at a site that faulted on HDF5'"'"'s own memory too; moved to %s), %d hangs stopped elsewhere, %d in springbok\n' \
-    "$t" "$in_hdf5" "$hangs_in_hdf5" "$on_freed" "$work/hdf5" "$hangs_elsewhere" "${#springboks[@]}"
+  if [ "$reads_hdf5" = 1 ]; then
+    printf '%-13s job reports: %d in HDF5 (%d of them hangs, %d on a block springbok had freed, at a site that faulted on HDF5'"'"'s own memory too; moved to %s), %d hangs stopped elsewhere, %d in springbok\n' \
+      "$t" "$in_hdf5" "$hangs_in_hdf5" "$on_freed" "$work/hdf5" "$hangs_elsewhere" "${#springboks[@]}"
+  else
+    printf '%-13s job reports: %d hangs, %d others\n' "$t" "$hangs_elsewhere" "${#springboks[@]}"
+  fi
   for report in "${springboks[@]}"; do
     printf '    %s: %s\n' "$report" "$(grep -m 1 -E 'ERROR|runtime error|#[0-9]+ ' "$report")"
   done
