@@ -33,7 +33,14 @@ clang -shared -fPIC -O1 -o "$keep_loaded" "$suppressions/keep_modules_loaded.c"
 # test might expect; the reports are files, so no test's output filter hides one
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1:log_path=$reports/asan"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1:log_path=$reports/ubsan"
-export LSAN_OPTIONS="suppressions=$suppressions/lsan.supp:print_suppressions=0"
+# intercept_tls_get_addr=0: clang 14's runtime takes a thread-local block of a
+# dlopen()ed library (Open MPI's components) whose address ends in 0x010 for
+# a glibc 2.19 header and reads its bounds from the two words before it; on
+# glibc 2.36 those are any heap data, and LeakSanitizer's exit scan then
+# faults ("Tracer caught signal 11") in a rank that had passed. Where the heap
+# falls decides when: mpi_determinism_morphology fails so every time with
+# ASan's verbosity=2 added, and passes without it on the same machine
+export LSAN_OPTIONS="suppressions=$suppressions/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0"
 # every process of the tests, mpirun's ranks included, keeps what it loads
 export LD_PRELOAD="$keep_loaded${LD_PRELOAD:+:$LD_PRELOAD}"
 # Everything runs several times slower here: the hang cases' runs of 150
