@@ -38,8 +38,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1:log_pa
 # a glibc 2.19 header and reads its bounds from the two words before it; on
 # glibc 2.36 those are any heap data, and LeakSanitizer's exit scan then
 # faults ("Tracer caught signal 11") in a rank that had passed. Where the heap
-# falls decides when: mpi_determinism_morphology fails so every time with
-# ASan's verbosity=2 added, and passes without it on the same machine
+# falls decides when (docs/RELIABILITY.md has the runs that showed it)
 export LSAN_OPTIONS="suppressions=$suppressions/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0"
 # every process of the tests, mpirun's ranks included, keeps what it loads
 export LD_PRELOAD="$keep_loaded${LD_PRELOAD:+:$LD_PRELOAD}"
