@@ -26,7 +26,9 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$root/build-tsan"
 log="$build/build.log"
 
-"$root/launch/install-deps.sh" build-essential cmake clang libomp-14-dev \
+# libclang-rt-14-dev: clang's sanitizer runtimes (libclang_rt.tsan), which
+# the clang package alone does not bring
+"$root/launch/install-deps.sh" build-essential cmake clang libclang-rt-14-dev libomp-14-dev \
   libeigen3-dev libhwy-dev libgtest-dev libtomlplusplus-dev
 # LLVM's libraries, libomp's and Archer's among them: /usr/lib/llvm-14/lib
 archer=$(readlink -f "$(clang++ -print-resource-dir)/../../libarcher.so")
