@@ -17,7 +17,9 @@ build="$root/build-asan"
 log="$build/build.log"
 
 "$root/launch/install-deps.sh"   # the project's own packages
-"$root/launch/install-deps.sh" clang libclang-rt-14-dev libomp-14-dev ninja-build
+# llvm-14 for llvm-symbolizer and libc6-dbg for libc's own function names: a
+# report names its frames by them (launch/sanitizer_symbols.sh)
+"$root/launch/install-deps.sh" clang libclang-rt-14-dev libomp-14-dev ninja-build llvm-14 libc6-dbg
 mkdir -p "$build"
 # a folder configured by another generator cannot be reconfigured by Ninja
 if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' "$build/CMakeCache.txt"; then

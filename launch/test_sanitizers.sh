@@ -24,6 +24,7 @@ build="$root/build-asan"
 reports="$build/sanitizer-reports"
 
 bash "$root/launch/asan_build.sh"   # the tests, and the fuzz targets beside them
+source "$root/launch/sanitizer_symbols.sh"
 
 rm -rf "$reports" && mkdir -p "$reports"
 suppressions="$root/tests/sanitizers"
