@@ -1,24 +1,28 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz/ with clang (AddressSanitizer and
 # UndefinedBehaviorSanitizer over all of springbok's code) into build-asan/
-# (launch/asan_build.sh), then runs each over its seed corpus: FUZZ_SECONDS each (8 by default, about
-# a minute in all), or FUZZ_RUNS inputs each when that is set (a longer
-# campaign, FUZZ_JOBS processes side by side); FUZZ_TARGETS picks some of them. Prints one line per target with
-# the inputs it ran, and fails when a target finds a crash, a leak, undefined
-# behaviour, a timeout or a broken invariant, naming the input that did it
-# (kept in build-asan/fuzz-run/<target>/findings/). The inputs a run adds go to
-# build-asan/fuzz-run/<target>/corpus/, never to the committed seeds.
-# FUZZ_RESORT=1 sorts a finished campaign's reports again (below).
+# (launch/asan_build.sh), then, by default (the test command), replays each
+# target's committed corpus: its seeds and the regression inputs of earlier
+# findings, each input once, in a fixed order, so the result is the same on
+# every machine and every run. Random fuzzing is for campaigns: FUZZ_SECONDS
+# each target for that long, or FUZZ_RUNS inputs each (FUZZ_JOBS processes
+# side by side); FUZZ_TARGETS picks some of them. Prints one line per target
+# with the inputs it ran, and fails when a target finds a crash, a leak,
+# undefined behaviour, a timeout or a broken invariant, naming the input that
+# did it (kept in build-asan/fuzz-run/<target>/findings/). The inputs a
+# campaign adds go to build-asan/fuzz-run/<target>/corpus/, never to the
+# committed seeds. FUZZ_RESORT=1 sorts a finished campaign's reports again.
 #
 # The HDF5 library is not instrumented, and mutated files crash or hang it
-# inside its own code (its global heap, its metadata cache): such a finding of
-# the HDF5 targets is set aside in fuzz-run/<target>/hdf5/ and counted, and the
-# target goes on; only findings in springbok's code fail the run. The memory
-# HDF5 loses on a damaged file is not reported (tests/fuzz/hdf5_leaks.supp).
+# inside its own code (its global heap, its metadata cache): in a campaign
+# such a finding of the HDF5 targets is set aside in fuzz-run/<target>/hdf5/
+# and counted, and the target goes on; only findings in springbok's code fail
+# the run. The memory HDF5 loses on a damaged file is not reported
+# (tests/fuzz/hdf5_leaks.supp).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$root/build-asan"
-seconds=${FUZZ_SECONDS:-8}
+seconds=${FUZZ_SECONDS:-}
 runs_each=${FUZZ_RUNS:-}
 chunk_seconds=${FUZZ_CHUNK_SECONDS:-1200}
 jobs=${FUZZ_JOBS:-1}   # a campaign's fuzzing processes side by side
@@ -43,6 +47,7 @@ fuzz() {
   local t=$1 timeout=10 malloc_limit=2048 work="$build/fuzz-run/$1"
   shift
   [[ $hdf5_targets == *" $t "* ]] && timeout=1 && malloc_limit=256
+  timeout=${timeout_each:-$timeout}
   local sanitizer_log=${report_path:+log_path=$report_path}
   (cd "$work" && TMPDIR="$scratch/$t" LSAN_OPTIONS="${lsan_options[$t]:-}" ASAN_OPTIONS="$sanitizer_log" UBSAN_OPTIONS="$sanitizer_log" \
      "$build/tests/fuzz/${t}_fuzzer" "$@" \
@@ -56,6 +61,22 @@ set_aside() {
   [[ $hdf5_targets == *" $1 "* ]] && hdf5s_own "$3" || return 1
   cp "$3" "$work/hdf5/$(basename "$2").log"
   mv "$2" "$work/hdf5/"
+}
+
+# Runs each input of target $1's committed corpus once, in one process, in
+# the order of their names. No input of it hangs: the timeout is there to
+# name one that starts to, and is long enough (60 s, against well under a
+# second each) that a loaded machine never trips it.
+replay() {
+  local t=$1 work="$build/fuzz-run/$1" start=$SECONDS status=0 inputs
+  inputs=("$root/tests/fuzz/corpus/$t"/*)
+  timeout_each=60 fuzz "$t" "${inputs[@]}" >"$work/log" 2>&1 || status=$?
+  if [ "$status" -ne 0 ] || [ "$(grep -c '^Executed ' "$work/log")" -ne ${#inputs[@]} ]; then
+    printf '%-13s FAILED on its committed corpus (exit status %s, log: %s)\n' "$t" "$status" "$work/log"
+    grep -m 3 -E 'ERROR|invariant broken|runtime error|uncaught|^Running' "$work/log" | sed 's/^/    /' || true
+    return 1
+  fi
+  printf '%-13s %9s inputs replayed in %4d s, no crash in springbok\n' "$t" "${#inputs[@]}" "$((SECONDS - start))"
 }
 
 # Runs target $1 for FUZZ_SECONDS, restarting libFuzzer past each finding of
@@ -178,10 +199,14 @@ fi
 # the fuzz targets, and the tests beside them; FUZZ_BUILD=0 runs those built
 # (a campaign restarted on a tree whose readers have not changed)
 [ "${FUZZ_BUILD:-1}" = 0 ] || bash "$root/launch/asan_build.sh"
+source "$root/launch/sanitizer_symbols.sh"
 
 for t in "${targets[@]}"; do
   rm -rf "$build/fuzz-run/$t"
   mkdir -p "$build/fuzz-run/$t/"{corpus,findings,hdf5,unreproduced,reports} "$scratch/$t"
-  if [ -n "$runs_each" ]; then campaign "$t" || failed=1; else bounded_run "$t" || failed=1; fi
+  if [ -n "$runs_each" ]; then campaign "$t" || failed=1
+  elif [ -n "$seconds" ]; then bounded_run "$t" || failed=1
+  else replay "$t" || failed=1
+  fi
 done
 exit "$failed"
