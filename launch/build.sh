@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Configures and builds springbok (Release) into build/. Extra arguments go to
-# cmake's configure step, e.g. -DSPRINGBOK_NATIVE=ON. Shows how far the build
+# cmake's configure step, e.g. -DSPRINGBOK_NATIVE=ON; SPRINGBOK_TARGETS names
+# what to build (default: everything, the tests included), e.g.
+# SPRINGBOK_TARGETS=springbok for the command alone. Shows how far the build
 # is (on a terminal one line that updates, else a line every 10%); the
 # compiler's output goes to build/build.log, shown when the build fails.
 set -euo pipefail
@@ -45,8 +47,10 @@ if [ -f "$root/build/CMakeCache.txt" ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=N
 fi
 cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >"$log" 2>&1 || failed
 set +e
-cmake --build "$root/build" -j"$(nproc)" 2>&1 | show_progress
+targets=()
+for t in ${SPRINGBOK_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$root/build" -j"$(nproc)" "${targets[@]}" 2>&1 | show_progress
 status=${PIPESTATUS[0]}
 set -e
 [ "$status" -eq 0 ] || failed
-echo "built springbok in $((SECONDS - start)) s" >&2
+echo "built ${SPRINGBOK_TARGETS:-springbok and its tests} in $((SECONDS - start)) s" >&2

@@ -11,6 +11,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/launch/install-deps.sh"
-"$root/launch/build.sh"
+# the command alone: the tests are the test command's to build
+SPRINGBOK_TARGETS=springbok "$root/launch/build.sh"
 exec "$root/launch/local.sh" 2 evolve --config "$root/launch/configs/default.toml" \
   --out run.h5 --champion-scene champion.toml "$@"
