@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # The whole test suite: install what is missing, build, run ctest; then the
 # simulator's bit-identity tests cross-built for 64-bit ARM, under QEMU; the
-# multi-threaded core tests under ThreadSanitizer; a bounded run of every fuzz
-# target; and the unit, CLI and MPI tests again under AddressSanitizer and
-# UndefinedBehaviorSanitizer (docs/RELIABILITY.md).
+# multi-threaded core tests under ThreadSanitizer; every fuzz target's
+# committed corpus replayed; and the unit, CLI and MPI tests again under
+# AddressSanitizer and UndefinedBehaviorSanitizer (docs/RELIABILITY.md).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/launch/install-deps.sh"
 bash "$root/viewer/install.sh"   # Chromium, ffmpeg, matplotlib, npm packages for the viewer tests
-"$root/launch/install-deps.sh" python3-meshio   # the XDMF sidecar's test reads it as meshio does
+# the XDMF sidecar's tests read it as meshio and ParaView do; the Slurm tests
+# start a one-node cluster of Debian's Slurm (tests/slurm/)
+"$root/launch/install-deps.sh" python3-meshio paraview python3-paraview \
+  slurmctld slurmd slurm-client munge
 "$root/launch/build.sh"
 status=0
 ctest --test-dir "$root/build" --output-on-failure -j"$(nproc)" || status=$?
@@ -16,7 +19,7 @@ echo "== the same bits on aarch64 (launch/test_aarch64.sh)"
 bash "$root/launch/test_aarch64.sh" || status=$?
 echo "== the multi-threaded core under ThreadSanitizer (launch/test_threads.sh)"
 bash "$root/launch/test_threads.sh" || status=$?
-echo "== every reader fuzzed for a few seconds (launch/test_fuzz.sh)"
+echo "== every reader's fuzz corpus replayed (launch/test_fuzz.sh)"
 bash "$root/launch/test_fuzz.sh" || status=$?
 echo "== the tests under ASan + UBSan (launch/test_sanitizers.sh)"
 bash "$root/launch/test_sanitizers.sh" || status=$?
