@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# The README's test command as CI runs it, on a machine that has nothing but
+# a minimal Debian 12: builds (once) a bare root with debootstrap's minbase
+# variant and git, copies it anew for each check, clones this repository's
+# HEAD into it, and runs `CI=true bash .ci/run` there as root with /proc,
+# /sys and /dev mounted. It shows what the project's own scripts fail to
+# install, which a developer's machine, carrying more packages, hides.
+#   sudo bash launch/fresh_machine_check.sh [WORK_DIR]
+# WORK_DIR (default /srv/springbok-fresh) keeps the pristine root
+# (bookworm/), each check's copy (check.N/) and its log (check.N.log). The
+# command's exit status is the test command's. Needs root, debootstrap and
+# Debian's package archive.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+work=${1:-/srv/springbok-fresh}
+[ "$(id -u)" -eq 0 ] || { echo "run as root: it makes a chroot" >&2; exit 2; }
+mkdir -p "$work"
+
+pristine=$work/bookworm
+if [ ! -x "$pristine/usr/bin/git" ]; then
+  "$root/launch/install-deps.sh" debootstrap
+  rm -rf "$pristine"
+  debootstrap --variant=minbase --include=git,ca-certificates bookworm "$pristine" http://deb.debian.org/debian
+fi
+
+n=1
+while [ -e "$work/check.$n" ]; do n=$((n + 1)); done
+box=$work/check.$n
+log=$work/check.$n.log
+cp -a "$pristine" "$box"
+cp /etc/resolv.conf "$box/etc/resolv.conf"
+
+mounted=()
+unmount_all() {
+  local i
+  for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[i]}" 2>/dev/null || true; done
+}
+trap unmount_all EXIT
+mount -t proc proc "$box/proc" && mounted+=("$box/proc")
+mount --rbind /sys "$box/sys" && mounted+=("$box/sys")
+mount --rbind /dev "$box/dev" && mounted+=("$box/dev")
+mount -t tmpfs -o size=4g tmpfs "$box/dev/shm" && mounted+=("$box/dev/shm")
+
+git clone -q "$root" "$box/root/springbok"
+echo "fresh-machine check $n of $(git -C "$root" rev-parse --short HEAD) in $box (log: $log)" >&2
+start=$SECONDS
+status=0
+chroot "$box" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
+  LANG=C.UTF-8 CI=true bash -c 'cd /root/springbok && bash .ci/run' </dev/null >"$log" 2>&1 || status=$?
+echo "exit status $status after $(( (SECONDS - start) / 60 )) min $(( (SECONDS - start) % 60 )) s (log: $log)" >&2
+exit "$status"
