@@ -9,9 +9,10 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/launch/install-deps.sh"
 bash "$root/viewer/install.sh"   # Chromium, ffmpeg, matplotlib, npm packages for the viewer tests
 # the XDMF sidecar's tests read it as meshio and ParaView do; the Slurm tests
-# start a one-node cluster of Debian's Slurm (tests/slurm/)
+# start a one-node cluster of Debian's Slurm (tests/slurm/); the docs' commands
+# (doc_commands) use jq and valgrind too, and would skip those without them
 "$root/launch/install-deps.sh" python3-meshio paraview python3-paraview \
-  slurmctld slurmd slurm-client munge
+  slurmctld slurmd slurm-client munge jq valgrind
 "$root/launch/build.sh"
 status=0
 ctest --test-dir "$root/build" --output-on-failure -j"$(nproc)" || status=$?
