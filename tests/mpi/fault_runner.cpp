@@ -6,8 +6,10 @@
 //                          index N of generation 1 on island 0
 //   setup-fails-on-rank:R  rank R cannot set up
 //   exit-on-rank:R:K       rank R dies (exit code 3) on its K-th request
+//   kill-on-rank:R:K       rank R is killed (SIGKILL) on its K-th request
 //   slow-on-rank:R:MS      rank R takes MS milliseconds longer over every request
 //   hang-on-rank:R:K       rank R never returns from its K-th request (it sleeps)
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -52,6 +54,10 @@ BatchFunctionFactory faulty(const std::string& fault) {
       if (kind == "exit-on-rank" && on_this_request) {
         std::fprintf(stderr, "rank %d: planted exit\n", rank);
         std::_Exit(3);
+      }
+      if (kind == "kill-on-rank" && on_this_request) {
+        std::fprintf(stderr, "rank %d: planted SIGKILL\n", rank);
+        std::raise(SIGKILL);
       }
       if (kind == "hang-on-rank" && on_this_request) {
         std::fprintf(stderr, "rank %d: planted hang\n", rank);

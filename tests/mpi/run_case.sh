@@ -554,16 +554,13 @@ echo "$@" >>%s/scontrol.calls
 
     # SIGKILL to a worker mid-run: mpirun ends the job and names the rank; the
     # checkpoint before it is intact, and resumed the run ends as the one that
-    # never stopped, its whole file (history, champion) included. The worker
-    # is killed while it holds its third request (a planted hang), so the run
-    # cannot finish or move on before the kill, however loaded the machine:
-    # the master waits a minute (workers.hang_floor) before it calls it silent
-    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=hang-on-rank:2:3 \
+    # never stopped, its whole file (history, champion) included. The signal
+    # comes as the worker takes its third request, the same moment of the run
+    # however loaded the machine (a scan for its pid could lose the race to
+    # a run that ends first)
+    SPRINGBOK_EXE=$FAULT_RUNNER SPRINGBOK_TEST_FAULT=kill-on-rank:2:3 \
       ranks 3 evolve --config "$gait" --generations 60 --out killed.h5 >killed.log 2>killed.err &
     launcher=$!
-    wait_for_line "rank 2: planted hang" killed.err
-    victim=$(rank_pid "--out killed.h5" 2 mpi_fault_runne) || fail "rank 2 not found"
-    kill -9 "$victim"
     code=0
     wait "$launcher" || code=$?
     [ "$code" -ne 0 ] && [ "$code" -ne 124 ] || fail "exit code $code after SIGKILL to a worker (124: it hung)"
