@@ -38,6 +38,7 @@
 #include "master/in_process_evaluator.hpp"
 #include "master/mpi_evaluator.hpp"
 #include "mpi/endpoint.hpp"
+#include "mpi/launcher_tasks.hpp"
 #include "mpi/session.hpp"
 #include "proto/codec.hpp"
 #include "worker/worker.hpp"
@@ -268,7 +269,7 @@ int drive(const EvolveOptions& o, Prepared& p, Evaluator& evaluator,
   RunObservers observers(log, recorder.get(), migrants.get());
 
   // the first signal ends the run after the generation in flight, which can take minutes: say so at once
-  const StopOnSignal signals("the run stops when the generation in flight ends; a second signal stops it now");
+  const StopOnSignal signals("the run stops when the generation in flight ends; a second Ctrl-C stops it now");
   const auto start = std::chrono::steady_clock::now();
   const EvolutionResult result = evolve(config, *p.space, evaluator, &observers, {},
                                         p.resuming ? &p.checkpoint : nullptr,
@@ -402,8 +403,21 @@ int run_master(const EvolveOptions& o, const mpi::Session& session) {
 
 int run_evolve(const EvolveOptions& o, const worker::BatchFunctionFactory& evaluate) {
   use_console_log();
-  if (!mpi::launched_by_mpi()) return run_alone(o);
+  // N processes that each see a world of one (srun with no MPI plugin) would
+  // each run the whole GA on the same run file: refuse before starting any
+  const auto tasks = mpi::launcher_tasks();
+  if (!mpi::launched_by_mpi()) {
+    if (const std::string refusal = mpi::one_world_refusal(tasks, 1); !refusal.empty()) {
+      spdlog::error("springbok evolve: {}", refusal);
+      return 2;
+    }
+    return run_alone(o);
+  }
   mpi::Session session;
+  if (const std::string refusal = mpi::one_world_refusal(tasks, session.size()); !refusal.empty()) {
+    spdlog::error("springbok evolve: {}", refusal);
+    return 2;
+  }
   if (session.size() == 1) return run_alone(o);
   if (session.rank() == 0) return run_master(o, session);
   // mpirun and srun pass a signal on to every rank: rank 0 decides when the job ends

@@ -20,7 +20,12 @@ bool installed[kCount]{};
 
 extern "C" void on_stop_signal(int signal) {
   if (stop_requested.load(std::memory_order_relaxed)) {
-    // the second: end as the signal's default would (sigaction and raise are async-signal-safe)
+    // a repeated SIGTERM or SIGUSR1 is the same request again: a batch system
+    // signals every process of a job, and a launcher passes on what it gets
+    // as well (srun, scancel --batch), so one stop may arrive twice. Its hard
+    // end is SIGKILL (Slurm's KillWait after SIGTERM).
+    if (signal != SIGINT) return;
+    // a second Ctrl-C: end as the signal's default would (sigaction and raise are async-signal-safe)
     struct sigaction fallback{};
     fallback.sa_handler = SIG_DFL;
     sigemptyset(&fallback.sa_mask);

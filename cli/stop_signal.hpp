@@ -2,8 +2,10 @@
 // before a time limit) as a request to stop: while a StopOnSignal lives, the
 // first of them sets a flag that a long command polls, so that it ends cleanly
 // (files closed and complete up to then) instead of dying mid-write. A second
-// one is not a request: the process ends by it at once, as it would have
-// without the handler (what a user pressing Ctrl-C twice means). A SIGINT that
+// SIGINT is not a request: the process ends by it at once, as it would have
+// without the handler (what a user pressing Ctrl-C twice means). A repeated
+// SIGTERM or SIGUSR1 is the same request again (a batch system signals every
+// process of a job, and srun passes on what it gets too). A SIGINT that
 // was ignored when the process started (a background job of a shell) stays
 // ignored.
 #pragma once

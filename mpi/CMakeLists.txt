@@ -1,6 +1,6 @@
 # MPI for master and workers: the session and non-blocking message passing.
 find_package(MPI REQUIRED COMPONENTS C)
-add_library(springbok_mpi session.cpp endpoint.cpp)
+add_library(springbok_mpi session.cpp endpoint.cpp launcher_tasks.cpp)
 target_include_directories(springbok_mpi PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(springbok_mpi PUBLIC MPI::MPI_C)
 # the C API only: mpi.h would otherwise pull in the removed C++ bindings

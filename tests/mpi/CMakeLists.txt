@@ -22,3 +22,6 @@ endforeach()
 add_test(NAME launch_scripts_parse
   COMMAND bash -c "for s in ${PROJECT_SOURCE_DIR}/launch/*.sh ${PROJECT_SOURCE_DIR}/launch/*.sbatch; do bash -n \"$s\" || exit 1; done")
 set_tests_properties(launch_scripts_parse PROPERTIES LABELS mpi)
+
+# when evolve refuses N processes that each see an MPI world of one
+springbok_add_test(launcher_tasks_test SOURCES launcher_tasks_test.cpp LIBS springbok_mpi)
