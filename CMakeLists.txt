@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(springbok VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C program
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -82,6 +83,19 @@ add_subdirectory(io)
 add_subdirectory(bench)
 add_subdirectory(study)
 add_subdirectory(cli)
+add_subdirectory(launch)
+
+# `cmake --install build --prefix PREFIX`: PREFIX/bin/springbok and, under
+# PREFIX/share/springbok/, what its commands run or read (as in the source
+# tree: viewer/, study/, evolution/*.py, launch/, scenes/); the binary finds
+# them beside itself (cli/source_tree.cpp)
+install(TARGETS springbok RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY viewer DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok
+  PATTERN node_modules EXCLUDE PATTERN __pycache__ EXCLUDE)
+install(FILES study/plot_study.py DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok/study)
+install(DIRECTORY evolution/ DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok/evolution
+  FILES_MATCHING PATTERN "*.py" PATTERN __pycache__ EXCLUDE)
+install(DIRECTORY scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok)
 
 if(SPRINGBOK_FUZZ)
   foreach(_fuzzed springbok_core springbok_proto springbok_evolution springbok_io)

@@ -11,6 +11,7 @@
 #include "cli/replay_command.hpp"
 #include "cli/report_command.hpp"
 #include "cli/simulate_command.hpp"
+#include "cli/source_tree.hpp"
 #include "cli/study_command.hpp"
 #include "cli/tool_commands.hpp"
 #include "core/build_info.hpp"
@@ -21,8 +22,13 @@ int main(int argc, char** argv) {
   CLI::App app{"springbok: spring-mass soft-robot simulation and evolution"};
   app.require_subcommand(1);
   // the build and the SIMD target the steps would run on (SPRINGBOK_SIMD, else the widest)
-  app.set_version_flag("--version", [] { return springbok::version_line(springbok::default_simd_target()); },
-                       "Print the version, commit, build type, compiler and SIMD target, then exit");
+  // and where it runs from: an install's prefix or a build tree (cli/source_tree.hpp)
+  app.set_version_flag("--version",
+                       [] {
+                         return springbok::version_line(springbok::default_simd_target()) + "\n" +
+                                springbok::install_line();
+                       },
+                       "Print the version, commit, build type, compiler, SIMD target and install, then exit");
   int exit_code = 0;
   springbok::SimulateOptions simulate;
   springbok::add_simulate_command(app, simulate, exit_code);

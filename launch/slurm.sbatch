@@ -36,9 +36,27 @@ else
 fi
 shift 2
 
-# sbatch runs a copy of this script: find the tree from where it was submitted
-root=${SPRINGBOK_ROOT:-$SLURM_SUBMIT_DIR}
-exe=${SPRINGBOK_EXE:-$root/build/springbok}
+# where springbok is (sbatch runs a copy of this script from its spool, not
+# from beside the others): SPRINGBOK_ROOT, a checkout with build/springbok,
+# when set; else the paths written into this copy when it was configured (the
+# build tree's build/launch/ or an install's PREFIX/share/springbok/launch/);
+# else the checkout it was submitted from; else springbok on PATH and the
+# scripts installed beside it. SPRINGBOK_EXE names another binary.
+configured_exe='@SPRINGBOK_CONFIGURED_EXE@' configured_launch='@SPRINGBOK_CONFIGURED_LAUNCH@'
+if [ -n "${SPRINGBOK_ROOT:-}" ]; then
+  exe=$SPRINGBOK_ROOT/build/springbok launch=$SPRINGBOK_ROOT/launch
+elif [[ $configured_launch != @* ]]; then
+  exe=$configured_exe launch=$configured_launch
+elif [ -f "$SLURM_SUBMIT_DIR/launch/slurm_run.sh" ]; then
+  exe=$SLURM_SUBMIT_DIR/build/springbok launch=$SLURM_SUBMIT_DIR/launch
+elif exe=$(command -v springbok); then
+  launch=$(dirname "$exe")/../share/springbok/launch
+else
+  echo "springbok: cannot find springbok: submit build/launch/$(basename "$0") of a build tree, an installed" \
+    "PREFIX/share/springbok/launch/ script, or set SPRINGBOK_ROOT to a checkout" >&2
+  exit 1
+fi
+exe=${SPRINGBOK_EXE:-$exe}
 
 # one OpenMP thread per allocated CPU, threads kept on their task's cores
 export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
@@ -48,7 +66,7 @@ export OMP_WAIT_POLICY=passive
 
 echo "springbok: job $SLURM_JOB_ID (restart ${SLURM_RESTART_COUNT:-0}), $SLURM_NTASKS tasks on" \
   "$SLURM_JOB_NUM_NODES nodes, $OMP_NUM_THREADS threads each: evolve ${run_args[*]} $*"
-source "$root/launch/slurm_run.sh"
+source "$launch/slurm_run.sh"
 code=0
 springbok_srun_and_requeue "$SLURM_JOB_ID" "$exe" "${run_args[@]}" "$@" || code=$?
 exit "$code"

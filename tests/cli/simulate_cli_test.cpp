@@ -71,11 +71,14 @@ TEST(SimulateCli, JsonHasTheDocumentedFields) {
             std::string::npos);
 }
 
-TEST(SimulateCli, VersionNamesTheBuildAndTheSimdTarget) {
+TEST(SimulateCli, VersionNamesTheBuildTheSimdTargetAndTheInstall) {
   const Outcome o = springbok("--version");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_TRUE(std::regex_match(
-      o.out, std::regex(R"(springbok \d+\.\d+\.\d+ \(commit ([0-9a-f]{12}(-dirty)?|unknown), \w+, .+, SIMD \w+\)\n)")))
+      o.out, std::regex(R"(springbok \d+\.\d+\.\d+ \(commit ([0-9a-f]{12}(-dirty)?|unknown), \w+, .+, SIMD \w+\)\n)"
+                        R"(build tree at .+, source .+\n)")))
+      << o.out;
+  EXPECT_NE(o.out.find("build tree at " SPRINGBOK_BINARY_DIR ", source " SPRINGBOK_SOURCE_DIR "\n"), std::string::npos)
       << o.out;
   setenv("SPRINGBOK_SIMD", "scalar", 1);  // the command inherits it
   const Outcome scalar = springbok("--version");
