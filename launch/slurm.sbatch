@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # springbok evolve on a Slurm cluster: one master task and (tasks - 1)
-# workers, each worker simulating with --cpus-per-task OpenMP threads.
-#   sbatch launch/slurm.sbatch launch/configs/large.toml run.h5
-#   sbatch --nodes=8 --ntasks-per-node=16 --cpus-per-task=4 --time=12:00:00 launch/slurm.sbatch C.toml run.h5
+# workers, each worker simulating with --cpus-per-task OpenMP threads. Submit
+# the copy that knows where springbok is, from any folder: build/launch/ of a
+# build tree, or PREFIX/share/springbok/launch/ of an install.
+#   sbatch ~/springbok/build/launch/slurm.sbatch ~/springbok/launch/configs/large.toml run.h5
+#   sbatch --nodes=8 --ntasks-per-node=16 --cpus-per-task=4 --time=12:00:00 .../slurm.sbatch C.toml run.h5
 # Arguments after the run file go to `springbok evolve` (--generations 500, say).
 # A run that outlives its time limit goes on by itself: five minutes before
-# the limit Slurm sends this script SIGUSR1 (--signal), which it passes to the
-# tasks; the master finishes the generation in flight, writes its checkpoint
+# the limit Slurm sends this script SIGUSR1 (--signal), which it passes once to
+# the tasks; the master finishes the generation in flight, writes its checkpoint
 # and exits with 75, and the script requeues the job (scontrol requeue), which
 # starts again later from the run file. SPRINGBOK_REQUEUE=no stops there
 # instead. After a failure, the same command (or `--resume run.h5`) continues

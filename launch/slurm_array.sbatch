@@ -10,7 +10,12 @@
 # time limit like launch/slurm.sbatch and resumes from its own run file; the
 # others wait for its migrants meanwhile (deterministic migration), so the run
 # ends as one job would have made it. `springbok inspect runs/big.g*.h5`
-# reads the tasks' files as one run.
+# reads the tasks' files as one run. Slurm starts the tasks one by one, not
+# together: a task whose partner is still queued (or requeued) waits for its
+# migrants with its allocation idle, logging the file it waits for, until its
+# time-limit warning (--async-migration never waits; docs/SCALING.md, "A run
+# over several jobs"). Submit build/launch/slurm_array.sbatch of a build tree
+# or PREFIX/share/springbok/launch/slurm_array.sbatch of an install.
 #SBATCH --job-name=springbok-split
 #SBATCH --nodes=1
 #SBATCH --ntasks-per-node=16
