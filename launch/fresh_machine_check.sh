@@ -28,7 +28,18 @@ while [ -e "$work/check.$n" ]; do n=$((n + 1)); done
 box=$work/check.$n
 log=$work/check.$n.log
 cp -a "$pristine" "$box"
+# the network as this machine reaches it: its name servers, and the
+# certificate authorities it adds to Debian's (a proxy's, say), which the
+# package clients inside need as much as the ones outside
 cp /etc/resolv.conf "$box/etc/resolv.conf"
+if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
+  cp /usr/local/share/ca-certificates/*.crt "$box/usr/local/share/ca-certificates/"
+  chroot "$box" update-ca-certificates >/dev/null
+fi
+network_env=(NODE_EXTRA_CA_CERTS=/etc/ssl/certs/ca-certificates.crt)
+for v in http_proxy https_proxy no_proxy HTTP_PROXY HTTPS_PROXY NO_PROXY; do
+  [ -n "${!v:-}" ] && network_env+=("$v=${!v}")
+done
 
 mounted=()
 unmount_all() {
@@ -46,6 +57,6 @@ echo "fresh-machine check $n of $(git -C "$root" rev-parse --short HEAD) in $box
 start=$SECONDS
 status=0
 chroot "$box" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-  LANG=C.UTF-8 CI=true bash -c 'cd /root/springbok && bash .ci/run' </dev/null >"$log" 2>&1 || status=$?
+  LANG=C.UTF-8 CI=true "${network_env[@]}" bash -c 'cd /root/springbok && bash .ci/run' </dev/null >"$log" 2>&1 || status=$?
 echo "exit status $status after $(( (SECONDS - start) / 60 )) min $(( (SECONDS - start) % 60 )) s (log: $log)" >&2
 exit "$status"
