@@ -8,6 +8,7 @@ add_subdirectory(evolution)
 add_subdirectory(proto)
 add_subdirectory(master)
 add_subdirectory(mpi)
+add_subdirectory(slurm)
 add_subdirectory(study)
 add_subdirectory(docs)
 
