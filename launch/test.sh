@@ -15,7 +15,16 @@ bash "$root/viewer/install.sh"   # Chromium, ffmpeg, matplotlib, npm packages fo
   slurmctld slurmd slurm-client munge jq valgrind
 "$root/launch/build.sh"
 status=0
-ctest --test-dir "$root/build" --output-on-failure -j"$(nproc)" || status=$?
+# The Slurm tests (tests/slurm/) spend most of their time waiting in Slurm's
+# queue, a requeued job for its credential to expire: they run beside the
+# others, six at a time, and their output follows once both are done
+slurm_log=$root/build/slurm-tests.log
+ctest --test-dir "$root/build" --output-on-failure -L slurm -j6 >"$slurm_log" 2>&1 &
+slurm_tests=$!
+ctest --test-dir "$root/build" --output-on-failure -j"$(nproc)" -LE slurm || status=$?
+wait "$slurm_tests" || status=$?
+echo "== the Slurm tests on a one-node cluster, run beside the others (ctest -L slurm)"
+cat "$slurm_log"
 echo "== the same bits on aarch64 (launch/test_aarch64.sh)"
 bash "$root/launch/test_aarch64.sh" || status=$?
 echo "== the multi-threaded core under ThreadSanitizer (launch/test_threads.sh)"

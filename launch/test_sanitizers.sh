@@ -18,6 +18,8 @@
 #           writes, which the CLI and trajectory writer tests also write
 #   bench   step_allocations counts heap allocations itself, which the
 #           sanitizers' allocator changes; benchmarks are timings
+#   slurm   the launch scripts under a real Slurm: their time is Slurm's
+#           queue, and the evolve they start is the one the MPI tests run
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$root/build-asan"
@@ -53,7 +55,7 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 start=$SECONDS
 status=0
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -LE '^(docs|viewer|xdmf|bench)$' "$@" ||
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -LE '^(docs|viewer|xdmf|bench|slurm)$' "$@" ||
   status=$?
 echo "ran in $((SECONDS - start)) s" >&2
 

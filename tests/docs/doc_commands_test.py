@@ -64,6 +64,8 @@ SETUP_COMMANDS = {
     "bash launch/test.sh": (
         "set-up: installs, builds and runs ctest, of which this test is part", None),
     "bash launch/build.sh": ("set-up: builds into build/ (this build)", None),
+    "launch/install-deps.sh && launch/build.sh": (
+        "set-up: installs and builds into build/ (this build)", None),
     "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release"
     " && cmake --build build -j2 --target springbok": (
         "set-up: builds into build/ (this build)", None),
@@ -74,7 +76,12 @@ SETUP_COMMANDS = {
 # SPRINGBOK_DOC_COMMANDS=all (over ~60 s on 2 cores, or needing the output
 # of one that is); "skip" never runs here. Times are for a 2-core VM.
 COMMANDS = [
-    (r"^sbatch ", "skip", "needs a Slurm cluster"),
+    (r"^(\S+=\S+ )*(sbatch|squeue|scancel|scontrol) ", "skip",
+     "a Slurm command: tests/slurm/ runs each on a one-node cluster of its own (ctest -L slurm)"),
+    (r"^cd /scratch/", "skip", "a cluster user's run folder; tests/slurm/ submits from a scratch folder of its own"),
+    (r"^module load ", "skip", "a site's module system"),
+    (r"/opt/springbok/", "skip",
+     "an install into a site's prefix; tests/slurm/install_case.sh installs into a temporary one and submits from it"),
     (r"OLD/springbok", "skip", "compares with a previous build in OLD/"),
     (r"^npm ci --prefix viewer$", "skip",
      "re-downloads the viewer's npm packages; viewer/install.sh above installs them"),

@@ -131,6 +131,8 @@ no_rank_left() {
   local p
   for p in /proc/[0-9]*; do
     case "$(cat "$p/comm" 2>/dev/null)" in springbok | mpi_fault_runne*) ;; *) continue ;; esac
+    # this case's processes only, not another test's run of the same command
+    [ "$(readlink "$p/cwd" 2>/dev/null)" = "$PWD" ] || continue
     tr '\0' ' ' <"$p/cmdline" 2>/dev/null | grep -q -- "$1" || continue
     grep -q '^State:.*Z' "$p/status" 2>/dev/null && continue
     fail "a rank of the job was left behind: pid ${p#/proc/} ($(grep '^State' "$p/status"))"

@@ -89,7 +89,10 @@ SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$dir/munge/socket
+# cred_expire: how long a requeued job waits in the queue before it may
+# start again (Reason=BeginTime). Slurm's default is 120 s, which a site keeps;
+# 20 s here lets the requeue cases run in a fraction of it
+AuthInfo=socket=$dir/munge/socket,cred_expire=20
 StateSaveLocation=$dir/state
 SlurmdSpoolDir=$dir/spool
 SlurmctldPidFile=$dir/state/slurmctld.pid
