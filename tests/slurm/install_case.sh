@@ -35,6 +35,29 @@ version=$(env -i PATH="$prefix/bin:/usr/bin:/bin" springbok --version)
 echo "$version"
 grep -qx "installed at $prefix" <<<"$version" || fail "--version does not name the install"
 env -i PATH="$prefix/bin:/usr/bin:/bin" springbok simulate --json >/dev/null || fail "the installed springbok does not simulate"
+# with the checkout and the build tree out of sight, as if deleted (a mount
+# namespace of this test's own lays an empty folder over each): the installed
+# command simulates, plots, evolves and reads its run from the prefix alone
+# (the build tree first: it may lie inside the checkout)
+away=$(mktemp -d)
+without_checkout() {
+  unshare --mount --propagation private sh -c 'mount -t tmpfs none "$2" && mount -t tmpfs none "$1" &&
+    shift 2 && cd "$0" && exec env -i PATH="'"$prefix"'/bin:/usr/bin:/bin" HOME="$0" "$@"' \
+    "$away" "$SOURCE_DIR" "$BUILD_DIR" "$@"
+}
+without_checkout sh -c '[ ! -e "$1/CMakeLists.txt" ] && [ ! -e "$2/CMakeCache.txt" ]' sh "$SOURCE_DIR" "$BUILD_DIR" ||
+  fail "the checkout is still in sight in the test's mount namespace"
+without_checkout springbok simulate "$share/scenes/walking_cube.toml" --duration 0.5 --out walk.h5 >/dev/null ||
+  fail "the installed springbok does not simulate an installed scene without the checkout"
+without_checkout springbok plot walk.h5 --out energy.png >/dev/null ||
+  fail "the installed springbok does not plot without the checkout"
+[ -s "$away/energy.png" ] || fail "plot wrote no image"
+without_checkout springbok evolve --config "$share/launch/configs/gait.toml" --generations 1 --out run.h5 >/dev/null ||
+  fail "the installed springbok does not evolve an installed config without the checkout"
+without_checkout springbok inspect run.h5 | grep -q "generation 1 of 1, complete" ||
+  fail "the installed springbok does not read its run without the checkout"
+rm -rf "$away"
+
 # a moved prefix finds its own files, not the first one's
 cp -a "$prefix" "$prefix.moved"
 "$prefix.moved/bin/springbok" --version | grep -qx "installed at $prefix.moved" || fail "a moved install names another prefix"
