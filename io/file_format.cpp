@@ -2,22 +2,20 @@
 
 #include <hdf5.h>
 
+#include "io/global_heap_check.hpp"
 #include "io/hdf5_helpers.hpp"
 
 namespace springbok {
 
 std::optional<std::string> hdf5_file_format(const std::string& path) {
   using h5::Hid;
-  H5E_auto2_t handler;
-  void* data;
-  H5Eget_auto2(H5E_DEFAULT, &handler, &data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // the caller's message, not HDF5's stack
+  const h5::QuietErrors quiet;  // the caller's message, not HDF5's stack
   std::optional<std::string> format;
   if (H5Fis_hdf5(path.c_str()) > 0) {
+    if (!h5::global_heap_problem(path).empty()) return "";   // its texts cannot be read safely
     Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     format = file.get() >= 0 ? h5::read_text_attribute(file.get(), "format").value_or("") : "";
   }
-  H5Eset_auto2(H5E_DEFAULT, handler, data);
   return format;
 }
 

@@ -88,21 +88,21 @@ inline Hid checked(hid_t id, Hid::Closer closer, const std::string& path, const 
   return Hid(id, closer);
 }
 
-// Silences HDF5's printing of its error stack while alive: the callers report
-// errors in their own words (hdf5_reason() still reads the stack).
+// Silences HDF5's printing of its error stack for the rest of the process:
+// the callers report errors in their own words (hdf5_reason() still reads
+// the stack). Not restored on the way out: HDF5 1.10.8 keeps some of what it
+// allocated for an object header that failed its checksum (with no
+// identifier of springbok's open: tests/io/run_file_damage_test.cpp counts
+// them), and at exit, unable to free it, prints "HDF5: infinite loop closing
+// library" and a line of its interfaces' names to stderr, but only when an
+// error handler is set. A damaged file's only message is then springbok's.
+inline void quiet_library() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
 class QuietErrors {
  public:
-  QuietErrors() {
-    H5Eget_auto2(H5E_DEFAULT, &handler_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, handler_, data_); }
+  QuietErrors() { quiet_library(); }
   QuietErrors(const QuietErrors&) = delete;
   QuietErrors& operator=(const QuietErrors&) = delete;
-
- private:
-  H5E_auto2_t handler_ = nullptr;
-  void* data_ = nullptr;
 };
 
 inline void check(herr_t status, const std::string& path, const std::string& what) {

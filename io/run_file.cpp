@@ -33,6 +33,7 @@
 #include "io/checked_bytes.hpp"
 #include "io/disk_sync.hpp"
 #include "io/file_format.hpp"
+#include "io/global_heap_check.hpp"
 #include "io/hdf5_helpers.hpp"
 #include "proto/codec.hpp"
 #include "proto/serialize_types.hpp"
@@ -202,6 +203,7 @@ RunRecord read_run_file(const std::string& path) {
   QuietErrors quiet;   // our messages, not HDF5's stack dump
 
   if (H5Fis_hdf5(path.c_str()) <= 0) refuse(path, "is not an HDF5 file");
+  if (const std::string problem = global_heap_problem(path); !problem.empty()) refuse(path, problem);
   Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (file.get() < 0) refuse(path, "cannot be opened (" + hdf5_reason() + ")");
   if (!has_attribute(file.get(), "format")) refuse(path, "is not a springbok run file (no 'format' attribute)");
