@@ -17,7 +17,9 @@
 #include "cli/run_file_arguments.hpp"
 #include "core/error_text.hpp"
 #include "evolution/merge_groups.hpp"
+#include "io/file_text.hpp"
 #include "io/run_file.hpp"
+#include "io/run_lock.hpp"
 
 namespace springbok {
 
@@ -35,6 +37,7 @@ struct Inspected {
   std::vector<RunRecord> records;   // in group order
   EvolutionResult result;
   bool complete = true;
+  std::vector<RunWriter> writers;   // who writes each file's run now (its history's lock)
 };
 
 Inspected read_one(const std::string& path) {
@@ -43,6 +46,7 @@ Inspected read_one(const std::string& path) {
   run.records.push_back(read_run_file(path));
   run.result = result_so_far(read_checkpoint(run.records[0]));
   run.complete = run.records[0].complete;
+  run.writers.push_back(run_writer(run.records[0].history_file));
   return run;
 }
 
@@ -64,6 +68,7 @@ Inspected merge_jobs(std::vector<Inspected> parts) {
     merged.files.push_back(part.files[0]);
     merged.records.push_back(std::move(part.records[0]));
     merged.complete = merged.complete && part.complete;
+    merged.writers.push_back(part.writers[0]);
     results.push_back(std::move(part.result));
   }
   merged.result = merge_groups(std::move(results), static_cast<std::uint32_t>(merged.records[0].config.run.islands));
@@ -104,21 +109,58 @@ HungCounts hung_counts(const Inspected& run) {
   return h;
 }
 
+// "pid P on host H, since T", the record's text escaped
+std::string holder_text(const RunWriter& w) {
+  return fmt::format("pid {} on host {}, since {}", w.pid, printable(w.host), printable(w.since));
+}
+
+// How a run that is not complete stands: written by a live process, or
+// stopped, to be resumed.
+std::string progress_text(const Inspected& run, const std::string& files) {
+  if (run.complete) return "complete";
+  std::vector<std::string> running;
+  for (std::size_t k = 0; k < run.writers.size(); ++k) {
+    const RunWriter& w = run.writers[k];
+    const std::string of = run.files.size() > 1 ? run.files[k] + ": " : "";
+    if (w.state == RunWriter::State::alive)
+      running.push_back(of + (w.pid ? holder_text(w) : "its lock is held by a process that left no record"));
+    else if (w.state == RunWriter::State::elsewhere)
+      running.push_back(of + "on another host, " + holder_text(w) + ", which cannot be checked from this one");
+  }
+  if (!running.empty()) return fmt::format("running ({})", fmt::join(running, "; "));
+  return "not complete: go on with springbok evolve --resume " + files;
+}
+
+// null when no process writes the run, else who does; "checked": whether
+// this host saw the process alive
+nlohmann::json writer_json(const RunWriter& w) {
+  if (w.state == RunWriter::State::none) return nullptr;
+  nlohmann::json j = {{"checked", w.state == RunWriter::State::alive}};
+  j["pid"] = w.pid ? nlohmann::json(w.pid) : nlohmann::json(nullptr);
+  j["host"] = w.pid ? nlohmann::json(json_text(w.host)) : nlohmann::json(nullptr);
+  j["since"] = w.pid ? nlohmann::json(json_text(w.since)) : nlohmann::json(nullptr);
+  return j;
+}
+
 nlohmann::json inspect_json(const Inspected& run) {
   const RunRecord& r = run.records[0];
   nlohmann::json j = evolve_summary_json(r.config, run.result);
   if (run.files.size() == 1) {
     j["file"] = run.files[0];
-    j["written"] = r.written;
-    j["written_by"] = r.written_by;
+    j["written"] = json_text(r.written);
+    j["written_by"] = json_text(r.written_by);
+    j["running"] = writer_json(run.writers[0]);
   } else {
     j["files"] = run.files;
     j["written"] = nlohmann::json::array();
     j["written_by"] = nlohmann::json::array();
-    for (const RunRecord& part : run.records) j["written"].push_back(part.written), j["written_by"].push_back(part.written_by);
+    j["running"] = nlohmann::json::array();
+    for (const RunRecord& part : run.records)
+      j["written"].push_back(json_text(part.written)), j["written_by"].push_back(json_text(part.written_by));
+    for (const RunWriter& w : run.writers) j["running"].push_back(writer_json(w));
   }
   if (run.files.size() == 1 && r.group.count > 1) j["group"] = {{"index", r.group.index}, {"count", r.group.count}};
-  j["config_source"] = r.config_source;
+  j["config_source"] = json_text(r.config_source);
   j["generations_done"] = run.result.history.back().generation;
   j["complete"] = run.complete;
   const HungCounts hung = hung_counts(run);
@@ -136,15 +178,16 @@ void print_text(const Inspected& run) {
   const std::string files = fmt::format("{}", fmt::join(run.files, " "));
   std::cout << fmt::format("{}: {}, {}, {} islands x {}, seed {}, config {}\n", files, kind_name(c.genome),
                            algorithm_name(c.algorithm), c.run.islands, c.run.population, c.run.seed,
-                           r.config_source.empty() ? "(none)" : r.config_source);
+                           r.config_source.empty() ? "(none)" : printable(r.config_source));
   if (run.files.size() > 1)
-    std::cout << fmt::format("  a run split over {} jobs, migrants through {}\n", run.files.size(), r.migrants);
+    std::cout << fmt::format("  a run split over {} jobs, migrants through {}\n", run.files.size(),
+                             printable(r.migrants));
   else if (r.group.count > 1)
     std::cout << fmt::format("  group {} of {} of a split run: islands {} to {}, migrants through {} (inspect "
                              "every job's run file together for the whole run)\n",
-                             r.group.index, r.group.count, islands_of(r).first, islands_of(r).end - 1, r.migrants);
-  std::cout << fmt::format("  generation {} of {}, {}\n", done, c.run.generations,
-                           run.complete ? "complete" : "not complete: go on with springbok evolve --resume " + files);
+                             r.group.index, r.group.count, islands_of(r).first, islands_of(r).end - 1,
+                             printable(r.migrants));
+  std::cout << fmt::format("  generation {} of {}, {}\n", done, c.run.generations, progress_text(run, files));
   std::cout << fmt::format("  evaluations {} ({} invalid)\n", so_far.evaluations, so_far.invalid);
   if (const HungCounts hung = hung_counts(run); hung.workers > 0)
     std::cout << fmt::format("  workers silent past their time limit: {} reported, {} of their requests copied to "
@@ -169,8 +212,9 @@ void print_text(const Inspected& run) {
     } catch (const RunFileError&) {
       // read_checkpoint read this history already: nothing here is new
     }
-    std::cout << fmt::format("  checkpoint{} written {} by {}\n", of, part.written.empty() ? "(unknown)" : part.written,
-                             part.written_by.empty() ? "(unknown)" : part.written_by);
+    std::cout << fmt::format("  checkpoint{} written {} by {}\n", of,
+                             part.written.empty() ? "(unknown)" : printable(part.written),
+                             part.written_by.empty() ? "(unknown)" : printable(part.written_by));
   }
 }
 
@@ -188,7 +232,9 @@ int run_inspect(const InspectOptions& o) {
       all.push_back(inspect_json(run));
     else
       print_text(run);
-  if (o.json) std::cout << (all.size() == 1 ? all[0] : all).dump(2) << "\n";
+  // every text from a file is valid UTF-8 by now (json_text); should one
+  // slip through, it is replaced, not thrown at the user
+  if (o.json) std::cout << (all.size() == 1 ? all[0] : all).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return 0;
 }
 
@@ -201,7 +247,8 @@ void add_inspect_command(CLI::App& app, int& exit_code) {
   cmd->add_option("files", options->files, "Run files (their histories among them are skipped)")->required();
   cmd->add_flag("--json", options->json,
                 "Print evolve --summary's document for the run so far, with file, generations_done, complete, "
-                "hung_workers, hung_requests_copied, written and written_by (an array for several files)");
+                "running (null, or the pid, host and since of the process writing it), hung_workers, "
+                "hung_requests_copied, written and written_by (an array for several files)");
   cmd->callback([options, &exit_code] { exit_code = run_inspect(*options); });
 }
 

@@ -21,13 +21,21 @@
 //     in /evaluations/causes (C) uint8 (size 0 when valid)
 #include "io/run_history.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
 #include <filesystem>
 #include <limits>
+#include <thread>
 #include <span>
 #include <string_view>
 
 #include "io/disk_sync.hpp"
 #include "io/file_format.hpp"
+#include "io/global_heap_check.hpp"
 #include "io/hdf5_tables.hpp"
 #include "io/run_file_error.hpp"
 #include "proto/codec.hpp"
@@ -122,12 +130,38 @@ void for_each_table(hid_t file, const HistoryLength& length, const std::string& 
   }
 }
 
-Hid open_history(const std::string& path, unsigned flags) {
+// Whether another process holds `path` with an flock() that an opening with
+// `flags` would meet.
+bool held_the_other_way(const std::string& path, unsigned flags) {
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = flock(fd, (flags == H5F_ACC_RDONLY ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  close(fd);   // releases the probe's flock, if it took one
+  return held;
+}
+
+Hid open_history(const std::string& path, unsigned flags, bool reading = true) {
   if (!std::filesystem::exists(path)) throw RunFileError("run history " + path + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw RunFileError("run history " + path + ": is not an HDF5 file");
-  Hid file(H5Fopen(path.c_str(), flags, H5P_DEFAULT), H5Fclose);
-  if (file.get() < 0) throw RunFileError("run history " + path + ": cannot be opened (" + hdf5_reason() + ")");
-  return file;
+  // an append opens the file its writer checked when it began
+  if (reading)
+    if (const std::string problem = global_heap_problem(path); !problem.empty())
+      throw RunFileError("run history " + path + ": " + problem);
+  // HDF5 flock()s what it opens, shared to read and exclusive to write, and
+  // fails at once on a file another process holds the other way: a run's
+  // append and a reader of it (`springbok inspect`) meet so, each holding the
+  // file for the moment it reads or appends. Each waits the other out
+  // (before, an inspect could end the run it read); a holder that keeps it
+  // open (a Python session) is still an error, after kWaitSteps.
+  constexpr int kWaitSteps = 3000;   // of 10 ms
+  for (int step = 0;; ++step) {
+    Hid file(H5Fopen(path.c_str(), flags, H5P_DEFAULT), H5Fclose);
+    if (file.get() >= 0) return file;
+    const std::string reason = hdf5_reason();
+    if (step == kWaitSteps || !held_the_other_way(path, flags))
+      throw RunFileError("run history " + path + ": cannot be opened (" + reason + ")");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
 }
 
 // Refuses a file that is not the history of the run `run_id`.
@@ -305,7 +339,7 @@ void append_evaluations(hid_t file, const std::vector<EvaluationRecord>& records
 
 void HistoryWriter::append(const GenerationReport& r, double previous_record_s) {
   QuietErrors quiet;
-  Hid file = open_history(path_, H5F_ACC_RDWR);
+  Hid file = open_history(path_, H5F_ACC_RDWR, false);
   HistoryLength after = length_;
   append_generation(file.get(), r, previous_record_s, islands_, path_);
   append_migrations(file.get(), r.migrations, path_);

@@ -45,8 +45,9 @@ TEST(InspectCli, ARunFileReadsBackAsItsSummary) {
   EXPECT_EQ(inspected["written"].get<std::string>().size(), std::string("2026-01-01T00:00:00Z").size());
   EXPECT_EQ(inspected["hung_workers"], 0) << "no worker went silent in-process";
   EXPECT_EQ(inspected["hung_requests_copied"], 0);
-  for (const char* added : {"file", "config_source", "generations_done", "complete", "written", "written_by",
-                            "hung_workers", "hung_requests_copied"})
+  EXPECT_TRUE(inspected["running"].is_null()) << "no process writes an ended run";
+  for (const char* added : {"file", "config_source", "generations_done", "complete", "running", "written",
+                            "written_by", "hung_workers", "hung_requests_copied"})
     inspected.erase(added);
   EXPECT_EQ(inspected, nlohmann::json::parse(read(temp("inspect_summary.json"))));
 
