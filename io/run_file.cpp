@@ -25,7 +25,6 @@
 //     damaged checkpoint is named as such, not misread.
 #include "io/run_file.hpp"
 
-#include <ctime>
 #include <filesystem>
 #include <optional>
 #include <vector>
@@ -35,6 +34,7 @@
 #include "io/file_format.hpp"
 #include "io/global_heap_check.hpp"
 #include "io/hdf5_helpers.hpp"
+#include "io/utc_time.hpp"
 #include "proto/codec.hpp"
 #include "proto/serialize_types.hpp"
 
@@ -46,15 +46,6 @@ using namespace h5;
 
 constexpr const char* kFormat = kRunFormat;
 constexpr std::int32_t kFormatVersion = 7;
-
-std::string utc_now_iso8601() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
 
 Hid make_group(hid_t owner, const char* name, const std::string& path) {
   return checked(H5Gcreate2(owner, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, path,

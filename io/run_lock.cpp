@@ -9,12 +9,12 @@
 #include <climits>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "io/run_file_error.hpp"
+#include "io/utc_time.hpp"
 
 namespace springbok {
 
@@ -35,15 +35,6 @@ std::string this_host() {
   return name;
 }
 
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
-
 // Writes this process's record whole (beside it, then renamed over any stale
 // one), so that a reader never sees half of it; "" when it cannot, the lock
 // itself being what guards the run.
@@ -51,7 +42,7 @@ std::string write_record(const std::string& path) {
   const std::string record = lock_record_of(path), staged = record + ".tmp";
   {
     std::ofstream out(staged, std::ios::trunc);
-    out << "pid " << getpid() << "\nhost " << this_host() << "\nsince " << utc_now() << "\n";
+    out << "pid " << getpid() << "\nhost " << this_host() << "\nsince " << utc_now_iso8601() << "\n";
     if (!out.flush()) {
       std::remove(staged.c_str());
       return "";
