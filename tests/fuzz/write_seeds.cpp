@@ -16,6 +16,7 @@
 #include "evolution/genome_space.hpp"
 #include "genome_case.hpp"
 #include "history_query.hpp"
+#include "../io/toy_run.hpp"
 #include "io/migrant_files.hpp"
 #include "io/run_file.hpp"
 #include "proto/codec.hpp"
@@ -114,21 +115,8 @@ std::string message(const T& m) {
   return {bytes.begin(), bytes.end()};
 }
 
-// records every generation into a history, and the checkpoint after each
-struct Recorder final : GenerationObserver {
-  RunRecord record;
-  std::optional<HistoryWriter> history;
-  std::vector<GenerationReport> reports;
-  void on_generation(const GenerationReport& r, const Archipelago& a) override {
-    history->append(r, 0.5);
-    reports.push_back(r);
-    record.archipelago = a.state();
-    record.history = history->length();
-  }
-};
-
 // a toy run of two islands of three, for two generations after the first
-Recorder toy_run(const fs::path& folder) {
+test::RunRecorder toy_run(const fs::path& folder) {
   EvolutionConfig config = test::small_gait_config();
   config.run.population = 3;
   config.run.generations = 2;
@@ -136,22 +124,14 @@ Recorder toy_run(const fs::path& folder) {
   config.algorithm.elitism = 1;
   config.migration.every = 1;
   config.migration.migrants = 1;
-  auto space = make_genome_space(config.genome, config.body, config.physics);
-  test::ToyEvaluator evaluator(config.genome);
-  Recorder recorder;
-  recorder.record.config = config;
-  recorder.record.config_source = "toy.toml";
-  recorder.record.config_text = "# toy\n";
+  test::RunRecorder recorder;
+  recorder.generation_seconds = 0.5;
+  test::record_toy_run(recorder, config, (folder / "run.history.h5").string());
   recorder.record.champion_scene = "champion.toml";
-  recorder.record.history_file = (folder / "run.history.h5").string();
-  recorder.record.run_id = proto::config_hash(config);
-  recorder.history = HistoryWriter::create(recorder.record.history_file, recorder.record.run_id,
-                                           islands_of(recorder.record), "m");
-  evolve(config, *space, evaluator, &recorder);
   return recorder;
 }
 
-void messages(const Recorder& run) {
+void messages(const test::RunRecorder& run) {
   const EvolutionConfig& config = run.record.config;
   const std::uint64_t hash = proto::config_hash(config);
   seed("message", "setup", message(proto::Setup{hash, config}));
@@ -204,7 +184,7 @@ void genomes() {
   }
 }
 
-void files(const Recorder& run, const fs::path& folder) {
+void files(const test::RunRecorder& run, const fs::path& folder) {
   const fs::path run_file = folder / "run.h5";
   write_run_file(run_file.string(), run.record);
   seed("run_file", "run", file_bytes(run_file));
@@ -249,7 +229,7 @@ int main(int argc, char** argv) {
   const fs::path folder = fs::temp_directory_path() / "springbok_write_seeds";
   fs::remove_all(folder);
   fs::create_directories(folder);
-  const Recorder run = toy_run(folder);
+  const test::RunRecorder run = toy_run(folder);
   messages(run);
   genomes();
   files(run, folder);

@@ -13,26 +13,14 @@
 
 #include <gtest/gtest.h>
 
-#include "../evolution/fixtures.hpp"
-#include "evolution/genome_space.hpp"
 #include "io/file_format.hpp"
 #include "io/run_file.hpp"
-#include "proto/codec.hpp"
+#include "toy_run.hpp"
 
 namespace springbok {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Recorder final : GenerationObserver {
-  RunRecord record;
-  std::optional<HistoryWriter> history;
-  void on_generation(const GenerationReport& r, const Archipelago& a) override {
-    history->append(r, 0.0);
-    record.archipelago = a.state();
-    record.history = history->length();
-  }
-};
 
 std::string read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -47,18 +35,9 @@ TEST(RunFileDamage, ReadersLeaveNoHdf5ObjectOpenOnAnyPath) {
   fs::create_directories(dir / "clean");
   EvolutionConfig config = test::small_gait_config();
   config.run.generations = 2;
-  auto space = make_genome_space(config.genome, config.body, config.physics);
-  test::ToyEvaluator evaluator(config.genome);
   {
-    Recorder recorder;
-    recorder.record.config = config;
-    recorder.record.config_source = "toy.toml";
-    recorder.record.config_text = "# toy\n";
-    recorder.record.history_file = (dir / "clean" / "run.history.h5").string();
-    recorder.record.run_id = proto::config_hash(config);
-    recorder.history = HistoryWriter::create(recorder.record.history_file, recorder.record.run_id,
-                                             islands_of(recorder.record), "m");
-    evolve(config, *space, evaluator, &recorder);
+    test::RunRecorder recorder;
+    test::record_toy_run(recorder, config, (dir / "clean" / "run.history.h5").string());
     write_run_file((dir / "clean" / "run.h5").string(), recorder.record);
   }
   ASSERT_EQ(open_count(H5F_OBJ_FILE | H5F_OBJ_GROUP | H5F_OBJ_DATASET | H5F_OBJ_ATTR), 0);

@@ -16,6 +16,7 @@
 #include "io/run_file.hpp"
 #include "io/run_lock.hpp"
 #include "proto/codec.hpp"
+#include "toy_run.hpp"
 #include "../root_attribute.hpp"
 
 namespace springbok {
@@ -24,19 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("springbok_run_file_" + name); }
-
-// records every generation into a history, the checkpoint up to `checkpoint_after`
-struct Recorder final : GenerationObserver {
-  RunRecord record;
-  std::optional<HistoryWriter> history;
-  std::uint32_t checkpoint_after = 0;
-  void on_generation(const GenerationReport& r, const Archipelago& a) override {
-    history->append(r, 0.0);
-    if (r.generation > checkpoint_after) return;
-    record.archipelago = a.state();
-    record.history = history->length();
-  }
-};
 
 // a toy run checkpointed after generation 2 (its history going on to the
 // end), its record, and the same run to the end
@@ -53,16 +41,9 @@ Runs make_runs(const std::string& name) {
   auto space = make_genome_space(runs.config.genome, runs.config.body, runs.config.physics);
   test::ToyEvaluator evaluator(runs.config.genome);
   runs.straight = test::fingerprint(evolve(runs.config, *space, evaluator));
-  Recorder recorder;
+  test::RunRecorder recorder;
   recorder.checkpoint_after = 2;
-  recorder.record.config = runs.config;
-  recorder.record.config_source = "toy.toml";
-  recorder.record.config_text = "# toy\n";
-  recorder.record.history_file = temp(name + ".history.h5").string();
-  recorder.record.run_id = proto::config_hash(runs.config);
-  recorder.history = HistoryWriter::create(recorder.record.history_file, recorder.record.run_id,
-                                           islands_of(recorder.record), "m");
-  evolve(runs.config, *space, evaluator, &recorder);
+  test::record_toy_run(recorder, runs.config, temp(name + ".history.h5").string());
   runs.record = recorder.record;
   return runs;
 }
