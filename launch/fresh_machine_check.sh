@@ -28,10 +28,11 @@ while [ -e "$work/check.$n" ]; do n=$((n + 1)); done
 box=$work/check.$n
 log=$work/check.$n.log
 cp -a "$pristine" "$box"
-# the network as this machine reaches it: its name servers, and the
-# certificate authorities it adds to Debian's (a proxy's, say), which the
-# package clients inside need as much as the ones outside
-cp /etc/resolv.conf "$box/etc/resolv.conf"
+# the network as this machine reaches it: its name servers and its hosts file
+# (which names the machine, as an installed Debian's does; debootstrap writes
+# none), and the certificate authorities it adds to Debian's (a proxy's,
+# say), which the package clients inside need as much as the ones outside
+cp /etc/resolv.conf /etc/hosts "$box/etc/"
 if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
   cp /usr/local/share/ca-certificates/*.crt "$box/usr/local/share/ca-certificates/"
   chroot "$box" update-ca-certificates >/dev/null
@@ -47,6 +48,11 @@ unmount_all() {
   for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[i]}" 2>/dev/null || true; done
 }
 trap unmount_all EXIT
+# the root a mount point of its own, as a machine's is (a mount namespace
+# made inside, as tests/slurm/install_case.sh makes one, needs it), private so
+# that nothing mounted inside reaches this machine
+mount --bind "$box" "$box" && mounted+=("$box")
+mount --make-private "$box"
 mount -t proc proc "$box/proc" && mounted+=("$box/proc")
 mount --rbind /sys "$box/sys" && mounted+=("$box/sys")
 mount --rbind /dev "$box/dev" && mounted+=("$box/dev")

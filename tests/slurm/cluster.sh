@@ -57,6 +57,9 @@ start() {
     command -v "$tool" >/dev/null || fail "$tool is missing: $need"
   done
   [ "$(id -u)" -eq 0 ] || fail "run as root: slurmd starts the jobs as their users"
+  # slurmd looks up this machine's own name even as node localhost
+  getent hosts "$(hostname)" >/dev/null ||
+    fail "this machine's name, $(hostname), does not resolve: slurmd needs it (a line in /etc/hosts)"
   stop "$dir"
   rm -rf "$dir"
   mkdir -p "$dir"/{munge,state,spool,log}
