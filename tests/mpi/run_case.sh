@@ -48,19 +48,27 @@ stop_at_generation() {
   [ "$code" -eq "$want" ] || { cat "$log" >&2; fail "exit code $code after SIG$sig, not $want"; }
 }
 
-# inspect --json without what differs between two files of the same run
+# inspect --json without what differs between two files of the same run,
+# and without its writer, once it is checked that the run has ended
 without_file_and_time() {
   /usr/bin/python3 -c 'import json, sys
 j = json.load(sys.stdin)
 for k in ("file", "written", "written_by"): j.pop(k)
+if j.pop("running") is not None:
+    sys.exit("the ended run says it is being written")
 print(json.dumps(j, indent=1))'
 }
 
-# inspect --json of a split run's files, without what differs from one job's file
+# inspect --json of a split run's files, without what differs from one job's
+# file (a split run has each file's write time and writer, an array); every
+# job has ended, so no file may say it is being written
 without_files_and_time() {
   /usr/bin/python3 -c 'import json, sys
 j = json.load(sys.stdin)
 for k in ("file", "files", "written", "written_by"): j.pop(k, None)
+running = j.pop("running", None)
+if running is not None and any(w is not None for w in running):
+    sys.exit(f"a file of the ended run says it is being written: {running}")
 print(json.dumps(j, indent=1))'
 }
 
