@@ -9,7 +9,7 @@ namespace springbok {
 
 std::optional<std::string> hdf5_file_format(const std::string& path) {
   using h5::Hid;
-  const h5::QuietErrors quiet;  // the caller's message, not HDF5's stack
+  h5::quiet_library();  // the caller's message, not HDF5's stack
   std::optional<std::string> format;
   if (H5Fis_hdf5(path.c_str()) > 0) {
     if (!h5::global_heap_problem(path).empty()) return "";   // its texts cannot be read safely

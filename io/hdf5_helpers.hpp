@@ -98,13 +98,6 @@ inline Hid checked(hid_t id, Hid::Closer closer, const std::string& path, const 
 // error handler is set. A damaged file's only message is then springbok's.
 inline void quiet_library() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
-class QuietErrors {
- public:
-  QuietErrors() { quiet_library(); }
-  QuietErrors(const QuietErrors&) = delete;
-  QuietErrors& operator=(const QuietErrors&) = delete;
-};
-
 inline void check(herr_t status, const std::string& path, const std::string& what) {
   if (status < 0) fail(path, what);
 }

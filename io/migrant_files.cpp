@@ -52,7 +52,7 @@ void write_migrant_file(const std::string& path, const MigrantFile& file) {
 }
 
 MigrantFile read_migrant_file(const std::string& path) {
-  QuietErrors quiet;
+  quiet_library();
   if (H5Fis_hdf5(path.c_str()) <= 0) refuse(path, "is not an HDF5 file (cut short, or another file)");
   Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (file.get() < 0) refuse(path, "cannot be opened (" + hdf5_reason() + ")");

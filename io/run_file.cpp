@@ -191,7 +191,7 @@ LatestRun read_latest_run_file(const std::string& path) {
 
 RunRecord read_run_file(const std::string& path) {
   if (!std::filesystem::exists(path)) refuse(path, "no such file");
-  QuietErrors quiet;   // our messages, not HDF5's stack dump
+  quiet_library();   // our messages, not HDF5's stack dump
 
   if (H5Fis_hdf5(path.c_str()) <= 0) refuse(path, "is not an HDF5 file");
   if (const std::string problem = global_heap_problem(path); !problem.empty()) refuse(path, problem);

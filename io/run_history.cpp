@@ -208,7 +208,7 @@ HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, Isla
                                     const char* fitness_units) {
   const std::uint32_t islands = range.size();
   RunLock lock = RunLock::take(path);   // before the truncation below
-  QuietErrors quiet;
+  quiet_library();
   // the library's oldest format that holds these tables: the newer ones mark
   // a file open for writing in it, and a writer killed mid-append would leave
   // it marked, refused by every later opening
@@ -226,7 +226,7 @@ HistoryWriter HistoryWriter::create(std::string path, std::uint64_t run_id, Isla
 HistoryWriter HistoryWriter::reopen(std::string path, std::uint64_t run_id, IslandRange islands,
                                     HistoryLength keep) {
   RunLock lock = RunLock::take(path);
-  QuietErrors quiet;
+  quiet_library();
   Hid file = open_history(path, H5F_ACC_RDWR);
   check_identity(file.get(), run_id, path);
   check_length(file.get(), keep, path);
@@ -338,7 +338,7 @@ void append_evaluations(hid_t file, const std::vector<EvaluationRecord>& records
 }  // namespace
 
 void HistoryWriter::append(const GenerationReport& r, double previous_record_s) {
-  QuietErrors quiet;
+  quiet_library();
   Hid file = open_history(path_, H5F_ACC_RDWR, false);
   HistoryLength after = length_;
   append_generation(file.get(), r, previous_record_s, islands_, path_);
@@ -357,7 +357,7 @@ namespace {
 // `run_id`'s and to hold `length`; every failure is a RunFileError naming the file.
 template <class Read>
 auto read_checked(const std::string& path, std::uint64_t run_id, const HistoryLength& length, Read&& read) {
-  QuietErrors quiet;
+  quiet_library();
   try {
     Hid file = open_history(path, H5F_ACC_RDONLY);
     check_identity(file.get(), run_id, path);

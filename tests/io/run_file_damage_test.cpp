@@ -3,7 +3,7 @@
 // seed: bytes flipped, the file cut short, blocks zeroed), read or refused,
 // leaves no file, group, dataset, attribute or datatype open. (HDF5 1.10.8
 // itself keeps some memory of an object header that failed its checksum;
-// io/hdf5_helpers.hpp's QuietErrors says what that means at exit.)
+// io/hdf5_helpers.hpp's quiet_library says what that means at exit.)
 #include <hdf5.h>
 
 #include <filesystem>
