@@ -47,25 +47,20 @@ std::vector<FieldBytes> list_model(const M& obj) {
   FIELD(node_spring_split, Per::mass);
   FIELD(spring_a, Per::spring);
   FIELD(spring_b, Per::spring);
-  FIELD(spring_k, Per::spring);
-  FIELD(spring_rest, Per::spring);
-  FIELD(spring_amp, Per::spring);
-  FIELD(spring_phase, Per::spring);
-  FIELD(rest_sin, Per::spring);
-  FIELD(rest_cos, Per::spring);
-  FIELD(spring_cable, Per::spring);
   FIELD(slot_a, Per::spring);
   FIELD(slot_b, Per::spring);
   FIELD(spring_slot, Per::spring);
-  FIELD(slot_k, Per::spring);
-  FIELD(slot_rest, Per::spring);
-  FIELD(slot_sin, Per::spring);
-  FIELD(slot_cos, Per::spring);
-  FIELD(slot_cable, Per::spring);
   FIELD(node_spring, Per::spring);       // 2 per spring
   FIELD(node_spring_sign, Per::spring);  // 2 per spring
   FIELD(spring_slot_a, Per::spring);
   FIELD(spring_slot_b, Per::spring);
+  if constexpr (requires { obj.slot.k.capacity(); }) {
+#define SPRINGBOK_PARAMETER_FIELDS(member, what)                              \
+  out.push_back(field("spring." #member, obj.spring.member, Per::spring)); \
+  out.push_back(field("slot." #member, obj.slot.member, Per::spring));
+    SPRINGBOK_SPRING_PARAMETERS(SPRINGBOK_PARAMETER_FIELDS)
+#undef SPRINGBOK_PARAMETER_FIELDS
+  }
   return out;
 }
 

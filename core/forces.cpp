@@ -20,7 +20,7 @@ void spring_tensions(const Model& m, double t, const double* x, const double* y,
   for (std::size_t i = 0; i < m.n_springs; ++i) {
     const auto a = m.spring_a[i], b = m.spring_b[i];
     const SpringTerms<double> terms = spring_terms<true>(
-        x[a], y[a], z[a], x[b], y[b], z[b], m.spring_k[i], m.rest_length(i, phase), m.spring_cable[i] != 0);
+        x[a], y[a], z[a], x[b], y[b], z[b], m.spring.k[i], m.rest_length(i, phase), m.spring.cable[i] != 0.0);
     tension[i] = terms.tension;
   }
 }

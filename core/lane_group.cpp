@@ -132,7 +132,7 @@ std::optional<LaneGroup> LaneGroup::make(std::span<const Model* const> robots, s
   const std::size_t n = g.shape_.n_masses * width, ns = g.shape_.n_springs * width;
   for (auto* v : {&g.mass_, &g.inv_mass_, &g.free_x_, &g.free_y_, &g.free_z_}) v->assign(n, 0.0);
   for (auto* v : {&g.frozen_x_, &g.frozen_y_, &g.frozen_z_}) v->assign(n, 0.0);
-  for (auto* v : {&g.k_, &g.rest_, &g.rest_sin_, &g.rest_cos_, &g.cable_}) v->assign(ns, 0.0);
+  for_each_parameter([&](std::vector<double>& values) { values.assign(ns, 0.0); }, g.slot_);
   for (std::size_t lane = 0; lane < width; ++lane)
     g.place(lane, lane < robots.size() ? *robots[lane] : *robots[0]);
   return g;
@@ -243,22 +243,15 @@ void LaneGroup::place(std::size_t lane, const Model& m) {
     free_y_[at] = m.free_y[i];
     free_z_[at] = m.free_z[i];
   }
-  // absent springs: a cable that is always slack (L <= infinity), so its force
-  // is exactly zero whatever its ends do
-  for (std::size_t p = 0; p < shape_.n_springs; ++p) {
-    const std::size_t at = p * w + lane;
-    k_[at] = 0.0;
-    rest_[at] = std::numeric_limits<double>::infinity();
-    rest_sin_[at] = rest_cos_[at] = 0.0;
-    cable_[at] = 1.0;
-  }
+  // absent springs pull with exactly zero (core/spring_attributes.hpp)
+  const SpringParameters<double> absent = absent_spring();
+  for (std::size_t p = 0; p < shape_.n_springs; ++p)
+    for_each_parameter([&](std::vector<double>& lanes, double value) { lanes[p * w + lane] = value; }, slot_,
+                       absent);
   for (std::size_t s = 0; s < m.n_springs; ++s) {
     const std::size_t at = static_cast<std::size_t>(slot_at_[r][s]) * w + lane;
-    k_[at] = m.spring_k[s];
-    rest_[at] = m.spring_rest[s];
-    rest_sin_[at] = m.rest_sin[s];
-    rest_cos_[at] = m.rest_cos[s];
-    cable_[at] = m.spring_cable[s] ? 1.0 : 0.0;
+    for_each_parameter([&](std::vector<double>& lanes, const std::vector<double>& springs) { lanes[at] = springs[s]; },
+                       slot_, m.spring);
   }
   if (m.n_springs < shape_.n_springs || m.n_masses < shape_.n_masses) shape_.features.cables = true;
 }
@@ -278,11 +271,8 @@ LaneView LaneGroup::view() const {
   v.free_x = free_x_.data();
   v.free_y = free_y_.data();
   v.free_z = free_z_.data();
-  v.k = k_.data();
-  v.rest = rest_.data();
-  v.rest_sin = rest_sin_.data();
-  v.rest_cos = rest_cos_.data();
-  v.cable = cable_.data();
+  for_each_parameter([](const double*& view, const std::vector<double>& lanes) { view = lanes.data(); }, v.slot,
+                     slot_);
   return v;
 }
 
@@ -291,7 +281,7 @@ LaneView LaneGroup::view() const {
 // the others (lanes never mix, but NaNs and denormals cost time).
 void LaneGroup::freeze(std::size_t lane, State& together) {
   const std::size_t w = width_;
-  for (std::size_t p = 0; p < shape_.n_springs; ++p) k_[p * w + lane] = 0.0;
+  for (std::size_t p = 0; p < shape_.n_springs; ++p) slot_.k[p * w + lane] = 0.0;
   for (std::size_t u = 0; u < shape_.n_masses; ++u) {
     const std::size_t at = u * w + lane;
     inv_mass_[at] = free_x_[at] = free_y_[at] = free_z_[at] = 0.0;

@@ -70,7 +70,7 @@ class LaneGroup {
   std::vector<std::vector<std::int32_t>> mass_at_, slot_at_;
   // the robots' parameters side by side (core/lane_view.hpp)
   std::vector<double> mass_, inv_mass_, free_x_, free_y_, free_z_;
-  std::vector<double> k_, rest_, rest_sin_, rest_cos_, cable_;
+  SpringParameters<std::vector<double>> slot_;
   std::vector<double> frozen_x_, frozen_y_, frozen_z_;  // where absent masses sit
 };
 

@@ -13,11 +13,8 @@ LaneView lanes_of(const Model& m) {
   v.free_x = m.free_x.data();
   v.free_y = m.free_y.data();
   v.free_z = m.free_z.data();
-  v.k = m.slot_k.data();
-  v.rest = m.slot_rest.data();
-  v.rest_sin = m.slot_sin.data();
-  v.rest_cos = m.slot_cos.data();
-  v.cable = m.slot_cable.data();
+  for_each_parameter([](const double*& view, const std::vector<double>& slots) { view = slots.data(); }, v.slot,
+                     m.slot);
   return v;
 }
 

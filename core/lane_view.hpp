@@ -8,6 +8,8 @@
 
 #include <cstddef>
 
+#include "core/spring_attributes.hpp"
+
 namespace springbok {
 
 struct Model;
@@ -23,8 +25,7 @@ struct LaneView {
   const double *mass = nullptr, *inv_mass = nullptr;
   const double *free_x = nullptr, *free_y = nullptr, *free_z = nullptr;
   // per robot, side by side: slots (n_springs W)
-  const double *k = nullptr, *rest = nullptr, *rest_sin = nullptr, *rest_cos = nullptr;
-  const double* cable = nullptr;  // 1 for a tension-only spring
+  SpringParameters<const double*> slot;
 };
 
 // The model alone: width 1, its own arrays.

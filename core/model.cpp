@@ -128,26 +128,14 @@ Model build_model(const ModelSpec& spec) {
 
   m.spring_a.resize(ns);
   m.spring_b.resize(ns);
-  m.spring_k.resize(ns);
-  m.spring_rest.resize(ns);
-  m.spring_amp.resize(ns);
-  m.spring_phase.resize(ns);
-  m.rest_sin.resize(ns);
-  m.rest_cos.resize(ns);
-  m.spring_cable.resize(ns);
+  for_each_parameter([&](std::vector<double>& values) { values.resize(ns); }, m.spring);
   bool breathing = false, cables = false;
   for (std::size_t s = 0; s < ns; ++s) {
     const auto& sp = spec.springs[s];
     m.spring_a[s] = sp.a;
     m.spring_b[s] = sp.b;
-    m.spring_k[s] = sp.k;
-    m.spring_rest[s] = sp.rest;
-    m.spring_amp[s] = sp.amplitude;
-    m.spring_phase[s] = sp.phase;
-    // sin(wt + c) = sin(wt) cos(c) + cos(wt) sin(c)
-    m.rest_sin[s] = sp.rest * sp.amplitude * std::cos(sp.phase);
-    m.rest_cos[s] = sp.rest * sp.amplitude * std::sin(sp.phase);
-    m.spring_cable[s] = sp.cable ? 1 : 0;
+    for_each_parameter([&](std::vector<double>& values, double value) { values[s] = value; }, m.spring,
+                       kernel_parameters(sp));
     breathing = breathing || sp.amplitude != 0.0;
     cables = cables || sp.cable;
   }
@@ -171,21 +159,14 @@ Model build_model(const ModelSpec& spec) {
   slot_of.resize(ns);
   m.slot_a.resize(ns);
   m.slot_b.resize(ns);
-  m.slot_k.resize(ns);
-  m.slot_rest.resize(ns);
-  m.slot_sin.resize(ns);
-  m.slot_cos.resize(ns);
-  m.slot_cable.resize(ns);
+  for_each_parameter([&](std::vector<double>& values) { values.resize(ns); }, m.slot);
   for (std::size_t p = 0; p < ns; ++p) {
     const std::int32_t s = order.spring_of_slot[p];
     slot_of[s] = static_cast<std::int32_t>(p);
     m.slot_a[p] = m.spring_a[s];
     m.slot_b[p] = m.spring_b[s];
-    m.slot_k[p] = m.spring_k[s];
-    m.slot_rest[p] = m.spring_rest[s];
-    m.slot_sin[p] = m.rest_sin[s];
-    m.slot_cos[p] = m.rest_cos[s];
-    m.slot_cable[p] = m.spring_cable[s] ? 1.0 : 0.0;
+    for_each_parameter([&](std::vector<double>& slots, const std::vector<double>& springs) { slots[p] = springs[s]; },
+                       m.slot, m.spring);
   }
   m.node_spring.resize(2 * ns);
   std::vector<std::int32_t> fill_a(m.node_spring_start.begin(), m.node_spring_start.end() - 1);

@@ -44,15 +44,8 @@ struct Model {
 
   // springs (n_springs)
   std::vector<std::int32_t> spring_a, spring_b;  // endpoint mass indices
-  std::vector<double> spring_k;        // stiffness [N/m]
-  std::vector<double> spring_rest;     // L0_init [m]
-  std::vector<double> spring_amp;      // breathing amplitude b [-]
-  std::vector<double> spring_phase;    // breathing phase c [rad]
-  // L0(t) = rest + rest_sin*sin(wt) + rest_cos*cos(wt), with
-  // rest_sin = L0_init*b*cos(c) and rest_cos = L0_init*b*sin(c): one sin and one
-  // cos per step instead of one per spring.
-  std::vector<double> rest_sin, rest_cos;  // [m]
-  std::vector<std::uint8_t> spring_cable;  // 1 for tension-only springs
+  // the kernel's parameters of each spring (core/spring_attributes.hpp)
+  SpringParameters<std::vector<double>> spring;
 
   // The spring pass's copy of the per-spring data, in its own order
   // (core/spring_order.hpp): slot p holds one spring's ends and parameters,
@@ -61,8 +54,7 @@ struct Model {
   SpringRuns spring_runs;
   std::vector<std::int32_t> slot_a, slot_b;
   std::vector<std::int32_t> spring_slot;  // the slot of each spring (n_springs)
-  std::vector<double> slot_k, slot_rest, slot_sin, slot_cos;
-  std::vector<double> slot_cable;  // 1 for tension-only springs, else 0
+  SpringParameters<std::vector<double>> slot;
 
   // per-mass spring lists (CSR), naming slots: the springs of mass i where it is
   // endpoint a are node_spring[node_spring_start[i] .. node_spring_split[i]), those
@@ -92,7 +84,7 @@ struct Model {
 
   // rest length of spring s [m], the expression the step evaluates
   double rest_length(std::size_t s, const BreathingPhase& phase) const {
-    return springbok::rest_length(spring_rest[s], rest_sin[s], rest_cos[s], phase.sin_wt,
+    return springbok::rest_length(spring.rest[s], spring.rest_sin[s], spring.rest_cos[s], phase.sin_wt,
                                   phase.cos_wt);
   }
   double rest_length(std::size_t s, double t) const { return rest_length(s, breathing_phase(t)); }

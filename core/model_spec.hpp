@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/name_table.hpp"
+#include "core/spring_attributes.hpp"
 
 namespace springbok {
 
@@ -60,15 +61,6 @@ struct MassSpec {
   // robots cut from one grid name its corners, so that they can share lanes on
   // the grid's topology (core/lane_group.hpp); -1: its own index.
   std::int64_t site = -1;
-};
-
-struct SpringSpec {
-  std::int32_t a = 0, b = 0;                       // mass indices
-  double k = 10000.0;                              // stiffness [N/m]
-  double rest = 0.0;                               // L0_init [m]
-  double amplitude = 0.0;                          // breathing b (relative) [-]
-  double phase = 0.0;                              // breathing c [rad]
-  bool cable = false;                              // tension only
 };
 
 struct ModelSpec {

@@ -25,14 +25,7 @@ std::int32_t add_mass(ModelSpec& spec, const Vec3& position, double mass, const 
 }
 
 void add_spring(ModelSpec& spec, std::int32_t a, std::int32_t b, const SpringMaterial& mat) {
-  SpringSpec s;
-  s.a = a;
-  s.b = b;
-  s.k = mat.k;
-  s.rest = distance(spec.masses[a].position, spec.masses[b].position);
-  s.amplitude = mat.amplitude;
-  s.phase = mat.phase;
-  spec.springs.push_back(s);
+  spec.springs.push_back(spring_of(mat, a, b, distance(spec.masses[a].position, spec.masses[b].position)));
 }
 
 Appended begin(const ModelSpec& spec) {

@@ -9,13 +9,6 @@
 
 namespace springbok {
 
-// Spring properties shared by every spring of a primitive.
-struct SpringMaterial {
-  double k = 10000.0;       // [N/m]
-  double amplitude = 0.0;   // breathing b [-]
-  double phase = 0.0;       // breathing c [rad]
-};
-
 struct CubeParams {
   Vec3 center{0.0, 0.0, 0.05};   // [m]
   double size = 0.1;             // edge length [m]

@@ -196,12 +196,36 @@ struct Primitive {
   std::size_t node_count = 0;
 };
 
+// A field of core/spring_attributes.hpp from its key, `fallback` when absent.
+enum class Need { required, optional };
+
+double read_field(const TableReader& t, std::string_view key, double fallback, Bound bound, Need need) {
+  if (need == Need::required) t.required(key);
+  return bounded_number(t, key, fallback, bound);
+}
+
+bool read_field(const TableReader& t, std::string_view key, bool fallback, Bound, Need need) {
+  if (need == Need::required) t.required(key);
+  return t.boolean(key, fallback);
+}
+
 SpringMaterial read_material(const TableReader& t) {
-  SpringMaterial material;
-  material.k = bounded_number(t, "k", material.k, Bound::positive);
-  material.amplitude = bounded_number(t, "b", material.amplitude, Bound::amplitude);
-  material.phase = t.number("c", material.phase);
-  return material;
+  SpringMaterial m;
+#define SPRINGBOK_READ_MATERIAL(type, member, key, fallback, bound, material, need, what) \
+  SPRINGBOK_IF_MATERIAL_##material(m.member = read_field(t, key, m.member, Bound::bound, Need::optional);)
+  SPRINGBOK_SPRING_FIELDS(SPRINGBOK_READ_MATERIAL)
+#undef SPRINGBOK_READ_MATERIAL
+  return m;
+}
+
+// A primitive's keys: its own, then its material's.
+std::vector<std::string_view> with_material_keys(std::initializer_list<std::string_view> own) {
+  std::vector<std::string_view> keys(own);
+#define SPRINGBOK_MATERIAL_KEY(type, member, key, fallback, bound, material, need, what) \
+  SPRINGBOK_IF_MATERIAL_##material(keys.push_back(key);)
+  SPRINGBOK_SPRING_FIELDS(SPRINGBOK_MATERIAL_KEY)
+#undef SPRINGBOK_MATERIAL_KEY
+  return keys;
 }
 
 // a cube and a tetrahedron are given alike: a centre, an edge length and a total mass
@@ -268,7 +292,8 @@ double spring_count(const PrimitiveParams& params) {
 
 template <class Read>
 void collect(const Errors& err, const toml::table& root, std::string_view name,
-             std::initializer_list<std::string_view> keys, Read read, std::vector<Primitive>& out) {
+             std::initializer_list<std::string_view> own_keys, Read read, std::vector<Primitive>& out) {
+  const std::vector<std::string_view> keys = with_material_keys(own_keys);
   const auto entries = table_array(err, root, name);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const TableReader t(err, entries[i].first, index_path(name, i), entries[i].second, keys);
@@ -281,13 +306,11 @@ void collect(const Errors& err, const toml::table& root, std::string_view name,
 // toml++ keeps no order across different arrays, so file order comes from positions
 std::vector<Primitive> read_primitives(const Errors& err, const toml::table& root) {
   std::vector<Primitive> primitives;
-  collect(err, root, "cube", {"center", "size", "mass", "k", "velocity", "b", "c"}, read_solid<CubeParams>,
+  collect(err, root, "cube", {"center", "size", "mass", "velocity"}, read_solid<CubeParams>, primitives);
+  collect(err, root, "lattice", {"center", "cells", "cell_size", "mass_per_node", "velocity"}, read_lattice,
           primitives);
-  collect(err, root, "lattice",
-          {"center", "cells", "cell_size", "mass_per_node", "k", "velocity", "b", "c"}, read_lattice,
+  collect(err, root, "tetrahedron", {"center", "size", "mass", "velocity"}, read_solid<TetrahedronParams>,
           primitives);
-  collect(err, root, "tetrahedron", {"center", "size", "mass", "k", "velocity", "b", "c"},
-          read_solid<TetrahedronParams>, primitives);
   std::stable_sort(primitives.begin(), primitives.end(), [](const Primitive& a, const Primitive& b) {
     return a.at.line != b.at.line ? a.at.line < b.at.line : a.at.column < b.at.column;
   });
@@ -379,19 +402,25 @@ SpringSpec read_spring(const TableReader& t, const std::vector<MassSpec>& masses
   if (length == 0.0)
     t.fail("ends", "zero-length spring: masses " + std::to_string(s.a) + " and " + std::to_string(s.b) +
                        " are both at " + format_vec3(masses[s.a].position));
-  s.k = required_number(t, "k", Bound::positive);
-  s.rest = bounded_number(t, "rest", length, Bound::positive);
-  s.amplitude = bounded_number(t, "b", s.amplitude, Bound::amplitude);
-  s.phase = t.number("c", s.phase);
-  s.cable = t.boolean("cable", s.cable);
+  s.rest = length;  // the rest length a [[spring]] does not give
+#define SPRINGBOK_READ_FIELD(type, member, key, fallback, bound, material, need, what) \
+  s.member = read_field(t, key, s.member, Bound::bound, Need::need);
+  SPRINGBOK_SPRING_FIELDS(SPRINGBOK_READ_FIELD)
+#undef SPRINGBOK_READ_FIELD
   return s;
 }
+
+constexpr std::string_view kSpringKeys[] = {
+    "ends",
+#define SPRINGBOK_SPRING_KEY(type, member, key, fallback, bound, material, need, what) key,
+    SPRINGBOK_SPRING_FIELDS(SPRINGBOK_SPRING_KEY)
+#undef SPRINGBOK_SPRING_KEY
+};
 
 void read_springs(const Errors& err, const toml::table& root, std::size_t total, ModelSpec& spec) {
   const auto entries = table_array(err, root, "spring");
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    const TableReader t(err, entries[i].first, index_path("spring", i), entries[i].second,
-                        {"ends", "k", "rest", "b", "c", "cable"});
+    const TableReader t(err, entries[i].first, index_path("spring", i), entries[i].second, kSpringKeys);
     spec.springs.push_back(read_spring(t, spec.masses, total));
   }
 }

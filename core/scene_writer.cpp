@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 #include "core/step.hpp"
 
@@ -18,6 +19,10 @@ std::string number(double v) {
   if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
   return s;
 }
+
+// a field of core/spring_attributes.hpp as its TOML value
+std::string value(double v) { return number(v); }
+std::string value(bool v) { return v ? "true" : "false"; }
 
 std::string vec3(const Vec3& v) {
   std::string out = "[";
@@ -66,11 +71,12 @@ void write_masses(const ModelSpec& spec, std::string& out) {
 
 void write_springs(const ModelSpec& spec, std::string& out) {
   for (const SpringSpec& s : spec.springs) {
-    out += "\n[[spring]]\nends = [" + std::to_string(s.a) + ", " + std::to_string(s.b) +
-           "]\nk = " + number(s.k) + "\nrest = " + number(s.rest) + "\n";
-    if (s.amplitude != 0.0) out += "b = " + number(s.amplitude) + "\n";
-    if (s.phase != 0.0) out += "c = " + number(s.phase) + "\n";
-    if (s.cable) out += "cable = true\n";
+    out += "\n[[spring]]\nends = [" + std::to_string(s.a) + ", " + std::to_string(s.b) + "]\n";
+    // each field the reader needs, or that differs from its default
+#define SPRINGBOK_WRITE_FIELD(type, member, key, fallback, bound, material, need, what) \
+  if (std::string_view(#need) == "required" || s.member != fallback) out += key " = " + value(s.member) + "\n";
+    SPRINGBOK_SPRING_FIELDS(SPRINGBOK_WRITE_FIELD)
+#undef SPRINGBOK_WRITE_FIELD
   }
 }
 

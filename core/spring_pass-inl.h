@@ -10,7 +10,7 @@
 // do) do not make it reload them.
 struct SpringPass {
   const std::int32_t *a, *b;                  // slot ends (n_springs)
-  const double *k, *rest, *rest_sin, *rest_cos, *cable;  // per slot, side by side
+  SpringParameters<const double*> slot;       // per slot, side by side
   const double *x, *y, *z;                    // positions, side by side
   double *fx, *fy, *fz;                       // out: per slot, side by side
   double* ledger;                             // out with the ledger: kSpringTerms per block
@@ -73,16 +73,16 @@ HWY_INLINE SpringEnds<D> pieced_ends(D, const SpringPass& in, std::size_t p) {
 template <bool Breathing, bool Cables, bool Ledger, class D>
 HWY_INLINE void spring_lanes(D d, const SpringPass& in, const SpringEnds<D>& e, std::size_t p,
                              SpringSums<D>& sums) {
-  V<D> l0 = hn::LoadU(d, in.rest + p), rs = l0, rc = l0;
+  V<D> l0 = hn::LoadU(d, in.slot.rest + p), rs = l0, rc = l0;
   if constexpr (Breathing) {
-    rs = hn::LoadU(d, in.rest_sin + p);
-    rc = hn::LoadU(d, in.rest_cos + p);
+    rs = hn::LoadU(d, in.slot.rest_sin + p);
+    rc = hn::LoadU(d, in.slot.rest_cos + p);
     l0 = rest_length(l0, rs, rc, hn::Set(d, in.sin_wt), hn::Set(d, in.cos_wt));
   }
   M<D> cable = hn::FirstN(d, 0);
-  if constexpr (Cables) cable = hn::Ne(hn::LoadU(d, in.cable + p), hn::Zero(d));
+  if constexpr (Cables) cable = hn::Ne(hn::LoadU(d, in.slot.cable + p), hn::Zero(d));
   const SpringTerms<V<D>> s =
-      spring_terms<Cables>(e.xa, e.ya, e.za, e.xb, e.yb, e.zb, hn::LoadU(d, in.k + p), l0, cable);
+      spring_terms<Cables>(e.xa, e.ya, e.za, e.xb, e.yb, e.zb, hn::LoadU(d, in.slot.k + p), l0, cable);
   hn::StoreU(Mul(s.per_length, s.dx), d, in.fx + p);
   hn::StoreU(Mul(s.per_length, s.dy), d, in.fy + p);
   hn::StoreU(Mul(s.per_length, s.dz), d, in.fz + p);
@@ -196,12 +196,9 @@ void run_spring_pass(const LaneView& v, double t, const double* x, const double*
   const auto [phase, rate] =
       f.breathing ? m.breathing_clock(t) : std::pair<Model::BreathingPhase, Model::BreathingRate>{};
   if (ledger) s.spring_ledger_time = t;
-  const SpringPass in{m.slot_a.data(),       m.slot_b.data(),      v.k,
-                      v.rest,                v.rest_sin,           v.rest_cos,
-                      v.cable,               x,                    y,
-                      z,                     s.spring_fx.data(),   s.spring_fy.data(),
-                      s.spring_fz.data(),    s.ledger_springs.data(), &s.ledger_blocks, phase.sin_wt,
-                      phase.cos_wt,          rate.a,               rate.b};
+  const SpringPass in{m.slot_a.data(), m.slot_b.data(), v.slot, x, y, z,
+                      s.spring_fx.data(), s.spring_fy.data(), s.spring_fz.data(), s.ledger_springs.data(),
+                      &s.ledger_blocks, phase.sin_wt, phase.cos_wt, rate.a, rate.b};
   with_flag(f.breathing, [&](auto breathing) {
     with_flag(f.cables, [&](auto cables) {
       with_flag(ledger, [&](auto track) {

@@ -59,7 +59,7 @@ void assemble_stiffness(const Model& m, double t, const double* x, const double*
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const double l0 = m.rest_length(s, phase);
     // a slack cable exerts no force (but may pull later: all_nodes counts it)
-    if (m.spring_cable[s] && len <= l0 && contact != ContactStiffness::all_nodes) continue;
+    if (m.spring.cable[s] != 0.0 && len <= l0 && contact != ContactStiffness::all_nodes) continue;
     const double n[3] = {d[0] / len, d[1] / len, d[2] / len};
     // dF_a/dx_b = k [(1 - L0/L)(I - n n^T) + n n^T]. The transverse factor
     // 1 - L0/L is negative for a compressed spring (it buckles), which would
@@ -67,7 +67,7 @@ void assemble_stiffness(const Model& m, double t, const double* x, const double*
     // The axial term is exact, and a Newton matrix that is approximate only in
     // compression costs iterations, not accuracy: the residual is exact.
     const double transverse = std::max(0.0, 1.0 - l0 / len);
-    const double ks = m.spring_k[s];
+    const double ks = m.spring.k[s];
     double block[3][3];
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)

@@ -9,7 +9,7 @@ namespace springbok {
 
 namespace {
 
-std::string comma_list(std::initializer_list<std::string_view> names) {
+std::string comma_list(std::span<const std::string_view> names) {
   std::string out;
   for (const auto name : names) {
     if (!out.empty()) out += ", ";
@@ -73,7 +73,7 @@ toml::table parse_toml(const Errors& err, std::string_view text, std::string_vie
 // ---------------------------------------------------------------- TableReader
 
 TableReader::TableReader(const Errors& err, const toml::table* table, std::string path, Position at,
-                         std::initializer_list<std::string_view> keys)
+                         std::span<const std::string_view> keys)
     : err_(err), table_(table), path_(std::move(path)), at_(table ? position_or(*table, at) : at) {
   if (!table_) return;
   for (const auto& [key, value] : *table_) {

@@ -69,7 +69,10 @@ toml::table parse_toml(const Errors& err, std::string_view text, std::string_vie
 class TableReader {
  public:
   TableReader(const Errors& err, const toml::table* table, std::string path, Position at,
-              std::initializer_list<std::string_view> keys);
+              std::span<const std::string_view> keys);
+  TableReader(const Errors& err, const toml::table* table, std::string path, Position at,
+              std::initializer_list<std::string_view> keys)
+      : TableReader(err, table, std::move(path), at, std::span<const std::string_view>(keys.begin(), keys.size())) {}
 
   bool present() const { return table_ != nullptr; }
   bool has(std::string_view key) const { return find(key) != nullptr; }

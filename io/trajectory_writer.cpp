@@ -247,12 +247,13 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const Model& model,
   write_dataset(root, "springs", H5T_STD_I32LE, H5T_NATIVE_INT32, {s, 2}, ends.data(), "1", path);
   write_dataset(root, "masses", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, model.mass.data(), "kg",
                 path);
-  write_dataset(root, "cable", H5T_STD_U8LE, H5T_NATIVE_UINT8, {s}, model.spring_cable.data(), "1",
+  const std::vector<std::uint8_t> cables(model.spring.cable.begin(), model.spring.cable.end());
+  write_dataset(root, "cable", H5T_STD_U8LE, H5T_NATIVE_UINT8, {s}, cables.data(), "1",
                 path);
   // the viewer colours springs by material from these, without the scene text
-  write_dataset(root, "stiffness", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {s}, model.spring_k.data(),
+  write_dataset(root, "stiffness", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {s}, model.spring.k.data(),
                 "N/m", path);
-  write_dataset(root, "rest", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {s}, model.spring_rest.data(), "m",
+  write_dataset(root, "rest", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {s}, model.spring.rest.data(), "m",
                 path);
 
   // per-frame data; a run longer than expected only gets more chunks

@@ -40,7 +40,10 @@ void serialize(Archive& ar, MassSpec& m) {
 
 template <class Archive>
 void serialize(Archive& ar, SpringSpec& s) {
-  ar(s.a, s.b, s.k, s.rest, s.amplitude, s.phase, s.cable);
+  ar(s.a, s.b);
+#define SPRINGBOK_SERIALIZE_FIELD(type, member, key, fallback, bound, material, need, what) ar(s.member);
+  SPRINGBOK_SPRING_FIELDS(SPRINGBOK_SERIALIZE_FIELD)
+#undef SPRINGBOK_SERIALIZE_FIELD
 }
 
 template <class Archive>

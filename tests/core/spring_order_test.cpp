@@ -70,11 +70,9 @@ TEST(SpringOrder, PermutationWithConsecutiveRuns) {
     const std::int32_t s = order.spring_of_slot[p];
     EXPECT_EQ(m.slot_a[p], m.spring_a[s]);
     EXPECT_EQ(m.slot_b[p], m.spring_b[s]);
-    EXPECT_EQ(m.slot_k[p], m.spring_k[s]);
-    EXPECT_EQ(m.slot_rest[p], m.spring_rest[s]);
-    EXPECT_EQ(m.slot_sin[p], m.rest_sin[s]);
-    EXPECT_EQ(m.slot_cos[p], m.rest_cos[s]);
-    EXPECT_EQ(m.slot_cable[p], m.spring_cable[s] ? 1.0 : 0.0);
+    for_each_parameter([&](const std::vector<double>& slots, const std::vector<double>& springs) {
+      EXPECT_EQ(slots[p], springs[s]);
+    }, m.slot, m.spring);
   }
 }
 

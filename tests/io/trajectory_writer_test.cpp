@@ -251,9 +251,10 @@ TEST(TrajectoryWriter, DatasetShapesFollowTheRun) {
     EXPECT_EQ(ends[2 * i + 1], r.model.spring_b[i]);
   }
   EXPECT_EQ(read_doubles(file.get(), "/masses"), r.model.mass);
-  EXPECT_EQ(read_all<std::uint8_t>(file.get(), "/cable", H5T_NATIVE_UINT8), r.model.spring_cable);
-  EXPECT_EQ(read_doubles(file.get(), "/stiffness"), r.model.spring_k);
-  EXPECT_EQ(read_doubles(file.get(), "/rest"), r.model.spring_rest);
+  const std::vector<std::uint8_t> cables(r.model.spring.cable.begin(), r.model.spring.cable.end());
+  EXPECT_EQ(read_all<std::uint8_t>(file.get(), "/cable", H5T_NATIVE_UINT8), cables);
+  EXPECT_EQ(read_doubles(file.get(), "/stiffness"), r.model.spring.k);
+  EXPECT_EQ(read_doubles(file.get(), "/rest"), r.model.spring.rest);
 }
 
 TEST(TrajectoryWriter, FirstFrameIsTheInitialStateExactly) {
