@@ -48,8 +48,4 @@ EnergyTerms energy_terms(const Model& m, const State& st) {
   return {masses.kinetic, masses.gravity, spring_ledger(s).energy, masses.ground};
 }
 
-double actuation_power(const Model& m, const State& st) { return spring_ledger(measured(m, st)).power; }
-
-double drag_power(const Model& m, const State& st) { return mass_ledger(measured(m, st)).drag_power; }
-
 }  // namespace springbok

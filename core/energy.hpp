@@ -40,7 +40,5 @@ MassLedger mass_ledger(const StepScratch& scratch);
 
 // The same of a state on its own (through the kernels' measure: the same bits).
 EnergyTerms energy_terms(const Model& model, const State& state);
-double actuation_power(const Model& model, const State& state);
-double drag_power(const Model& model, const State& state);
 
 }  // namespace springbok

@@ -22,8 +22,6 @@ struct ImplicitEulerWorkspace {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
   Eigen::VectorXd residual, update;    // [N s], [m/s] (3 n_masses)
   std::vector<double> vx0, vy0, vz0;   // velocities at the start of the step [m/s] (n_masses)
-  int newton_iterations = 0;           // updates in the last step
-  long factorisations = 0;             // numeric factorisations since the start
 };
 
 std::shared_ptr<ImplicitEulerWorkspace> make_implicit_euler_workspace(const Model& m) {
@@ -104,7 +102,6 @@ int implicit_euler_step(const Model& m, State& st, StepScratch& s, bool track) {
   const double v0_scale = max_speed_component(w.vx0, w.vy0, w.vz0);
   const double* free_axes[3] = {m.free_x.data(), m.free_y.data(), m.free_z.data()};
 
-  w.newton_iterations = 0;
   double previous = 0.0;  // residual of the previous iterate, in velocity units [m/s]
   for (int iteration = 0;; ++iteration) {
     // x1 = x0 + dt v1 at the current iterate (the initial guess is v1 = v0)
@@ -142,11 +139,9 @@ int implicit_euler_step(const Model& m, State& st, StepScratch& s, bool track) {
                          w.stiffness);
       build_system(m, st, dt, w);
       w.solver.factorize(w.system);
-      ++w.factorisations;
     }
     previous = largest;
     w.update = w.solver.solve(w.residual);
-    ++w.newton_iterations;
     for (std::size_t i = 0; i < n; ++i) {
       const auto d = static_cast<Eigen::Index>(3 * i);
       // anchored nodes and locked axes: their rows are M dv = 0, and the mask makes it exact
@@ -164,9 +159,5 @@ int implicit_euler_step(const Model& m, State& st, StepScratch& s, bool track) {
   apply_impulses(lanes_of(m), st, s, /*shift_positions=*/true, track);
   return evaluations;
 }
-
-int implicit_euler_newton_iterations(const StepScratch& s) { return s.implicit ? s.implicit->newton_iterations : 0; }
-
-long implicit_euler_factorisations(const StepScratch& s) { return s.implicit ? s.implicit->factorisations : 0; }
 
 }  // namespace springbok

@@ -24,11 +24,6 @@ std::shared_ptr<ImplicitEulerWorkspace> make_implicit_euler_workspace(const Mode
 // One step; returns the number of force evaluations.
 int implicit_euler_step(const Model& model, State& state, StepScratch& scratch, bool track_energy);
 
-// Newton updates the last step made (0 before the first step).
-int implicit_euler_newton_iterations(const StepScratch& scratch);
-// Numeric factorisations of the Newton matrix since the workspace was made.
-long implicit_euler_factorisations(const StepScratch& scratch);
-
 // Newton's stopping rule: the step ends at the first iterate v1 whose residual
 // r = M (v1 - v0) - dt F(x0 + dt v1, v1, t + dt) satisfies, on every free dof,
 // |r_i| / m_i <= kNewtonTolerance * (1 m/s + the largest velocity component at

@@ -17,24 +17,20 @@ bool apply_impulses(const LaneView& v, State& st, StepScratch& s, bool shift_pos
   const Features& f = m.features;
   if (!f.friction && !f.damping) return false;
   const MassLaw<double> law = mass_law_of(m);
-  const double dt = m.sim.dt, d = m.sim.damping;
+  const double dt = m.sim.dt;
   const bool friction = f.friction, damping = f.damping;
 
   parallel_for(mass_elements(v), s.threads, [&](std::size_t e) {
     const double vx0 = st.vx[e], vy0 = st.vy[e], vz0 = st.vz[e];
-    double vx = vx0, vy = vy0, vz = vz0;
+    Vec3Of<double> u{vx0, vy0, vz0};
     bool held = false;
     if (friction && s.normal[e] > 0.0 && v.inv_mass[e] != 0.0)
-      held = coulomb(vx, vy, s.normal[e], s.fx[e], s.fy[e], s.at_rest[e] != 0.0, v.mass[e], true, law);
-    if (damping) {
-      vx *= d;
-      vy *= d;
-      vz *= d;
-    }
+      held = coulomb(u.x, u.y, s.normal[e], s.fx[e], s.fy[e], s.at_rest[e] != 0.0, v.mass[e], true, law);
+    if (damping) damp(u, law);
     // locked axes keep their zero velocity (friction and damping only shrink it)
-    const double dvx = (vx - vx0) * v.free_x[e];
-    const double dvy = (vy - vy0) * v.free_y[e];
-    const double dvz = (vz - vz0) * v.free_z[e];
+    const double dvx = (u.x - vx0) * v.free_x[e];
+    const double dvy = (u.y - vy0) * v.free_y[e];
+    const double dvz = (u.z - vz0) * v.free_z[e];
     st.vx[e] = vx0 + dvx;
     st.vy[e] = vy0 + dvy;
     st.vz[e] = vz0 + dvz;

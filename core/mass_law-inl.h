@@ -78,11 +78,33 @@ inline V add_external_forces(Vec3Of<V>& f, V mass, const Vec3Of<V>& v, V z, cons
   return normal;
 }
 
-// u + dt f / m along an axis that may move (free = 1; 0 on an anchored node or
-// a locked axis; inv_mass = 1/m).
+// The velocity force f gives a mass over a time h, h f / m, along an axis
+// that may move (free = 1; 0 on an anchored node or a locked axis; inv_mass =
+// 1/m). Every integrator's velocity update goes through it: h = 1 gives the
+// acceleration exactly (1 f = f).
+template <class V>
+inline V velocity_change(V h, V f, V inv_mass, V free) {
+  return Mul(Mul(Mul(h, f), inv_mass), free);
+}
+
+// u + h f / m.
+template <class V>
+inline V accelerate(V u, V f, V inv_mass, V free, V h) {
+  return Add(u, velocity_change(h, f, inv_mass, free));
+}
+
+// u + dt f / m: one step.
 template <class V>
 inline V accelerate(V u, V f, V inv_mass, V free, const MassLaw<V>& p) {
-  return Add(u, Mul(Mul(Mul(p.dt, f), inv_mass), free));
+  return accelerate(u, f, inv_mass, free, p.dt);
+}
+
+// Velocity damping, the notes' v *= d once per step.
+template <class V>
+inline void damp(Vec3Of<V>& u, const MassLaw<V>& p) {
+  u.x = Mul(u.x, p.damping);
+  u.y = Mul(u.y, p.damping);
+  u.z = Mul(u.z, p.damping);
 }
 
 // Coulomb friction on the horizontal velocity (vx, vy) that the smooth step

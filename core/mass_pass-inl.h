@@ -179,11 +179,7 @@ HWY_INLINE M<D> symplectic_lanes(D d, Vec3Of<V<D>> f, const MassArrays& a, std::
     const M<D> active = hn::And(hn::Gt(normal, law.zero), hn::Ne(im, law.zero));
     if (!hn::AllFalse(d, active)) coulomb(u.x, u.y, normal, f.x, f.y, at_rest, mass, active, law);
   }
-  if constexpr (Damping) {
-    u.x = Mul(u.x, law.damping);
-    u.y = Mul(u.y, law.damping);
-    u.z = Mul(u.z, law.damping);
-  }
+  if constexpr (Damping) damp(u, law);
   if constexpr (Track)
     hn::StoreU(dissipated_energy(mass, before, squared_norm(u.x, u.y, u.z), law), d, a.dissipated + at);
   hn::StoreU(u.x, d, a.vx + at);

@@ -18,6 +18,9 @@ double distance(const Vec3& p, const Vec3& q) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+// Whether a mass may move along an axis: neither anchored nor locked there.
+bool moves(const MassSpec& m, int axis) { return !m.fixed && !m.locked_axes[axis]; }
+
 bool finite3(const Vec3& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
@@ -121,9 +124,9 @@ Model build_model(const ModelSpec& spec) {
     m.mass[i] = ms.mass;
     m.site[i] = spec.site_space != 0 ? ms.site : static_cast<std::int64_t>(i);
     m.inv_mass[i] = ms.fixed ? 0.0 : 1.0 / ms.mass;
-    m.free_x[i] = (ms.fixed || ms.locked_axes[0]) ? 0.0 : 1.0;
-    m.free_y[i] = (ms.fixed || ms.locked_axes[1]) ? 0.0 : 1.0;
-    m.free_z[i] = (ms.fixed || ms.locked_axes[2]) ? 0.0 : 1.0;
+    m.free_x[i] = moves(ms, 0) ? 1.0 : 0.0;
+    m.free_y[i] = moves(ms, 1) ? 1.0 : 0.0;
+    m.free_z[i] = moves(ms, 2) ? 1.0 : 0.0;
   }
 
   m.spring_a.resize(ns);
@@ -210,10 +213,9 @@ State initial_state(const ModelSpec& spec) {
     s.x[i] = m.position[0];
     s.y[i] = m.position[1];
     s.z[i] = m.position[2];
-    const bool fixed = m.fixed;
-    s.vx[i] = (fixed || m.locked_axes[0]) ? 0.0 : m.velocity[0];
-    s.vy[i] = (fixed || m.locked_axes[1]) ? 0.0 : m.velocity[1];
-    s.vz[i] = (fixed || m.locked_axes[2]) ? 0.0 : m.velocity[2];
+    s.vx[i] = moves(m, 0) ? m.velocity[0] : 0.0;
+    s.vy[i] = moves(m, 1) ? m.velocity[1] : 0.0;
+    s.vz[i] = moves(m, 2) ? m.velocity[2] : 0.0;
   }
   return s;
 }

@@ -21,6 +21,12 @@ struct SpringTerms {
   V per_length;     // tension / L: the force on end a is per_length (dx, dy, dz) [N/m]
 };
 
+// Where a spring pulls with 0: a cable no longer than its rest length.
+template <class V, class M>
+inline M slack(M cable, V length, V l0) {
+  return And(cable, Le(length, l0));
+}
+
 // A spring from end a to end b, stiffness k [N/m], rest length l0 [m].
 // Cables: `cable` is true where the spring is tension-only; a cable no longer
 // than its rest length is slack and pulls with 0.
@@ -35,9 +41,9 @@ inline SpringTerms<V> spring_terms(V xa, V ya, V za, V xb, V yb, V zb, V k, V l0
   s.tension = Mul(k, s.stretch);
   s.per_length = Div(s.tension, s.length);
   if constexpr (Cables) {
-    const M slack = And(cable, Le(s.length, l0));
-    s.tension = IfThenZeroElse(slack, s.tension);
-    s.per_length = IfThenZeroElse(slack, s.per_length);
+    const M is_slack = slack(cable, s.length, l0);
+    s.tension = IfThenZeroElse(is_slack, s.tension);
+    s.per_length = IfThenZeroElse(is_slack, s.per_length);
   }
   return s;
 }

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstddef>
 #include <utility>
+#include <vector>
 
 #include "core/forces.hpp"
 #include "core/implicit_euler.hpp"
@@ -10,6 +11,7 @@
 #include "core/lane_kernel.hpp"
 #include "core/lane_view.hpp"
 #include "core/ledger_blocks.hpp"
+#include "core/mass_law.hpp"
 #include "core/model.hpp"
 #include "core/parallel_for.hpp"
 #include "core/scratch.hpp"
@@ -63,6 +65,37 @@ void remember_start(const LaneView& v, const State& st, StepScratch& s) {
   });
 }
 
+// Three per-mass arrays, one per axis.
+struct Axes {
+  double *x, *y, *z;
+};
+struct ConstAxes {
+  const double *x, *y, *z;
+};
+Axes positions(State& st) { return {st.x.data(), st.y.data(), st.z.data()}; }
+Axes velocities(State& st) { return {st.vx.data(), st.vy.data(), st.vz.data()}; }
+Axes axes(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) {
+  return {x.data(), y.data(), z.data()};
+}
+ConstAxes in(Axes a) { return {a.x, a.y, a.z}; }
+
+// to = from + h slope at element e, on each axis: a position moved by a
+// velocity, or a sum of slopes.
+void advance(std::size_t e, Axes to, ConstAxes from, double h, ConstAxes slope) {
+  to.x[e] = from.x[e] + h * slope.x[e];
+  to.y[e] = from.y[e] + h * slope.y[e];
+  to.z[e] = from.z[e] + h * slope.z[e];
+}
+
+// to = from + h F / m at element e, on each axis that may move: the mass
+// law's one velocity update (core/mass_law.hpp).
+void accelerate_mass(const LaneView& v, std::size_t e, Axes to, ConstAxes from, double h, ConstAxes force) {
+  const double im = v.inv_mass[e];
+  to.x[e] = accelerate(from.x[e], force.x[e], im, v.free_x[e], h);
+  to.y[e] = accelerate(from.y[e], force.y[e], im, v.free_y[e], h);
+  to.z[e] = accelerate(from.z[e], force.z[e], im, v.free_z[e], h);
+}
+
 // ---------------------------------------------------------------------------
 // explicit (forward) Euler: x += dt v(t); v += dt a(t)
 
@@ -70,14 +103,10 @@ int explicit_euler(const LaneView& v, State& st, StepScratch& s, bool track) {
   remember_start(v, st, s);
   evaluate_forces(v, st.t, of(st), start_forces(s, track), s);
   const double dt = v.shape->sim.dt;
+  const Axes x = positions(st), u = velocities(st), f = axes(s.fx, s.fy, s.fz);
   parallel_for(mass_elements(v), s.threads, [&](std::size_t e) {
-    const double im = v.inv_mass[e];
-    st.x[e] += dt * st.vx[e];
-    st.y[e] += dt * st.vy[e];
-    st.z[e] += dt * st.vz[e];
-    st.vx[e] += dt * s.fx[e] * im * v.free_x[e];
-    st.vy[e] += dt * s.fy[e] * im * v.free_y[e];
-    st.vz[e] += dt * s.fz[e] * im * v.free_z[e];
+    advance(e, x, in(x), dt, in(u));
+    accelerate_mass(v, e, u, in(u), dt, in(f));
   });
   apply_impulses(v, st, s, /*shift_positions=*/true, track);
   return 1;
@@ -108,14 +137,11 @@ int verlet(const LaneView& v, State& st, StepScratch& s, bool track) {
   }
   const double dt = v.shape->sim.dt, half = 0.5 * dt;
   const std::size_t n = mass_elements(v);
+  const Axes x = positions(st), u = velocities(st);
+  const Axes start = axes(s.fx, s.fy, s.fz), end_forces = axes(s.gx, s.gy, s.gz);
   parallel_for(n, s.threads, [&](std::size_t e) {
-    const double im = v.inv_mass[e];
-    st.vx[e] += half * s.fx[e] * im * v.free_x[e];
-    st.vy[e] += half * s.fy[e] * im * v.free_y[e];
-    st.vz[e] += half * s.fz[e] * im * v.free_z[e];
-    st.x[e] += dt * st.vx[e];
-    st.y[e] += dt * st.vy[e];
-    st.z[e] += dt * st.vz[e];
+    accelerate_mass(v, e, u, in(u), half, in(start));
+    advance(e, x, in(x), dt, in(u));
   });
   const double t_end = st.t + dt;
   // forces kept for the next step are its start forces: their springs' ledger
@@ -124,12 +150,7 @@ int verlet(const LaneView& v, State& st, StepScratch& s, bool track) {
   end.ledger_springs = reusable && track;
   evaluate_forces(v, t_end, of(st), end, s);
   ++evaluations;
-  parallel_for(n, s.threads, [&](std::size_t e) {
-    const double im = v.inv_mass[e];
-    st.vx[e] += half * s.gx[e] * im * v.free_x[e];
-    st.vy[e] += half * s.gy[e] * im * v.free_y[e];
-    st.vz[e] += half * s.gz[e] * im * v.free_z[e];
-  });
+  parallel_for(n, s.threads, [&](std::size_t e) { accelerate_mass(v, e, u, in(u), half, in(end_forces)); });
   apply_impulses(v, st, s, /*shift_positions=*/true, track);
   if (reusable) {
     // the end-of-step forces become the next step's start forces
@@ -150,22 +171,25 @@ int rk4(const LaneView& v, State& st, StepScratch& s, bool track) {
   const double dt = v.shape->sim.dt, t = st.t;
   const std::size_t n = mass_elements(v);
 
-  // k1 at (t, x, v); the stage state (p, q) starts as (x, v)
+  // k1 at (t, x, v); the stage state (p, q) starts as (x, v), the sums of
+  // slopes (s, sv) as k1's
+  const Axes x = positions(st), u = velocities(st), f = axes(s.fx, s.fy, s.fz), g = axes(s.gx, s.gy, s.gz);
+  const Axes p = axes(s.px, s.py, s.pz), q = axes(s.qx, s.qy, s.qz);
+  const Axes sum_u = axes(s.sx, s.sy, s.sz), sum_a = axes(s.svx, s.svy, s.svz);
   evaluate_forces(v, t, of(st), start_forces(s, track), s);
   parallel_for(n, s.threads, [&](std::size_t e) {
-    const double im = v.inv_mass[e];
-    s.gx[e] = s.fx[e];
-    s.gy[e] = s.fy[e];
-    s.gz[e] = s.fz[e];
-    s.qx[e] = st.vx[e];
-    s.qy[e] = st.vy[e];
-    s.qz[e] = st.vz[e];
-    s.sx[e] = st.vx[e];
-    s.sy[e] = st.vy[e];
-    s.sz[e] = st.vz[e];
-    s.svx[e] = s.fx[e] * im * v.free_x[e];
-    s.svy[e] = s.fy[e] * im * v.free_y[e];
-    s.svz[e] = s.fz[e] * im * v.free_z[e];
+    g.x[e] = f.x[e];
+    g.y[e] = f.y[e];
+    g.z[e] = f.z[e];
+    for (const Axes& to : {q, sum_u}) {
+      to.x[e] = u.x[e];
+      to.y[e] = u.y[e];
+      to.z[e] = u.z[e];
+    }
+    const double im = v.inv_mass[e];  // the acceleration: h = 1
+    sum_a.x[e] = velocity_change(1.0, f.x[e], im, v.free_x[e]);
+    sum_a.y[e] = velocity_change(1.0, f.y[e], im, v.free_y[e]);
+    sum_a.z[e] = velocity_change(1.0, f.z[e], im, v.free_z[e]);
   });
 
   // k2, k3 at t + dt/2 and k4 at t + dt, each from the previous stage's slopes
@@ -174,36 +198,22 @@ int rk4(const LaneView& v, State& st, StepScratch& s, bool track) {
   for (int stage = 0; stage < 3; ++stage) {
     const double hs = h[stage], ws = w[stage];
     parallel_for(n, s.threads, [&](std::size_t e) {
-      const double im = v.inv_mass[e];
-      s.px[e] = st.x[e] + hs * s.qx[e];
-      s.py[e] = st.y[e] + hs * s.qy[e];
-      s.pz[e] = st.z[e] + hs * s.qz[e];
-      s.qx[e] = st.vx[e] + hs * s.gx[e] * im * v.free_x[e];
-      s.qy[e] = st.vy[e] + hs * s.gy[e] * im * v.free_y[e];
-      s.qz[e] = st.vz[e] + hs * s.gz[e] * im * v.free_z[e];
+      advance(e, p, in(x), hs, in(q));
+      accelerate_mass(v, e, q, in(u), hs, in(g));
     });
     const PositionsVelocities stage_in{s.px.data(), s.py.data(), s.pz.data(),
                                        s.qx.data(), s.qy.data(), s.qz.data()};
     evaluate_forces(v, t + hs, stage_in, stage_forces(s), s);
     parallel_for(n, s.threads, [&](std::size_t e) {
-      const double im = v.inv_mass[e];
-      s.sx[e] += ws * s.qx[e];
-      s.sy[e] += ws * s.qy[e];
-      s.sz[e] += ws * s.qz[e];
-      s.svx[e] += ws * s.gx[e] * im * v.free_x[e];
-      s.svy[e] += ws * s.gy[e] * im * v.free_y[e];
-      s.svz[e] += ws * s.gz[e] * im * v.free_z[e];
+      advance(e, sum_u, in(sum_u), ws, in(q));
+      accelerate_mass(v, e, sum_a, in(sum_a), ws, in(g));
     });
   }
 
   const double sixth = dt / 6.0;
   parallel_for(n, s.threads, [&](std::size_t e) {
-    st.x[e] += sixth * s.sx[e];
-    st.y[e] += sixth * s.sy[e];
-    st.z[e] += sixth * s.sz[e];
-    st.vx[e] += sixth * s.svx[e];
-    st.vy[e] += sixth * s.svy[e];
-    st.vz[e] += sixth * s.svz[e];
+    advance(e, x, in(x), sixth, in(sum_u));
+    advance(e, u, in(u), sixth, in(sum_a));
   });
   apply_impulses(v, st, s, /*shift_positions=*/true, track);
   return 4;

@@ -55,19 +55,18 @@ void assemble_stiffness(const Model& m, double t, const double* x, const double*
 
   for (std::size_t s = 0; s < m.n_springs; ++s) {
     const std::int32_t a = m.spring_a[s], b = m.spring_b[s];
-    const double d[3] = {x[b] - x[a], y[b] - y[a], z[b] - z[a]};
-    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    const double l0 = m.rest_length(s, phase);
+    const double l0 = m.rest_length(s, phase), ks = m.spring.k[s];
+    const SpringTerms<double> spring = spring_terms<false>(x[a], y[a], z[a], x[b], y[b], z[b], ks, l0, false);
+    const double len = spring.length;
     // a slack cable exerts no force (but may pull later: all_nodes counts it)
-    if (m.spring.cable[s] != 0.0 && len <= l0 && contact != ContactStiffness::all_nodes) continue;
-    const double n[3] = {d[0] / len, d[1] / len, d[2] / len};
+    if (contact != ContactStiffness::all_nodes && slack(m.spring.cable[s] != 0.0, len, l0)) continue;
+    const double n[3] = {spring.dx / len, spring.dy / len, spring.dz / len};
     // dF_a/dx_b = k [(1 - L0/L)(I - n n^T) + n n^T]. The transverse factor
     // 1 - L0/L is negative for a compressed spring (it buckles), which would
     // make M + dt^2 K indefinite; it is clamped at 0 so the matrix stays SPD.
     // The axial term is exact, and a Newton matrix that is approximate only in
     // compression costs iterations, not accuracy: the residual is exact.
     const double transverse = std::max(0.0, 1.0 - l0 / len);
-    const double ks = m.spring.k[s];
     double block[3][3];
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)

@@ -44,10 +44,15 @@ ModelSpec breathing_lattice(int n, Integrator integrator) {
   return spec;
 }
 
+// The run's final state on exactly `threads` threads: asked for, not left to
+// the run's own choice (which may keep to one on a busy machine), and checked.
 std::uint64_t hash_with_threads(const ModelSpec& spec, int threads, RunOptions options) {
   omp_set_num_threads(threads);
+  options.threads = threads;
   const auto run = testing::simulate(spec, options);
   EXPECT_EQ(run.result.status, RunStatus::ok) << run.result.cause;
+  const bool parallel = build_model(spec).n_springs >= options.parallel_min_springs;
+  EXPECT_EQ(run.result.threads, parallel ? threads : 1);
   return hash(run.state);
 }
 

@@ -46,11 +46,11 @@ void expect_identical(const ModelSpec& a, const ModelSpec& b) {
   for (std::size_t s = 0; s < a.springs.size(); ++s) {
     EXPECT_EQ(a.springs[s].a, b.springs[s].a);
     EXPECT_EQ(a.springs[s].b, b.springs[s].b);
-    EXPECT_TRUE(same_bits(a.springs[s].k, b.springs[s].k)) << "spring " << s;
-    EXPECT_TRUE(same_bits(a.springs[s].rest, b.springs[s].rest)) << "spring " << s;
-    EXPECT_TRUE(same_bits(a.springs[s].amplitude, b.springs[s].amplitude)) << "spring " << s;
-    EXPECT_TRUE(same_bits(a.springs[s].phase, b.springs[s].phase)) << "spring " << s;
-    EXPECT_EQ(a.springs[s].cable, b.springs[s].cable);
+    // every field of core/spring_attributes.hpp, a new one included
+#define SPRINGBOK_COMPARE_FIELD(type, member, key, fallback, bound, material, need, what) \
+  EXPECT_TRUE(same_bits(a.springs[s].member, b.springs[s].member)) << "spring " << s << ": " #member;
+    SPRINGBOK_SPRING_FIELDS(SPRINGBOK_COMPARE_FIELD)
+#undef SPRINGBOK_COMPARE_FIELD
   }
 }
 
