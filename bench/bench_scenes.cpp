@@ -144,6 +144,7 @@ std::string variant_name(Variant v) {
     case Variant::no_damping: return "no_damping";
     case Variant::drag_on: return "drag_on";
     case Variant::cables_on: return "cables_on";
+    case Variant::dashpots_on: return "dashpots_on";
   }
   return "unknown";
 }
@@ -157,6 +158,7 @@ std::string variant_description(Variant v) {
     case Variant::no_damping: return "no damping (d = 1)";
     case Variant::drag_on: return "all on + drag (c = 0.5)";
     case Variant::cables_on: return "all on + cables (1 spring in 4)";
+    case Variant::dashpots_on: return "all on + dashpots (c = 2 N s/m, damping ratio 0.045)";
   }
   return "unknown";
 }
@@ -180,6 +182,9 @@ ModelSpec apply_variant(ModelSpec spec, Variant v) {
     case Variant::drag_on: spec.sim.drag = 0.5; break;
     case Variant::cables_on:
       for (std::size_t s = 0; s < spec.springs.size(); s += 4) spec.springs[s].cable = true;
+      break;
+    case Variant::dashpots_on:
+      for (auto& s : spec.springs) s.dashpot = 2.0;
       break;
   }
   return spec;

@@ -86,11 +86,12 @@ enum class Variant {
   no_damping,          // damping = 1
   drag_on,             // plus viscous drag c = 0.5 kg/m
   cables_on,           // plus every 4th spring tension-only
+  dashpots_on,         // plus a dashpot c = 2 N s/m on every spring
 };
 inline constexpr Variant kVariants[] = {Variant::all_on,      Variant::free_flight,
                                         Variant::ground_no_friction, Variant::no_breathing,
                                         Variant::no_damping,  Variant::drag_on,
-                                        Variant::cables_on};
+                                        Variant::cables_on,   Variant::dashpots_on};
 std::string variant_name(Variant v);         // "all_on", "free_flight", ...
 std::string variant_description(Variant v);  // for tables
 ModelSpec apply_variant(ModelSpec spec, Variant v);

@@ -17,6 +17,7 @@ SpringLedger spring_ledger(const StepScratch& s) {
   for (std::size_t b = 0; b < blocks; ++b) {
     out.energy += s.ledger_springs[kSpringTerms * b];
     out.power += s.ledger_springs[kSpringTerms * b + 1];
+    out.dashpot_power += s.ledger_springs[kSpringTerms * b + 2];
   }
   return out;
 }

@@ -20,10 +20,11 @@ struct EnergyTerms {
   double total() const { return kinetic + gravity + spring + ground; }
 };
 
-// The springs' part of the ledger: their energy and the power breathing
-// injects, sum over springs of dU/dt at fixed positions, -k (L - L0) dL0/dt [J, W].
+// The springs' part of the ledger: their energy, the power breathing
+// injects, sum over springs of dU/dt at fixed positions, -k (L - L0) dL0/dt,
+// and the power their dashpots take, sum of c (dL/dt)^2 [J, W, W].
 struct SpringLedger {
-  double energy = 0.0, power = 0.0;
+  double energy = 0.0, power = 0.0, dashpot_power = 0.0;
 };
 
 // The masses' part: kinetic, gravitational and ground energy, the power viscous

@@ -47,7 +47,8 @@ double max_speed_component(const std::vector<double>& x, const std::vector<doubl
   return worst;
 }
 
-// system = M + dt^2 K (+ dt D for drag), from the stiffness just assembled
+// system = M + dt^2 K (+ dt C of the dashpots, in K's assembly) (+ dt D for drag),
+// from the stiffness just assembled
 void build_system(const Model& m, const State& st, double dt, ImplicitEulerWorkspace& w) {
   const double* k = w.stiffness.lower.valuePtr();
   double* a = w.system.valuePtr();
@@ -135,8 +136,9 @@ int implicit_euler_step(const Model& m, State& st, StepScratch& s, bool track) {
     // factorisation still contracts fast, and a factorisation costs far more
     // than a force evaluation.
     if (iteration == 0 || largest > 0.25 * previous) {
+      // with the dashpots' C / dt, so that dt^2 (K + C / dt) is their dt C
       assemble_stiffness(m, t1, s.px.data(), s.py.data(), s.pz.data(), ContactStiffness::below_ground,
-                         w.stiffness);
+                         w.stiffness, m.features.dashpots ? 1.0 / dt : 0.0);
       build_system(m, st, dt, w);
       w.solver.factorize(w.system);
     }

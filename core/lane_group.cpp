@@ -98,6 +98,7 @@ Features union_features(std::span<const Model* const> robots) {
   for (const Model* m : robots) {
     f.breathing = f.breathing || m->features.breathing;
     f.cables = f.cables || m->features.cables;
+    f.dashpots = f.dashpots || m->features.dashpots;
   }
   return f;
 }

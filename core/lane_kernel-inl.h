@@ -74,6 +74,30 @@ HWY_INLINE void with_flag(bool b, F&& f) {
   else f(std::false_type{});
 }
 
+// The spring physics a view uses (Features): the spring pass is compiled for
+// each combination, so a scene pays only for what it has.
+struct SpringPhysics {
+  bool breathing = false, cables = false, dashpots = false;
+};
+
+// Calls body(std::integral_constant<SpringPhysics, ...>) for the model's.
+template <class F>
+HWY_INLINE void with_spring_physics(const Features& f, F&& body) {
+  with_flag(f.breathing, [&](auto breathing) {
+    with_flag(f.cables, [&](auto cables) {
+      with_flag(f.dashpots, [&](auto dashpots) {
+        constexpr SpringPhysics P{decltype(breathing)::value, decltype(cables)::value, decltype(dashpots)::value};
+        body(std::integral_constant<SpringPhysics, P>{});
+      });
+    });
+  });
+}
+
+// Positions and velocities of a state.
+HWY_INLINE PositionsVelocities of_state(const State& st) {
+  return {st.x.data(), st.y.data(), st.z.data(), st.vx.data(), st.vy.data(), st.vz.data()};
+}
+
 template <class D>
 HWY_INLINE MassLaw<V<D>> mass_law(D d, const Model& m) {
   return mass_law_of<V<D>>(m, [d](double v) { return hn::Set(d, v); });
@@ -136,7 +160,7 @@ void node_masses(const LaneView& v, const PositionsVelocities& pv, const ForceOu
 template <std::size_t W>
 void force_pass(const LaneView& v, double t, const PositionsVelocities& in, const ForceOut& out,
                 StepScratch& s) {
-  run_spring_pass<W>(v, t, in.x, in.y, in.z, s, out.ledger_springs);
+  run_spring_pass<W>(v, t, in, s, out.ledger_springs);
   const Features& f = v.shape->features;
   with_flag(f.ground, [&](auto ground) {
     with_flag(f.drag, [&](auto drag) {
@@ -155,7 +179,7 @@ void force_pass(const LaneView& v, double t, const PositionsVelocities& in, cons
 template <std::size_t W>
 void measure(const LaneView& v, const State& st, StepScratch& s, bool springs, bool masses) {
   if constexpr (W == 1) {
-    if (springs) run_spring_pass<W>(v, st.t, st.x.data(), st.y.data(), st.z.data(), s, true);
+    if (springs) run_spring_pass<W>(v, st.t, of_state(st), s, true);
     if (!masses || s.ledger_masses.empty()) return;
     const Features& f = v.shape->features;
     with_flag(f.ground, [&](auto ground) {

@@ -40,6 +40,7 @@ RunLedger::RunLedger(const Model& m, const State& st, const RunOptions& o, StepS
   e_scale_ = std::max(std::abs(e0_), 1e-300);
   drag_power_ = first.masses.drag_power;
   actuation_power_ = first.springs.power;
+  dashpot_power_ = first.springs.dashpot_power;
   p0_[0] = first.masses.px;
   p0_[1] = first.masses.py;
   p0_[2] = first.masses.pz;
@@ -97,13 +98,15 @@ std::string RunLedger::close(const Pending& state) {
   // trapezoidal rule for the power terms, from the last closed sample (one step back)
   const double half_dt = 0.5 * model_.sim.dt;
   dragged_ += half_dt * (drag_power_ + m.drag_power);
+  dashpotted_ += half_dt * (dashpot_power_ + springs.dashpot_power);
   LedgerSample next;
   next.t = state.t;
   next.terms = {m.kinetic, m.gravity, springs.energy, m.ground};
-  next.dissipated = stepped_ + dragged_;
+  next.dissipated = stepped_ + dragged_ + dashpotted_;
   next.actuation = last_.actuation + half_dt * (actuation_power_ + springs.power);
   drag_power_ = m.drag_power;
   actuation_power_ = springs.power;
+  dashpot_power_ = springs.dashpot_power;
   last_ = next;
 
   const double created = next.terms.total() + next.dissipated - next.actuation - e0_;

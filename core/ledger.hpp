@@ -4,7 +4,7 @@
 // spring pass has every length at hand), its masses' terms (left by the mass
 // pass of symplectic Euler, which reads every mass of the state, or measured
 // before the step, several masses per register: step_measures_masses), and the
-// energy friction and damping removed during the steps. Drag and actuation powers are integrated by the
+// energy friction and damping removed during the steps. Drag, dashpot and actuation powers are integrated by the
 // trapezoidal rule. A state's sample is thus complete one step after it; a
 // frame, the end of the run or an integrator that leaves no terms has its
 // springs measured on the spot, with the same formulas and sums, so the
@@ -52,9 +52,10 @@ class RunLedger {
   const Model& model_;
   const RunOptions& options_;
   double e0_ = 0.0, e_scale_ = 0.0, max_drift_ = 0.0, max_created_ = 0.0;
-  double drag_power_ = 0.0, actuation_power_ = 0.0;  // of the last closed sample [W]
+  double drag_power_ = 0.0, actuation_power_ = 0.0, dashpot_power_ = 0.0;  // of the last closed sample [W]
   double stepped_ = 0.0;   // removed by friction and damping in the steps so far [J]
   double dragged_ = 0.0;   // removed by drag up to the last closed sample [J]
+  double dashpotted_ = 0.0;  // removed by the springs' dashpots up to the last closed sample [J]
   double p0_[3] = {0.0, 0.0, 0.0};
   double momentum_scale_ = 0.0, momentum_deviation_ = 0.0;
   Pending start_;          // the state the current step started from

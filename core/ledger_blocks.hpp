@@ -14,7 +14,7 @@ namespace springbok {
 struct Model;
 
 inline constexpr std::size_t kLedgerBlock = 128;  // slots or masses per block
-inline constexpr std::size_t kSpringTerms = 2;    // energy [J], power breathing injects [W]
+inline constexpr std::size_t kSpringTerms = 3;    // energy [J], power breathing injects, power dashpots take [W]
 inline constexpr std::size_t kMassTerms = 8;      // kinetic, gravity, ground [J], drag power [W],
                                                   // momentum x, y, z, sum m|v| [kg m/s]
 

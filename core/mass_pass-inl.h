@@ -302,7 +302,7 @@ template <std::size_t W>
 void symplectic_euler(const LaneView& v, State& st, StepScratch& s, bool ledger) {
   // the spring pass checks its own scratch (a model without springs has none)
   ledger = W == 1 && ledger && !s.ledger_masses.empty();
-  run_spring_pass<W>(v, st.t, st.x.data(), st.y.data(), st.z.data(), s, ledger);
+  run_spring_pass<W>(v, st.t, of_state(st), s, ledger);
   const Features& f = v.shape->features;
   const std::size_t n = v.shape->n_masses;
   unsigned insane = 0;

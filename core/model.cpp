@@ -83,6 +83,7 @@ std::string validate(const ModelSpec& spec) {
     if (!std::isfinite(sp.amplitude) || std::abs(sp.amplitude) >= 1.0)
       return who + ": breathing amplitude b must satisfy |b| < 1";
     if (!std::isfinite(sp.phase)) return who + ": phase c must be finite";
+    if (!(sp.dashpot >= 0.0) || !std::isfinite(sp.dashpot)) return who + ": dashpot c must be >= 0";
   }
   return {};
 }
@@ -132,7 +133,7 @@ Model build_model(const ModelSpec& spec) {
   m.spring_a.resize(ns);
   m.spring_b.resize(ns);
   for_each_parameter([&](std::vector<double>& values) { values.resize(ns); }, m.spring);
-  bool breathing = false, cables = false;
+  bool breathing = false, cables = false, dashpots = false;
   for (std::size_t s = 0; s < ns; ++s) {
     const auto& sp = spec.springs[s];
     m.spring_a[s] = sp.a;
@@ -141,6 +142,7 @@ Model build_model(const ModelSpec& spec) {
                        kernel_parameters(sp));
     breathing = breathing || sp.amplitude != 0.0;
     cables = cables || sp.cable;
+    dashpots = dashpots || sp.dashpot != 0.0;
   }
 
   // CSR: count, prefix-sum, then fill each mass's "as a" part before its "as b"
@@ -186,6 +188,7 @@ Model build_model(const ModelSpec& spec) {
   f.damping = spec.sim.damping != 1.0;
   f.breathing = breathing;
   f.cables = cables;
+  f.dashpots = dashpots;
   const bool anchored = std::any_of(spec.masses.begin(), spec.masses.end(), [](const MassSpec& ms) {
     return ms.fixed || ms.locked_axes[0] || ms.locked_axes[1] || ms.locked_axes[2];
   });

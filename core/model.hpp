@@ -22,6 +22,7 @@ struct Features {
   bool damping = false;     // velocity multiplier d != 1
   bool breathing = false;   // some spring has b != 0
   bool cables = false;      // some spring is tension-only
+  bool dashpots = false;    // some spring has a dashpot c > 0
   // no external force, no anchor or locked axis, no damping: linear momentum
   // is conserved, and the ledger measures how well (RunResult::momentum_drift)
   bool conserves_momentum = false;

@@ -32,11 +32,14 @@ void resolve_time_step(Scene& scene) {
   // K_G on every node and every cable taut: a node in the air at t = 0 may land
   // later, a slack cable may pull
   const Model model = build_model(spec);
-  const double omega = max_natural_frequency(model, initial_state(spec), ContactStiffness::all_nodes);
+  const State start = initial_state(spec);
+  const double omega = max_natural_frequency(model, start, ContactStiffness::all_nodes);
+  const double gamma = max_damping_rate(model, start, ContactStiffness::all_nodes);
   scene.omega_max = omega;
-  scene.stability_limit = stability_limit(integrator, omega);
-  const std::string omega_text = "omega_max = " + seconds(omega) + " rad/s at the initial state, with the ground's "
-                                 "stiffness on every node and every cable taut";
+  scene.stability_limit = stability_limit(integrator, omega, gamma);
+  std::string omega_text = "omega_max = " + seconds(omega) + " rad/s at the initial state, with the ground's "
+                           "stiffness on every node and every cable taut";
+  if (gamma > 0.0) omega_text += ", and the dashpots' fastest damping rate " + seconds(gamma) + " 1/s";
 
   if (rule.automatic) {
     if (integrator == Integrator::explicit_euler)
@@ -44,7 +47,7 @@ void resolve_time_step(Scene& scene) {
                        "(without damping it gains energy at every dt); give dt as a number or choose another "
                        "integrator");
     const double limit = integrator == Integrator::implicit_euler
-                             ? stability_limit(Integrator::symplectic_euler, omega)
+                             ? stability_limit(Integrator::symplectic_euler, omega, gamma)
                              : scene.stability_limit;
     if (!(limit > 0.0) || !std::isfinite(limit))
       throw SceneError(rule.dt_origin + ": dt = \"auto\" needs a finite stability limit, and this model has "
@@ -54,7 +57,7 @@ void resolve_time_step(Scene& scene) {
     scene.warnings.push_back(rule.dt_origin + ": dt = " + seconds(spec.sim.dt) +
                              " s is not checked: explicit_euler gains energy at every dt without damping (the "
                              "symplectic schemes' limit here is " +
-                             seconds(stability_limit(Integrator::symplectic_euler, omega)) + " s, " + omega_text +
+                             seconds(stability_limit(Integrator::symplectic_euler, omega, gamma)) + " s, " + omega_text +
                              ")");
   } else if (spec.sim.dt > scene.stability_limit && !rule.allow_unstable) {
     throw SceneError(rule.dt_origin + ": dt = " + seconds(spec.sim.dt) + " s is above the stability limit " +

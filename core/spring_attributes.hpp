@@ -27,7 +27,8 @@ namespace springbok {
   X(double, rest, "rest", 0.0, positive, false, optional, "L0_init [m]; default: the ends' distance") \
   X(double, amplitude, "b", 0.0, amplitude, true, optional, "breathing b (relative) [-]")   \
   X(double, phase, "c", 0.0, any, true, optional, "breathing c [rad]")                      \
-  X(bool, cable, "cable", false, any, false, optional, "tension only")
+  X(bool, cable, "cable", false, any, false, optional, "tension only")                     \
+  X(double, dashpot, "dashpot", 0.0, non_negative, true, optional, "Kelvin-Voigt dashpot c [N s/m]")
 
 // Expands `declaration` only for the fields whose material column is true.
 #define SPRINGBOK_IF_MATERIAL_true(declaration) declaration
@@ -67,7 +68,8 @@ inline SpringSpec spring_of(const SpringMaterial& made_of, std::int32_t a, std::
   X(rest, "L0_init [m]")                                                                 \
   X(rest_sin, "L0_init b cos c, the breathing's sin(wt) part [m]")                      \
   X(rest_cos, "L0_init b sin c, the breathing's cos(wt) part [m]")                      \
-  X(cable, "1 for a tension-only spring, else 0 [-]")
+  X(cable, "1 for a tension-only spring, else 0 [-]")                                   \
+  X(dashpot, "dashpot c: the axial force gains c dL/dt [N s/m]")
 
 // One value (T = double), one array (std::vector<double>) or one pointer
 // (const double*) per kernel parameter.
@@ -96,6 +98,7 @@ inline SpringParameters<double> kernel_parameters(const SpringSpec& s) {
   p.rest_sin = s.rest * s.amplitude * std::cos(s.phase);
   p.rest_cos = s.rest * s.amplitude * std::sin(s.phase);
   p.cable = s.cable ? 1.0 : 0.0;
+  p.dashpot = s.dashpot;
   return p;
 }
 

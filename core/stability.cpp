@@ -98,24 +98,41 @@ double largest_lanczos(const Eigen::SparseMatrix<double>& lower, const FreeDofs&
   return tridiagonal.eigenvalues().maxCoeff();
 }
 
+// The largest eigenvalue of M^-1 A, A the matrix `assemble` fills.
+template <class Assemble>
+double largest_eigenvalue(const Model& m, EigenMethod method, Assemble&& assemble) {
+  const FreeDofs f = free_dofs(m);
+  if (f.index.empty()) return 0.0;
+  StiffnessMatrix a = make_stiffness_matrix(m);
+  assemble(a);
+  if (method == EigenMethod::automatic)
+    method = static_cast<int>(f.index.size()) <= kDenseDofs ? EigenMethod::dense : EigenMethod::lanczos;
+  return method == EigenMethod::dense ? largest_dense(a.lower, f) : largest_lanczos(a.lower, f);
+}
+
 }  // namespace
 
 double max_natural_frequency(const Model& m, const State& st, ContactStiffness contact, EigenMethod method) {
-  const FreeDofs f = free_dofs(m);
-  if (f.index.empty()) return 0.0;
-  StiffnessMatrix k = make_stiffness_matrix(m);
-  assemble_stiffness(m, st.t, st.x.data(), st.y.data(), st.z.data(), contact, k);
-  if (method == EigenMethod::automatic)
-    method = static_cast<int>(f.index.size()) <= kDenseDofs ? EigenMethod::dense : EigenMethod::lanczos;
-  const double lambda = method == EigenMethod::dense ? largest_dense(k.lower, f) : largest_lanczos(k.lower, f);
+  const double lambda = largest_eigenvalue(m, method, [&](StiffnessMatrix& k) {
+    assemble_stiffness(m, st.t, st.x.data(), st.y.data(), st.z.data(), contact, k);
+  });
   return std::sqrt(std::max(lambda, 0.0));
 }
 
-double stability_limit(Integrator integrator, double omega_max) {
+double max_damping_rate(const Model& m, const State& st, ContactStiffness contact, EigenMethod method) {
+  if (!m.features.dashpots) return 0.0;
+  return std::max(0.0, largest_eigenvalue(m, method, [&](StiffnessMatrix& c) {
+    assemble_damping(m, st.t, st.x.data(), st.y.data(), st.z.data(), contact, c);
+  }));
+}
+
+double stability_limit(Integrator integrator, double omega_max, double gamma_max) {
+  const double gamma = gamma_max, omega = omega_max;
   switch (integrator) {
     case Integrator::symplectic_euler:
-    case Integrator::verlet: return 2.0 / omega_max;
-    case Integrator::rk4: return 2.785 / omega_max;
+    case Integrator::verlet:
+      return gamma > 0.0 ? 4.0 / (gamma + std::sqrt(gamma * gamma + 4.0 * omega * omega)) : 2.0 / omega;
+    case Integrator::rk4: return gamma > 0.0 ? 2.62 / std::max(omega, gamma) : 2.785 / omega;
     case Integrator::explicit_euler: return 0.0;
     case Integrator::implicit_euler: return std::numeric_limits<double>::infinity();
   }

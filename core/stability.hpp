@@ -25,6 +25,13 @@ double max_natural_frequency(const Model& model, const State& state,
                              ContactStiffness contact = ContactStiffness::in_contact,
                              EigenMethod method = EigenMethod::automatic);
 
+// Largest eigenvalue of M^-1 C [1/s], C the springs' dashpots' damping matrix
+// at the state (core/stiffness.hpp), by the same method: the fastest rate at
+// which a dashpot damps a mode. 0 without dashpots.
+double max_damping_rate(const Model& model, const State& state,
+                        ContactStiffness contact = ContactStiffness::in_contact,
+                        EigenMethod method = EigenMethod::automatic);
+
 inline constexpr int kDenseDofs = 1500;
 inline constexpr int kLanczosSteps = 120;
 
@@ -36,6 +43,14 @@ inline constexpr int kLanczosSteps = 120;
 //                              slightly conservative
 //   explicit Euler             0: without damping it grows energy at every dt
 //   implicit Euler             +infinity: stable at every dt
-double stability_limit(Integrator integrator, double omega_max);
+// With dashpots damping modes at rates up to gamma_max [1/s] (max_damping_rate):
+//   symplectic Euler, Verlet   4 / (gamma + sqrt(gamma^2 + 4 omega^2)): a mode
+//                              x'' = -omega^2 x - gamma x' under symplectic Euler
+//                              is stable while dt^2 omega^2 + 2 dt gamma < 4;
+//                              taking both maxima bounds every mode
+//   RK4                        2.62 / max(omega, gamma): every mode's eigenvalue
+//                              lies within max(omega, gamma) of 0 in the left
+//                              half-plane, where RK4's region reaches 2.62 at least
+double stability_limit(Integrator integrator, double omega_max, double gamma_max = 0.0);
 
 }  // namespace springbok

@@ -129,7 +129,7 @@ int symplectic_euler(const LaneView& v, State& st, StepScratch& s, bool track) {
 int verlet(const LaneView& v, State& st, StepScratch& s, bool track) {
   remember_start(v, st, s);
   const Features& f = v.shape->features;
-  const bool reusable = !f.friction && !f.damping && !f.drag;
+  const bool reusable = !f.friction && !f.damping && !f.drag && !f.dashpots;
   int evaluations = 0;
   if (!(reusable && s.forces_valid && s.forces_time == st.t)) {
     evaluate_forces(v, st.t, of(st), start_forces(s, track), s);

@@ -46,8 +46,11 @@ StiffnessMatrix make_stiffness_matrix(const Model& m) {
   return k;
 }
 
-void assemble_stiffness(const Model& m, double t, const double* x, const double* y, const double* z,
-                        ContactStiffness contact, StiffnessMatrix& k) {
+namespace {
+
+// K weighted by `elastic` (the ground's part too) plus C weighted by `viscous`.
+void assemble(const Model& m, double t, const double* x, const double* y, const double* z,
+              ContactStiffness contact, double elastic, double viscous, StiffnessMatrix& k) {
   double* values = k.lower.valuePtr();
   std::fill(values, values + k.lower.nonZeros(), 0.0);
   const Model::BreathingPhase phase = m.breathing_phase(t);
@@ -67,10 +70,14 @@ void assemble_stiffness(const Model& m, double t, const double* x, const double*
     // The axial term is exact, and a Newton matrix that is approximate only in
     // compression costs iterations, not accuracy: the residual is exact.
     const double transverse = std::max(0.0, 1.0 - l0 / len);
+    // the dashpot's c u u^T: dF_a/dv_b = c n n^T
+    const double cs = viscous * m.spring.dashpot[s];
     double block[3][3];
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        block[r][c] = ks * ((1.0 - transverse) * n[r] * n[c] + (r == c ? transverse : 0.0));
+      for (int c = 0; c < 3; ++c) {
+        block[r][c] = elastic * ks * ((1.0 - transverse) * n[r] * n[c] + (r == c ? transverse : 0.0));
+        if (cs != 0.0) block[r][c] += cs * n[r] * n[c];
+      }
 
     // K_aa = K_bb = +block, K_ab = K_ba = -block; locked dofs drop out
     const int ends[2] = {a, b};
@@ -88,13 +95,25 @@ void assemble_stiffness(const Model& m, double t, const double* x, const double*
         values[at[3 * r + c]] -= block[r][c] * free_axes[r][hi] * free_axes[c][lo];
   }
 
-  if (!m.features.ground) return;
-  const double kg = m.ground.stiffness;
+  if (!m.features.ground || elastic == 0.0) return;
+  const double kg = elastic * m.ground.stiffness;
   for (std::size_t i = 0; i < m.n_masses; ++i) {
     const bool touching = contact == ContactStiffness::all_nodes ||
                           (contact == ContactStiffness::in_contact ? z[i] <= 0.0 : z[i] < 0.0);
     if (touching) values[k.node_entries[6 * i + 5]] += kg * m.free_z[i];
   }
+}
+
+}  // namespace
+
+void assemble_stiffness(const Model& m, double t, const double* x, const double* y, const double* z,
+                        ContactStiffness contact, StiffnessMatrix& k, double dashpot_weight) {
+  assemble(m, t, x, y, z, contact, 1.0, dashpot_weight, k);
+}
+
+void assemble_damping(const Model& m, double t, const double* x, const double* y, const double* z,
+                      ContactStiffness contact, StiffnessMatrix& c) {
+  assemble(m, t, x, y, z, contact, 0.0, 1.0, c);
 }
 
 }  // namespace springbok

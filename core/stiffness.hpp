@@ -36,10 +36,16 @@ struct StiffnessMatrix {
 // The pattern of `model`, values zero.
 StiffnessMatrix make_stiffness_matrix(const Model& model);
 
-// Fills k.lower with K at positions (x, y, z) and time t (breathing rest lengths
-// L0(t), slack cables excluded except under ContactStiffness::all_nodes). Rows and columns of anchored nodes and locked
-// axes are left zero: those dofs never move.
+// Fills k.lower with K + w C at positions (x, y, z) and time t (breathing rest
+// lengths L0(t), slack cables excluded except under ContactStiffness::all_nodes),
+// C = -dF/dv the springs' dashpots' damping matrix: c u u^T per spring, u its
+// direction (w = 0: K alone; implicit Euler's M + dt^2 K + dt C is M + dt^2 (K + C / dt)).
+// Rows and columns of anchored nodes and locked axes are left zero: those dofs never move.
 void assemble_stiffness(const Model& model, double t, const double* x, const double* y, const double* z,
-                        ContactStiffness contact, StiffnessMatrix& k);
+                        ContactStiffness contact, StiffnessMatrix& k, double dashpot_weight = 0.0);
+
+// Fills c.lower with C alone (the springs' dashpots, as above; no ground).
+void assemble_damping(const Model& model, double t, const double* x, const double* y, const double* z,
+                      ContactStiffness contact, StiffnessMatrix& c);
 
 }  // namespace springbok

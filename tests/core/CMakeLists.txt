@@ -8,6 +8,7 @@ springbok_add_test(determinism_test SOURCES determinism_test.cpp LIBS springbok_
 springbok_add_test(scene_test SOURCES scene_test.cpp LIBS springbok_core)
 springbok_add_test(scene_writer_test SOURCES scene_writer_test.cpp LIBS springbok_core)
 springbok_add_test(stability_test SOURCES stability_test.cpp LIBS springbok_core)
+springbok_add_test(dashpot_test SOURCES dashpot_test.cpp LIBS springbok_core)
 springbok_add_test(time_step_test SOURCES time_step_test.cpp LIBS springbok_core)
 springbok_add_test(spring_order_test SOURCES spring_order_test.cpp LIBS springbok_core)
 springbok_add_test(lane_group_test SOURCES lane_group_test.cpp LIBS springbok_core)

@@ -80,6 +80,10 @@ inline std::vector<FeatureSet> feature_sets() {
        }},
       {"breathing_ramp", [](ModelSpec& s, int) { s.sim.breathing_ramp = 0.1; }},
       {"drag", [](ModelSpec& s, int) { s.sim.drag = 0.5; }},
+      {"dashpots",
+       [](ModelSpec& s, int lane) {
+         for (std::size_t i = 0; i < s.springs.size(); ++i) s.springs[i].dashpot = 0.5 + 0.25 * ((i + lane) % 5);
+       }},
   };
 }
 
