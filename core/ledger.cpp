@@ -98,7 +98,7 @@ std::string RunLedger::close(const Pending& state) {
   // trapezoidal rule for the power terms, from the last closed sample (one step back)
   const double half_dt = 0.5 * model_.sim.dt;
   dragged_ += half_dt * (drag_power_ + m.drag_power);
-  dashpotted_ += half_dt * (dashpot_power_ + springs.dashpot_power);
+  if (model_.features.dashpots) dashpotted_ += half_dt * (dashpot_power_ + springs.dashpot_power);
   LedgerSample next;
   next.t = state.t;
   next.terms = {m.kinetic, m.gravity, springs.energy, m.ground};

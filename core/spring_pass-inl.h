@@ -167,7 +167,7 @@ HWY_INLINE void spring_runs(const SpringPass& pass, std::size_t begin, std::size
         hn::StoreU(sums[r].energy, d, energy + L * r);
         hn::StoreU(sums[r].tension_rs, d, rs + L * r);
         hn::StoreU(sums[r].tension_rc, d, rc + L * r);
-        hn::StoreU(sums[r].dashpot, d, dashpot + L * r);
+        if constexpr (P.dashpots) hn::StoreU(sums[r].dashpot, d, dashpot + L * r);
       }
       // the slots one at a time (a partial sum is never -0, so 0 + x then
       // adding it gives the bits of adding x)
@@ -177,12 +177,13 @@ HWY_INLINE void spring_runs(const SpringPass& pass, std::size_t begin, std::size
         energy[k] += hn::GetLane(t.energy);
         rs[k] += hn::GetLane(t.tension_rs);
         rc[k] += hn::GetLane(t.tension_rc);
-        dashpot[k] += hn::GetLane(t.dashpot);
+        if constexpr (P.dashpots) dashpot[k] += hn::GetLane(t.dashpot);
       }
       double* out = in.ledger + kSpringTerms * (first_block + block);
       out[0] = 0.5 * pairwise_sum(energy);
       out[1] = -(in.rate_a * pairwise_sum(rs) + in.rate_b * pairwise_sum(rc));
-      out[2] = pairwise_sum(dashpot);
+      if constexpr (P.dashpots) out[2] = pairwise_sum(dashpot);
+      else out[2] = 0.0;
     }
   }
 }
