@@ -74,6 +74,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 
+add_subdirectory(body)
 add_subdirectory(evolution)
 add_subdirectory(proto)
 add_subdirectory(mpi)
@@ -98,7 +99,7 @@ install(DIRECTORY evolution/ DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok/evol
 install(DIRECTORY scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok)
 
 if(SPRINGBOK_FUZZ)
-  foreach(_fuzzed springbok_core springbok_proto springbok_evolution springbok_io)
+  foreach(_fuzzed springbok_core springbok_body springbok_proto springbok_evolution springbok_io)
     target_compile_options(${_fuzzed} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
   add_subdirectory(tests/fuzz)

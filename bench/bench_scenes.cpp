@@ -3,9 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "body/material_table.hpp"
+#include "body/voxel_body.hpp"
 #include "core/primitives.hpp"
-#include "evolution/material_table.hpp"
-#include "evolution/voxel_body.hpp"
 
 namespace springbok::bench {
 

@@ -70,7 +70,7 @@ std::vector<ModelSpec> batch_3(std::size_t robots = 64);
 // generations in: a parent with 22 of the 27 cells filled, each body the
 // parent with up to two cells flipped, each cell one of the notes' four
 // materials (the largest face-connected piece is the body, as the decoder
-// keeps it; evolution/voxel_body.hpp).
+// keeps it; body/voxel_body.hpp).
 std::vector<ModelSpec> morphologies_3(std::size_t robots = 64);
 
 // The cube of scenes/bouncing_cube.toml: dropped from 0.3 m, no breathing, no

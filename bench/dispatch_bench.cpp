@@ -17,10 +17,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "body/genome_space.hpp"
 #include "evolution/archipelago.hpp"
 #include "evolution/config.hpp"
 #include "evolution/evolve.hpp"
-#include "evolution/genome_space.hpp"
 #include "master/mpi_evaluator.hpp"
 #include "mpi/session.hpp"
 #include "worker/worker.hpp"

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "body/fitness.hpp"
+#include "body/genome_space.hpp"
+#include "body/random.hpp"
 #include "core/batch.hpp"
 #include "evolution/config_file.hpp"
-#include "evolution/fitness.hpp"
-#include "evolution/genome_space.hpp"
-#include "evolution/random.hpp"
 
 int main(int argc, char** argv) {
   using namespace springbok;

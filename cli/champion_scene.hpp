@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "evolution/evolve.hpp"
+#include "body/genome_space.hpp"
 #include "evolution/config.hpp"
-#include "evolution/genome_space.hpp"
+#include "evolution/evolve.hpp"
 
 namespace springbok {
 

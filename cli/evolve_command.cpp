@@ -17,6 +17,7 @@
 #include <spdlog/fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include "body/genome_space.hpp"
 #include "cli/champion_scene.hpp"
 #include "cli/console_log.hpp"
 #include "cli/evolve_progress.hpp"
@@ -28,9 +29,8 @@
 #include "cli/stop_signal.hpp"
 #include "core/error_text.hpp"
 #include "core/scene_writer.hpp"
-#include "evolution/evolve.hpp"
 #include "evolution/config_file.hpp"
-#include "evolution/genome_space.hpp"
+#include "evolution/evolve.hpp"
 #include "io/file_format.hpp"
 #include "io/migrant_files.hpp"
 #include "io/run_file.hpp"

@@ -2,7 +2,7 @@
 
 #include <type_traits>
 
-#include "evolution/cppn.hpp"
+#include "body/cppn.hpp"
 
 namespace springbok {
 

@@ -10,13 +10,13 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/fmt/fmt.h>
 
+#include "body/evaluator.hpp"
+#include "body/genome_space.hpp"
 #include "cli/champion_scene.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/output_paths.hpp"
 #include "cli/simulate_command.hpp"
 #include "core/error_text.hpp"
-#include "evolution/evaluator.hpp"
-#include "evolution/genome_space.hpp"
 #include "io/file_format.hpp"
 #include "io/run_file.hpp"
 

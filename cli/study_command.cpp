@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "body/genome_space.hpp"
 #include "builtin_scene.hpp"
 #include "cli/child_process.hpp"
 #include "cli/number_checks.hpp"
@@ -18,7 +19,6 @@
 #include "core/error_text.hpp"
 #include "core/scene.hpp"
 #include "evolution/config_file.hpp"
-#include "evolution/genome_space.hpp"
 #include "study/study_plan.hpp"
 #include "study/study_report.hpp"
 

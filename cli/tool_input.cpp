@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "body/genome_space.hpp"
 #include "cli/champion_scene.hpp"
 #include "cli/simulate_command.hpp"
-#include "evolution/genome_space.hpp"
 #include "io/file_format.hpp"
 #include "io/run_file.hpp"
 

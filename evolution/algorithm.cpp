@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <utility>
 
-#include "evolution/distributions.hpp"
-#include "evolution/genome_space.hpp"
+#include "body/distributions.hpp"
+#include "body/genome_space.hpp"
 #include "evolution/selection.hpp"
 
 namespace springbok {

@@ -5,8 +5,8 @@
 #include <string>
 #include <utility>
 
+#include "body/genome_space.hpp"
 #include "evolution/algorithm.hpp"
-#include "evolution/genome_space.hpp"
 
 namespace springbok {
 

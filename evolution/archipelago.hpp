@@ -15,8 +15,8 @@
 #include <span>
 #include <vector>
 
+#include "body/evaluator.hpp"
 #include "evolution/config.hpp"
-#include "evolution/evaluator.hpp"
 #include "evolution/individual.hpp"
 #include "evolution/migrant_exchange.hpp"
 #include "evolution/migration.hpp"

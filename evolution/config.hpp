@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
+#include "body/fitness.hpp"
+#include "body/genome_config.hpp"
 #include "evolution/algorithm.hpp"
-#include "evolution/fitness.hpp"
-#include "evolution/genome_config.hpp"
 #include "evolution/migration.hpp"
 
 namespace springbok {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "evolution/distributions.hpp"
+#include "body/distributions.hpp"
 
 namespace springbok {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "evolution/distributions.hpp"
+#include "body/distributions.hpp"
 
 namespace springbok {
 

@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "body/random.hpp"
 #include "evolution/individual.hpp"
-#include "evolution/random.hpp"
 
 namespace springbok {
 

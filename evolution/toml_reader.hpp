@@ -6,8 +6,8 @@
 #include <string_view>
 #include <utility>
 
+#include "body/gene_operators.hpp"
 #include "core/strict_toml.hpp"
-#include "evolution/gene_operators.hpp"
 
 namespace springbok {
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The mutation pass: breaks one operator of core/ or evolution/ at a time (the
+# The mutation pass: breaks one operator of core/, body/ or evolution/ at a time (the
 # mutants of tests/mutation/mutants.txt), rebuilds the tests that should notice,
 # runs them and says whether one failed (KILLED) or none did (SURVIVED). A
 # survivor is a finding, not a failure of this script: it exits 0 once every

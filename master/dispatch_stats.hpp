@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "evolution/fitness.hpp"
+#include "body/fitness.hpp"
 
 namespace springbok::master {
 

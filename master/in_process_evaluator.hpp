@@ -3,7 +3,7 @@
 // here, with the same statistics for the log.
 #pragma once
 
-#include "evolution/evaluator.hpp"
+#include "body/evaluator.hpp"
 #include "master/dispatch_stats.hpp"
 
 namespace springbok::master {

@@ -25,9 +25,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "body/evaluator.hpp"
+#include "body/genome_space.hpp"
 #include "evolution/config.hpp"
-#include "evolution/evaluator.hpp"
-#include "evolution/genome_space.hpp"
 #include "master/dispatch_stats.hpp"
 #include "master/hang_watch.hpp"
 #include "master/schedule.hpp"

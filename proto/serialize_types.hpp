@@ -13,10 +13,10 @@
 #include <cereal/types/variant.hpp>
 #include <cereal/types/vector.hpp>
 
+#include "body/genome.hpp"
 #include "core/model_spec.hpp"
 #include "evolution/archipelago.hpp"
 #include "evolution/config.hpp"
-#include "evolution/genome.hpp"
 #include "evolution/individual.hpp"
 
 namespace springbok {

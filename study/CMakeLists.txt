@@ -1,5 +1,5 @@
 # The accuracy study: work-precision, stability, fitness fidelity and the
-# champion audit. Plain C++ over springbok_core and springbok_evolution; the
+# champion audit. Plain C++ over springbok_core and springbok_body; the
 # CLI writes its tables and runs plot_study.py for the charts.
 add_library(springbok_study
   statistics.cpp
@@ -14,4 +14,4 @@ add_library(springbok_study
   study_plan.cpp
 )
 target_include_directories(springbok_study PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(springbok_study PUBLIC springbok_core springbok_evolution)
+target_link_libraries(springbok_study PUBLIC springbok_core springbok_body)

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "body/fitness.hpp"
 #include "core/step.hpp"
-#include "evolution/fitness.hpp"
 #include "study/statistics.hpp"
 #include "study/time_step.hpp"
 

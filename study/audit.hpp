@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "body/perturbation.hpp"
 #include "core/model_spec.hpp"
-#include "evolution/perturbation.hpp"
 
 namespace springbok::study {
 

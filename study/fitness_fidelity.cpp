@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "evolution/random.hpp"
-#include "evolution/perturbation.hpp"
+#include "body/perturbation.hpp"
+#include "body/random.hpp"
 #include "study/statistics.hpp"
 #include "study/time_step.hpp"
 

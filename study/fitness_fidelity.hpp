@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "evolution/fitness.hpp"
-#include "evolution/genome_space.hpp"
+#include "body/fitness.hpp"
+#include "body/genome_space.hpp"
 
 namespace springbok::study {
 

@@ -5,8 +5,8 @@
 
 #include <vector>
 
+#include "body/fitness.hpp"
 #include "core/model_spec.hpp"
-#include "evolution/fitness.hpp"
 #include "study/fitness_fidelity.hpp"
 #include "study/stability_study.hpp"
 #include "study/study_report.hpp"

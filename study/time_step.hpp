@@ -1,12 +1,12 @@
 // The study's sweeps over time steps and integrators. Changing a model's time
 // step without changing its physics (its damping per second held) is
-// at_time_step, in evolution/perturbation.hpp.
+// at_time_step, in body/perturbation.hpp.
 #pragma once
 
 #include <vector>
 
+#include "body/perturbation.hpp"
 #include "core/model_spec.hpp"
-#include "evolution/perturbation.hpp"
 
 namespace springbok::study {
 

@@ -8,9 +8,9 @@
 #include <exception>
 #include <memory>
 
+#include "body/genome_space.hpp"
 #include "core/error_text.hpp"
 #include "core/simd_target.hpp"
-#include "evolution/genome_space.hpp"
 #include "mpi/endpoint.hpp"
 #include "proto/codec.hpp"
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "body/evaluator.hpp"
 #include "evolution/config.hpp"
-#include "evolution/evaluator.hpp"
 
 namespace springbok::worker {
 

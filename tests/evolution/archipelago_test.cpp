@@ -12,10 +12,10 @@
 #include <random>
 #include <set>
 
+#include "body/gait_space.hpp"
+#include "body/genome_space.hpp"
 #include "core/primitives.hpp"
 #include "evolution/evolve.hpp"
-#include "evolution/gait_space.hpp"
-#include "evolution/genome_space.hpp"
 #include "fixtures.hpp"
 
 namespace springbok {

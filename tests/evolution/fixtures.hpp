@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "body/evaluator.hpp"
+#include "body/genome.hpp"
 #include "core/model_spec.hpp"
 #include "core/primitives.hpp"
-#include "evolution/evolve.hpp"
 #include "evolution/config.hpp"
-#include "evolution/evaluator.hpp"
-#include "evolution/genome.hpp"
+#include "evolution/evolve.hpp"
 
 namespace springbok::test {
 

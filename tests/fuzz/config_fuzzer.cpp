@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "body/genome_space.hpp"
 #include "evolution/config_file.hpp"
-#include "evolution/genome_space.hpp"
 #include "fuzz_support.hpp"
 #include "genome_invariants.hpp"
 

@@ -1,11 +1,11 @@
-// The genome spaces' decoders (evolution/genome_space.hpp): any genome, in any
+// The genome spaces' decoders (body/genome_space.hpp): any genome, in any
 // space (genome_case.hpp), is refused by check() with its first problem, or is
 // valid, and a valid one decodes to a model that validates and builds, its
 // mutants and children valid too (genome_invariants.hpp).
 #include <cstdint>
 #include <string_view>
 
-#include "evolution/genome_space.hpp"
+#include "body/genome_space.hpp"
 #include "fuzz_support.hpp"
 #include "genome_case.hpp"
 #include "genome_invariants.hpp"

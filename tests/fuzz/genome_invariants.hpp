@@ -1,11 +1,11 @@
-// What the genome spaces promise of a valid genome (evolution/genome_space.hpp),
+// What the genome spaces promise of a valid genome (body/genome_space.hpp),
 // checked by the config and genome targets alike.
 #pragma once
 
 #include <string>
 
+#include "body/genome_space.hpp"
 #include "core/model.hpp"
-#include "evolution/genome_space.hpp"
 #include "fuzz_support.hpp"
 #include "proto/codec.hpp"
 #include "proto/serialize_types.hpp"

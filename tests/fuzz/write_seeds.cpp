@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "../evolution/fixtures.hpp"
-#include "evolution/genome_space.hpp"
+#include "../io/toy_run.hpp"
+#include "body/genome_space.hpp"
 #include "genome_case.hpp"
 #include "history_query.hpp"
-#include "../io/toy_run.hpp"
 #include "io/migrant_files.hpp"
 #include "io/run_file.hpp"
 #include "proto/codec.hpp"

@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "../evolution/fixtures.hpp"
-#include "evolution/gait_space.hpp"
+#include "body/gait_space.hpp"
 #include "io/migrant_files.hpp"
 
 namespace springbok {

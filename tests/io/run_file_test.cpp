@@ -10,14 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "../evolution/fixtures.hpp"
-#include "evolution/genome_space.hpp"
+#include "../root_attribute.hpp"
+#include "body/genome_space.hpp"
 #include "core/build_info.hpp"
 #include "io/hdf5_helpers.hpp"
 #include "io/run_file.hpp"
 #include "io/run_lock.hpp"
 #include "proto/codec.hpp"
 #include "toy_run.hpp"
-#include "../root_attribute.hpp"
 
 namespace springbok {
 namespace {

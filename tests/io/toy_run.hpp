@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "../evolution/fixtures.hpp"
-#include "evolution/genome_space.hpp"
+#include "body/genome_space.hpp"
 #include "io/run_file.hpp"
 #include "proto/codec.hpp"
 

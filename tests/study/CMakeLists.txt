@@ -1,4 +1,5 @@
 springbok_add_test(statistics_test SOURCES statistics_test.cpp LIBS springbok_study)
 springbok_add_test(audit_test SOURCES audit_test.cpp LIBS springbok_study)
 springbok_add_test(stability_study_test SOURCES stability_study_test.cpp LIBS springbok_study)
-springbok_add_test(fitness_fidelity_test SOURCES fitness_fidelity_test.cpp LIBS springbok_study)
+# reads its gait task from a run config (the GA's config file)
+springbok_add_test(fitness_fidelity_test SOURCES fitness_fidelity_test.cpp LIBS springbok_study springbok_evolution)

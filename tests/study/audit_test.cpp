@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "body/fitness.hpp"
 #include "core/scene.hpp"
-#include "evolution/fitness.hpp"
 
 namespace springbok::study {
 namespace {

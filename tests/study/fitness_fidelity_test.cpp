@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "body/genome_space.hpp"
 #include "evolution/config_file.hpp"
-#include "evolution/genome_space.hpp"
 
 namespace springbok::study {
 namespace {
