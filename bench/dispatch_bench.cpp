@@ -33,7 +33,7 @@ using namespace springbok;
 // time it reports is the time it slept (a sleep overruns on a loaded machine,
 // and that is the worker's time, not the master's)
 worker::BatchFunctionFactory sleeping(double seconds) {
-  return [seconds](const EvolutionConfig&, int) -> worker::BatchFunction {
+  return [seconds](const EvaluationConfig&, int) -> worker::BatchFunction {
     return [seconds](std::span<const Candidate> batch) {
       std::vector<Result> out;
       for (const Candidate& c : batch) {
@@ -116,12 +116,12 @@ int main(int argc, char** argv) {
     options.make_batch_function = sleeping(evaluation_ms / 1000.0);
     options.threads = 1;
     options.simd = "scalar";  // one robot per register: requests are packed by time and balance alone
-    return worker::serve(MPI_COMM_WORLD, session.rank(), session.host(), options);
+    return worker::serve(session, options);
   }
 
   std::vector<int> workers;
   for (int r = 1; r < session.size(); ++r) workers.push_back(r);
-  mpi::Endpoint endpoint(MPI_COMM_WORLD, workers);
+  mpi::Endpoint endpoint(session, workers);
   master::DispatchOptions options;
   options.target_request_s = target_request_ms / 1000.0;
   master::MpiEvaluator evaluator(endpoint, workers, config, options);

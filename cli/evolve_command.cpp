@@ -30,6 +30,7 @@
 #include "core/error_text.hpp"
 #include "core/scene_writer.hpp"
 #include "evolution/config_file.hpp"
+#include "evolution/config_hash.hpp"
 #include "evolution/evolve.hpp"
 #include "io/file_format.hpp"
 #include "io/migrant_files.hpp"
@@ -187,7 +188,7 @@ Prepared prepare(const EvolveOptions& o) {
     p.record.config_source = o.config;
     p.record.config_text = read_text(o.config);
     apply_overrides(o, p.record.config, false);
-    p.record.run_id = proto::config_hash(p.record.config);
+    p.record.run_id = config_hash(p.record.config);
   }
   apply_group(o, p.record, p.resuming);
   p.space = make_genome_space(p.record.config.genome, p.record.config.body, p.record.config.physics);
@@ -345,7 +346,7 @@ void wake_silent(const std::vector<master::WorkerInfo>& workers, const std::vect
 int run_master(const EvolveOptions& o, const mpi::Session& session) {
   std::vector<int> workers;
   for (int r = 1; r < session.size(); ++r) workers.push_back(r);
-  mpi::Endpoint endpoint(MPI_COMM_WORLD, workers);
+  mpi::Endpoint endpoint(session, workers);
   Prepared p;
   try {
     p = prepare(o);
@@ -429,7 +430,7 @@ int run_evolve(const EvolveOptions& o, const worker::BatchFunctionFactory& evalu
   options.make_batch_function = evaluate;
   if (o.threads) options.threads = *o.threads;
   options.simd = o.simd;
-  return worker::serve(MPI_COMM_WORLD, session.rank(), session.host(), options);
+  return worker::serve(session, options);
 }
 
 void add_evolve_command(CLI::App& app, int& exit_code, worker::BatchFunctionFactory evaluate) {

@@ -14,6 +14,9 @@ add_library(springbok_evolution
   config.cpp
   toml_reader.cpp
   config_file.cpp
+  config_hash.cpp
 )
 target_include_directories(springbok_evolution PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(springbok_evolution PUBLIC springbok_body springbok_core PRIVATE tomlplusplus::tomlplusplus)
+# proto: how its types are written (serialize.hpp) and the run's config hash
+target_link_libraries(springbok_evolution PUBLIC springbok_body springbok_core springbok_proto
+  PRIVATE tomlplusplus::tomlplusplus)

@@ -140,6 +140,10 @@ Problem check_body(const BodyConfig& b, GenomeKind kind) {
 
 }  // namespace
 
+EvaluationConfig evaluation_config(const EvolutionConfig& config) {
+  return {config.genome, config.body, config.physics, config.fitness, config.run.threads};
+}
+
 std::optional<ConfigProblem> validate(const EvolutionConfig& c) {
   if (auto p = check_run(c.run)) return p;
   if (auto p = check_workers(c.workers)) return p;

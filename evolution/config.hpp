@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "body/evaluation_config.hpp"
 #include "body/fitness.hpp"
 #include "body/genome_config.hpp"
 #include "evolution/algorithm.hpp"
@@ -46,6 +47,9 @@ struct EvolutionConfig {
 // course notes' physics (dt = 1e-4 s, damping 0.999 per step, ground
 // K_G = 1e5 N/m, mu_s = 1, mu_k = 0.8) and materials.
 EvolutionConfig default_config();
+
+// The part of the run's settings a worker evaluates with.
+EvaluationConfig evaluation_config(const EvolutionConfig& config);
 
 // The first bad field, named by its config path ("run.population"), and what is wrong.
 struct ConfigProblem {

@@ -10,7 +10,7 @@
 #include "io/file_format.hpp"
 #include "io/hdf5_helpers.hpp"
 #include "proto/codec.hpp"
-#include "proto/serialize_types.hpp"
+#include "evolution/serialize.hpp"
 
 namespace springbok {
 

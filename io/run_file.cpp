@@ -29,6 +29,8 @@
 #include <optional>
 #include <vector>
 
+#include "evolution/config_hash.hpp"
+#include "evolution/serialize.hpp"
 #include "io/checked_bytes.hpp"
 #include "io/disk_sync.hpp"
 #include "io/file_format.hpp"
@@ -36,7 +38,6 @@
 #include "io/hdf5_helpers.hpp"
 #include "io/utc_time.hpp"
 #include "proto/codec.hpp"
-#include "proto/serialize_types.hpp"
 
 namespace springbok {
 
@@ -83,7 +84,7 @@ void write_file(const std::string& file_path, const std::string& path, const Run
   const hid_t root = file.get();
   write_int(root, "protocol_version", proto::kProtocolVersion, path);
   write_u64(root, "run_id", r.run_id, path);
-  write_u64(root, "config_hash", proto::config_hash(r.config), path);
+  write_u64(root, "config_hash", config_hash(r.config), path);
   write_string(root, "config_source", r.config_source, path);
   write_string(root, "config_text", r.config_text, path);
   write_string(root, "genome_kind", std::string(name_of(r.config.genome.kind)), path);
@@ -229,7 +230,7 @@ RunRecord read_run_file(const std::string& path) {
     refuse(path, std::string("the checkpoint cannot be decoded: ") + e.what());
   }
   const auto hash = read_number<std::uint64_t>(file.get(), "config_hash", path);
-  if (hash != proto::config_hash(r.config))
+  if (hash != config_hash(r.config))
     refuse(path, "the checkpoint's config does not match the file's config_hash");
   r.run_id = read_number<std::uint64_t>(file.get(), "run_id", path);
   r.group.index = static_cast<std::uint32_t>(read_number<std::uint64_t>(file.get(), "group_index", path));

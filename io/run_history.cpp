@@ -39,7 +39,7 @@
 #include "io/hdf5_tables.hpp"
 #include "io/run_file_error.hpp"
 #include "proto/codec.hpp"
-#include "proto/serialize_types.hpp"
+#include "evolution/serialize.hpp"
 
 namespace springbok {
 

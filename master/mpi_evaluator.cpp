@@ -10,6 +10,7 @@
 
 #include "core/batch.hpp"
 #include "core/lane_kernel.hpp"
+#include "evolution/config_hash.hpp"
 #include "master/request_size.hpp"
 #include "proto/codec.hpp"
 
@@ -44,12 +45,12 @@ MpiEvaluator::MpiEvaluator(mpi::Endpoint& endpoint, std::vector<int> workers, co
     : endpoint_(endpoint),
       config_(config),
       space_(make_genome_space(config.genome, config.body, config.physics)),
-      config_hash_(proto::config_hash(config)),
+      config_hash_(config_hash(config)),
       options_(options),
       schedule_(workers, options.in_flight, options.max_attempts),
       watch_(workers.size(), config.workers, WatchClock::now()) {
   if (workers.empty()) throw std::invalid_argument("MpiEvaluator needs at least one worker");
-  const std::vector<char> setup = proto::encode(proto::Setup{config_hash_, config_});
+  const std::vector<char> setup = proto::encode(proto::Setup{config_hash_, evaluation_config(config_)});
   for (const int rank : workers) {
     endpoint_.send(rank, setup);
     workers_.push_back({rank, 1, "", ""});

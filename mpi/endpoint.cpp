@@ -1,9 +1,15 @@
 #include "mpi/endpoint.hpp"
 
+#include <mpi.h>
+
 #include <algorithm>
+#include <deque>
+#include <list>
 #include <stdexcept>
 #include <string>
 #include <thread>
+
+#include "mpi/session.hpp"
 
 namespace springbok::mpi {
 
@@ -26,7 +32,48 @@ void check(int code, const char* what) {
 
 }  // namespace
 
-Endpoint::Endpoint(MPI_Comm comm, std::vector<int> peers) : comm_(comm) {
+// What an endpoint keeps between calls: each peer's posted receive, the sends
+// not yet complete, the messages arrived and not yet taken, and the counters.
+struct Endpoint::Channels {
+  Channels(MPI_Comm comm, std::vector<int> peers);
+  ~Channels();
+
+  void send(int peer, std::vector<char> bytes);
+  std::optional<Frame> poll();
+  std::optional<Frame> wait(std::chrono::duration<double> timeout);
+  void flush(const std::vector<int>& except);
+
+  struct Header {
+    std::uint64_t bytes = 0;
+    std::uint64_t magic = 0;
+  };
+  struct Incoming {
+    int peer = -1;
+    Header header{};
+    std::vector<char> payload;
+    bool in_payload = false;    // the header has come; the payload receive is posted
+  };
+  struct Outgoing {
+    int peer = -1;
+    Header header{};
+    std::vector<char> bytes;
+    MPI_Request requests[2] = {MPI_REQUEST_NULL, MPI_REQUEST_NULL};
+  };
+
+  void post_header(std::size_t slot);
+  void progress_sends();
+  bool flushed(const std::vector<int>& except) const;
+
+  MPI_Comm comm_;
+  std::vector<Incoming> incoming_;            // one per peer
+  std::vector<MPI_Request> receives_;         // incoming_[i]'s current receive
+  std::list<Outgoing> outgoing_;             // a list: MPI holds pointers into its elements
+  std::deque<Frame> arrived_;
+  std::vector<int> completed_;
+  TrafficCounters traffic_;
+};
+
+Endpoint::Channels::Channels(MPI_Comm comm, std::vector<int> peers) : comm_(comm) {
   incoming_.resize(peers.size());
   receives_.assign(peers.size(), MPI_REQUEST_NULL);
   completed_.resize(peers.size());
@@ -36,7 +83,7 @@ Endpoint::Endpoint(MPI_Comm comm, std::vector<int> peers) : comm_(comm) {
   }
 }
 
-Endpoint::~Endpoint() {
+Endpoint::Channels::~Channels() {
   // receives still posted at the end are cancelled so MPI_Finalize does not wait on them
   for (MPI_Request& r : receives_)
     if (r != MPI_REQUEST_NULL) {
@@ -45,14 +92,14 @@ Endpoint::~Endpoint() {
     }
 }
 
-void Endpoint::post_header(std::size_t slot) {
+void Endpoint::Channels::post_header(std::size_t slot) {
   Incoming& in = incoming_[slot];
   in.in_payload = false;
   check(MPI_Irecv(&in.header, sizeof(Header), MPI_BYTE, in.peer, kHeaderTag, comm_, &receives_[slot]),
         "posting a receive");
 }
 
-void Endpoint::send(int peer, std::vector<char> bytes) {
+void Endpoint::Channels::send(int peer, std::vector<char> bytes) {
   Outgoing& out = outgoing_.emplace_back();
   out.peer = peer;
   out.header = {bytes.size(), kHeaderMagic};
@@ -66,7 +113,7 @@ void Endpoint::send(int peer, std::vector<char> bytes) {
   traffic_.bytes_sent += out.bytes.size();
 }
 
-void Endpoint::progress_sends() {
+void Endpoint::Channels::progress_sends() {
   // sends complete in order per peer but not across peers: test them all
   for (auto it = outgoing_.begin(); it != outgoing_.end();) {
     int done = 0;
@@ -75,7 +122,7 @@ void Endpoint::progress_sends() {
   }
 }
 
-std::optional<Frame> Endpoint::poll() {
+std::optional<Frame> Endpoint::Channels::poll() {
   progress_sends();
   // two rounds: a header may complete, then at once the payload it announces
   for (int round = 0; round < 2 && arrived_.empty() && !receives_.empty(); ++round) {
@@ -115,7 +162,7 @@ std::optional<Frame> Endpoint::poll() {
   return f;
 }
 
-std::optional<Frame> Endpoint::wait(std::chrono::duration<double> timeout) {
+std::optional<Frame> Endpoint::Channels::wait(std::chrono::duration<double> timeout) {
   using std::chrono::microseconds;
   const auto start = std::chrono::steady_clock::now();
   const auto deadline = start + timeout;
@@ -134,18 +181,36 @@ std::optional<Frame> Endpoint::wait(std::chrono::duration<double> timeout) {
   }
 }
 
-bool Endpoint::flushed(const std::vector<int>& except) const {
+bool Endpoint::Channels::flushed(const std::vector<int>& except) const {
   return std::all_of(outgoing_.begin(), outgoing_.end(), [&](const Outgoing& out) {
     return std::find(except.begin(), except.end(), out.peer) != except.end();
   });
 }
 
-void Endpoint::flush(const std::vector<int>& except) {
+void Endpoint::Channels::flush(const std::vector<int>& except) {
   auto pause = std::chrono::microseconds(5);
   for (progress_sends(); !flushed(except); progress_sends()) {
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(1000));
   }
 }
+
+// the world is the only communicator springbok uses: every rank of the job
+Endpoint::Endpoint(const Session&, std::vector<int> peers)
+    : channels_(std::make_unique<Channels>(MPI_COMM_WORLD, std::move(peers))) {}
+
+Endpoint::~Endpoint() = default;
+
+void Endpoint::send(int peer, std::vector<char> bytes) { channels_->send(peer, std::move(bytes)); }
+
+std::optional<Frame> Endpoint::poll() { return channels_->poll(); }
+
+std::optional<Frame> Endpoint::wait(std::chrono::duration<double> timeout) { return channels_->wait(timeout); }
+
+void Endpoint::flush(const std::vector<int>& except) { channels_->flush(except); }
+
+bool Endpoint::sending() const { return !channels_->outgoing_.empty(); }
+
+const TrafficCounters& Endpoint::traffic() const { return channels_->traffic_; }
 
 }  // namespace springbok::mpi

@@ -9,12 +9,9 @@
 // waited so far (10 ms at most).
 #pragma once
 
-#include <mpi.h>
-
 #include <chrono>
 #include <cstdint>
-#include <deque>
-#include <list>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -30,10 +27,13 @@ struct TrafficCounters {
   std::uint64_t bytes_sent = 0, bytes_received = 0;
 };
 
+class Session;
+
+// MPI's requests and buffers stay in endpoint.cpp: no room but this one sees an MPI type.
 class Endpoint {
  public:
-  // peers: the ranks of `comm` this endpoint talks to.
-  Endpoint(MPI_Comm comm, std::vector<int> peers);
+  // peers: the ranks of the session's world this endpoint talks to.
+  Endpoint(const Session& session, std::vector<int> peers);
   ~Endpoint();
   Endpoint(const Endpoint&) = delete;
   Endpoint& operator=(const Endpoint&) = delete;
@@ -50,38 +50,12 @@ class Endpoint {
   // (peers that may never receive them: a stopped process).
   void flush(const std::vector<int>& except = {});
 
-  bool sending() const { return !outgoing_.empty(); }
-  const TrafficCounters& traffic() const { return traffic_; }
+  bool sending() const;
+  const TrafficCounters& traffic() const;
 
  private:
-  struct Header {
-    std::uint64_t bytes = 0;
-    std::uint64_t magic = 0;
-  };
-  struct Incoming {
-    int peer = -1;
-    Header header{};
-    std::vector<char> payload;
-    bool in_payload = false;    // the header has come; the payload receive is posted
-  };
-  struct Outgoing {
-    int peer = -1;
-    Header header{};
-    std::vector<char> bytes;
-    MPI_Request requests[2] = {MPI_REQUEST_NULL, MPI_REQUEST_NULL};
-  };
-
-  void post_header(std::size_t slot);
-  void progress_sends();
-  bool flushed(const std::vector<int>& except) const;
-
-  MPI_Comm comm_;
-  std::vector<Incoming> incoming_;            // one per peer
-  std::vector<MPI_Request> receives_;         // incoming_[i]'s current receive
-  std::list<Outgoing> outgoing_;             // a list: MPI holds pointers into its elements
-  std::deque<Frame> arrived_;
-  std::vector<int> completed_;
-  TrafficCounters traffic_;
+  struct Channels;
+  std::unique_ptr<Channels> channels_;
 };
 
 }  // namespace springbok::mpi

@@ -70,6 +70,4 @@ std::uint64_t fnv1a(std::string_view bytes) {
   return hash;
 }
 
-std::uint64_t config_hash(const EvolutionConfig& config) { return fnv1a(portable_bytes(config)); }
-
 }  // namespace springbok::proto

@@ -90,8 +90,4 @@ T decode(std::span<const char> bytes, int from_rank) {
 // 64-bit FNV-1a of some bytes: a checksum that is the same on every machine.
 std::uint64_t fnv1a(std::string_view bytes);
 
-// FNV-1a of the config's encoding: the same config gives the same hash on
-// every rank and machine.
-std::uint64_t config_hash(const EvolutionConfig& config);
-
 }  // namespace springbok::proto

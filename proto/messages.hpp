@@ -11,17 +11,20 @@
 
 #include <cereal/cereal.hpp>
 
-#include "evolution/config.hpp"
-#include "evolution/individual.hpp"
+#include "body/evaluation_config.hpp"
+#include "body/fitness.hpp"
+#include "body/genome.hpp"
+#include "body/genome_config.hpp"
+#include "body/individual_id.hpp"
 #include "proto/serialize_types.hpp"
 
 namespace springbok::proto {
 
 // Bumped whenever a message or a type inside one changes shape.
-constexpr std::uint16_t kProtocolVersion = 6;
+constexpr std::uint16_t kProtocolVersion = 7;
 
 enum class MessageKind : std::uint8_t {
-  setup = 1,     // master -> worker: the run's config
+  setup = 1,     // master -> worker: how the run evaluates
   ready = 2,     // worker -> master: set up, with its thread count
   request = 3,   // master -> worker: genomes to evaluate
   result = 4,    // worker -> master: their fitness
@@ -31,11 +34,12 @@ enum class MessageKind : std::uint8_t {
 
 const char* kind_name(MessageKind kind);
 
-// The simulation settings every evaluation of the run uses, and the config
-// they come from; its hash identifies the run in every request.
+// The settings every evaluation of the run uses (no more of the run's config:
+// a worker knows nothing of the GA), and the hash of the run's whole config
+// (evolution/config_hash.hpp), which identifies the run in every request.
 struct Setup {
   std::uint64_t config_hash = 0;
-  EvolutionConfig config;
+  EvaluationConfig evaluation;
 
   template <class Archive>
   void serialize(Archive& ar, std::uint32_t version);
@@ -119,7 +123,7 @@ struct Failure {
 
 }  // namespace springbok::proto
 
-CEREAL_CLASS_VERSION(springbok::proto::Setup, 2);
+CEREAL_CLASS_VERSION(springbok::proto::Setup, 3);
 CEREAL_CLASS_VERSION(springbok::proto::Ready, 3);
 CEREAL_CLASS_VERSION(springbok::proto::Candidate, 1);
 CEREAL_CLASS_VERSION(springbok::proto::EvaluationRequest, 1);

@@ -11,8 +11,8 @@ namespace springbok::proto {
 
 template <class Archive>
 void Setup::serialize(Archive& ar, std::uint32_t version) {
-  require_version("Setup", version, 2);
-  ar(config_hash, config);
+  require_version("Setup", version, 3);
+  ar(config_hash, evaluation);
 }
 
 template <class Archive>

@@ -1,6 +1,7 @@
-// How the evolution and simulation types are written to a cereal archive: one
-// function per type, every field, in declaration order. The messages
-// (messages.hpp) and the run file's checkpoint are made of these. A field
+// How the simulation's and the bodies' types are written to a cereal archive:
+// one function per type, every field, in declaration order. The messages
+// (messages.hpp) are made of these, and so are the GA's types
+// (evolution/serialize.hpp) in the run file's checkpoint. A field
 // added to one of these structs must be added here, or it silently keeps its
 // default on the other side; the round-trip tests in tests/proto compare
 // every field.
@@ -13,11 +14,11 @@
 #include <cereal/types/variant.hpp>
 #include <cereal/types/vector.hpp>
 
+#include "body/evaluation_config.hpp"
+#include "body/fitness.hpp"
 #include "body/genome.hpp"
+#include "body/genome_config.hpp"
 #include "core/model_spec.hpp"
-#include "evolution/archipelago.hpp"
-#include "evolution/config.hpp"
-#include "evolution/individual.hpp"
 
 namespace springbok {
 
@@ -51,7 +52,7 @@ void serialize(Archive& ar, ModelSpec& m) {
   ar(m.sim, m.ground, m.masses, m.springs);
 }
 
-// --- genomes and individuals ---
+// --- genomes and their fitness ---
 
 template <class Archive>
 void serialize(Archive& ar, MaterialTable& t) {
@@ -89,41 +90,11 @@ void serialize(Archive& ar, Fitness& f) {
   ar(f.valid, f.value, f.distance, f.body_length, f.cause);
 }
 
-template <class Archive>
-void serialize(Archive& ar, Individual& i) {
-  ar(i.id, i.parents, i.genome, i.fitness, i.age);
-}
-
-template <class Archive>
-void serialize(Archive& ar, Island& i) {
-  ar(i.index, i.population);
-}
-
-// --- the run config ---
+// --- what evaluating them takes ---
 
 template <class Archive>
 void serialize(Archive& ar, Range& r) {
   ar(r.lo, r.hi);
-}
-
-template <class Archive>
-void serialize(Archive& ar, RunConfig& r) {
-  ar(r.seed, r.generations, r.max_evaluations, r.islands, r.population, r.threads);
-}
-
-template <class Archive>
-void serialize(Archive& ar, WorkersConfig& w) {
-  ar(w.hang_after, w.hang_floor);
-}
-
-template <class Archive>
-void serialize(Archive& ar, AlgorithmConfig& a) {
-  ar(a.name, a.tournament, a.elitism, a.crossover_rate, a.mutation_rate, a.survival);
-}
-
-template <class Archive>
-void serialize(Archive& ar, MigrationConfig& m) {
-  ar(m.every, m.migrants, m.topology, m.emigrants, m.replace);
 }
 
 template <class Archive>
@@ -148,15 +119,8 @@ void serialize(Archive& ar, BodyConfig& b) {
 }
 
 template <class Archive>
-void serialize(Archive& ar, EvolutionConfig& c) {
-  ar(c.run, c.workers, c.algorithm, c.migration, c.fitness, c.physics, c.genome, c.body);
-}
-
-// --- what the run file keeps of a run ---
-
-template <class Archive>
-void serialize(Archive& ar, ArchipelagoState& s) {
-  ar(s.islands, s.champion, s.has_champion, s.generation, s.evaluations, s.invalid);
+void serialize(Archive& ar, EvaluationConfig& e) {
+  ar(e.genome, e.body, e.physics, e.fitness, e.threads);
 }
 
 }  // namespace springbok

@@ -12,6 +12,7 @@
 #include "core/error_text.hpp"
 #include "core/simd_target.hpp"
 #include "mpi/endpoint.hpp"
+#include "mpi/session.hpp"
 #include "proto/codec.hpp"
 
 namespace springbok::worker {
@@ -79,16 +80,18 @@ proto::EvaluationResult evaluate(const proto::EvaluationRequest& request, const 
 }  // namespace
 
 BatchFunctionFactory simulate_batches() {
-  return [](const EvolutionConfig& config, int) -> BatchFunction {
+  return [](const EvaluationConfig& config, int) -> BatchFunction {
     auto space = std::shared_ptr<GenomeSpace>(make_genome_space(config.genome, config.body, config.physics));
     auto evaluator =
-        std::make_shared<LocalEvaluator>(*space, config.fitness, BatchOptions{.threads = config.run.threads});
+        std::make_shared<LocalEvaluator>(*space, config.fitness, BatchOptions{.threads = config.threads});
     return [space, evaluator](std::span<const Candidate> batch) { return evaluator->evaluate(batch); };
   };
 }
 
-int serve(MPI_Comm comm, int rank, const std::string& host, const Options& options) {
-  mpi::Endpoint endpoint(comm, {kMaster});
+int serve(const mpi::Session& session, const Options& options) {
+  const int rank = session.rank();
+  const std::string host = session.host();
+  mpi::Endpoint endpoint(session, {kMaster});
   std::unique_ptr<Run> run;
   std::deque<proto::EvaluationRequest> queue;
   bool stopping = false;
@@ -111,14 +114,12 @@ int serve(MPI_Comm comm, int rank, const std::string& host, const Options& optio
         switch (proto::peek_kind(frame->bytes, frame->peer)) {
           case proto::MessageKind::setup: {
             auto setup = proto::decode<proto::Setup>(frame->bytes, frame->peer);
-            if (setup.config_hash != proto::config_hash(setup.config))
-              throw proto::ProtocolError("setup message from rank 0 does not match its own config hash");
-            EvolutionConfig config = setup.config;
-            if (options.threads > 0) config.run.threads = options.threads;
+            EvaluationConfig config = setup.evaluation;
+            if (options.threads > 0) config.threads = options.threads;
             if (!options.simd.empty()) set_default_simd_target(parse_simd_target(options.simd, "--simd"));
             run = std::make_unique<Run>(Run{setup.config_hash, config.genome.kind,
                                             options.make_batch_function(config, rank)});
-            const int threads = config.run.threads > 0 ? config.run.threads : omp_get_max_threads();
+            const int threads = config.threads > 0 ? config.threads : omp_get_max_threads();
             endpoint.send(kMaster, proto::encode(proto::Ready{
                                        setup.config_hash, threads, host,
                                        std::string(simd_target_name(default_simd_target())), getpid()}));

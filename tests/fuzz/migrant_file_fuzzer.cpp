@@ -8,7 +8,7 @@
 #include "hdf5_support.hpp"
 #include "io/migrant_files.hpp"
 #include "proto/codec.hpp"
-#include "proto/serialize_types.hpp"
+#include "evolution/serialize.hpp"
 
 using namespace springbok;
 

@@ -8,7 +8,7 @@
 #include "io/file_format.hpp"
 #include "io/run_file.hpp"
 #include "proto/codec.hpp"
-#include "proto/serialize_types.hpp"
+#include "evolution/serialize.hpp"
 
 using namespace springbok;
 

@@ -15,13 +15,14 @@
 #include "../evolution/fixtures.hpp"
 #include "../io/toy_run.hpp"
 #include "body/genome_space.hpp"
+#include "evolution/config_hash.hpp"
+#include "evolution/serialize.hpp"
 #include "genome_case.hpp"
 #include "history_query.hpp"
 #include "io/migrant_files.hpp"
 #include "io/run_file.hpp"
 #include "proto/codec.hpp"
 #include "proto/messages.hpp"
-#include "proto/serialize_types.hpp"
 
 using namespace springbok;
 namespace fs = std::filesystem;
@@ -133,8 +134,8 @@ test::RunRecorder toy_run(const fs::path& folder) {
 
 void messages(const test::RunRecorder& run) {
   const EvolutionConfig& config = run.record.config;
-  const std::uint64_t hash = proto::config_hash(config);
-  seed("message", "setup", message(proto::Setup{hash, config}));
+  const std::uint64_t hash = config_hash(config);
+  seed("message", "setup", message(proto::Setup{hash, evaluation_config(config)}));
   seed("message", "ready", message(proto::Ready{hash, 2, "node-1", "avx2"}));
   proto::EvaluationRequest request{hash, 7, config.genome.kind, config.fitness, {}};
   for (const Individual& ind : run.record.archipelago.islands[0].population)

@@ -12,6 +12,7 @@
 
 #include "../evolution/fixtures.hpp"
 #include "body/genome_space.hpp"
+#include "evolution/config_hash.hpp"
 #include "io/run_file.hpp"
 #include "proto/codec.hpp"
 
@@ -41,7 +42,7 @@ inline void record_toy_run(RunRecorder& recorder, const EvolutionConfig& config,
   recorder.record.config_source = "toy.toml";
   recorder.record.config_text = "# toy\n";
   recorder.record.history_file = history_file;
-  recorder.record.run_id = proto::config_hash(config);
+  recorder.record.run_id = config_hash(config);
   recorder.history = HistoryWriter::create(history_file, recorder.record.run_id, islands_of(recorder.record), "m");
   evolve(config, *space, evaluator, &recorder);
 }

@@ -30,7 +30,7 @@ BatchFunctionFactory faulty(const std::string& fault) {
   const auto colon = fault.find(':');
   const std::string kind = fault.substr(0, colon);
   const std::string args = colon == std::string::npos ? "" : fault.substr(colon + 1);
-  return [=](const springbok::EvolutionConfig& config, int rank) -> BatchFunction {
+  return [=](const springbok::EvaluationConfig& config, int rank) -> BatchFunction {
     if (kind == "setup-fails-on-rank" && rank == std::stoi(args))
       throw std::runtime_error("planted setup failure");
     BatchFunction real = simulate(config, rank);

@@ -1,1 +1,1 @@
-springbok_add_test(proto_messages_test SOURCES messages_test.cpp LIBS springbok_proto)
+springbok_add_test(proto_messages_test SOURCES messages_test.cpp LIBS springbok_evolution springbok_proto)

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "../evolution/fixtures.hpp"
+#include "evolution/config_hash.hpp"
+#include "evolution/serialize.hpp"
 #include "proto/codec.hpp"
 
 namespace springbok::proto {
@@ -159,13 +161,29 @@ void expect_same(const EvolutionConfig& a, const EvolutionConfig& b) {
   EXPECT_EQ(a.body.mass_per_node, b.body.mass_per_node);
 }
 
-TEST(Messages, SetupKeepsEveryConfigField) {
+// the checkpoint's copy of the config (evolution/serialize.hpp), and the run's id made of it
+TEST(Messages, ConfigKeepsEveryField) {
   const EvolutionConfig config = unusual_config();
-  const proto::Setup back = decode<proto::Setup>(encode(proto::Setup{config_hash(config), config}), 0);
-  EXPECT_EQ(back.config_hash, config_hash(config));
-  expect_same(config, back.config);
-  EXPECT_EQ(config_hash(back.config), config_hash(config));
+  EvolutionConfig back;
+  read_portable_bytes(portable_bytes(config), back);
+  expect_same(config, back);
+  EXPECT_EQ(config_hash(back), config_hash(config));
   EXPECT_NE(config_hash(config), config_hash(EvolutionConfig{}));
+}
+
+TEST(Messages, SetupKeepsEveryEvaluationField) {
+  const EvolutionConfig config = unusual_config();
+  const proto::Setup back =
+      decode<proto::Setup>(encode(proto::Setup{config_hash(config), evaluation_config(config)}), 0);
+  EXPECT_EQ(back.config_hash, config_hash(config));
+  // the run's config with the setup's evaluation settings in place of its own
+  EvolutionConfig rebuilt = config;
+  rebuilt.genome = back.evaluation.genome;
+  rebuilt.body = back.evaluation.body;
+  rebuilt.physics = back.evaluation.physics;
+  rebuilt.fitness = back.evaluation.fitness;
+  rebuilt.run.threads = back.evaluation.threads;
+  expect_same(config, rebuilt);
 }
 
 TEST(Messages, RequestKeepsEveryGenomeBitForBit) {
