@@ -1,5 +1,5 @@
 // On-disk layout:
-//   root attributes: format = "springbok-run", format_version = 7,
+//   root attributes: format = "springbok-run", format_version = 8,
 //     protocol_version, run_id (the config hash the run started with), config_hash,
 //     config_source, config_text, genome_kind, algorithm (ga, hill_climber,
 //     random_search), seed, generation (the last one done), evaluations, complete (0/1),
@@ -46,7 +46,7 @@ namespace {
 using namespace h5;
 
 constexpr const char* kFormat = kRunFormat;
-constexpr std::int32_t kFormatVersion = 7;
+constexpr std::int32_t kFormatVersion = 8;
 
 Hid make_group(hid_t owner, const char* name, const std::string& path) {
   return checked(H5Gcreate2(owner, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, path,

@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 NOT_ROOMS = {"tests", "docs", "launch", "scenes", "viewer"}
-SOURCE_SUFFIXES = {".cpp", ".hpp", ".in", ".inl"}
+SOURCE_SUFFIXES = {".cpp", ".hpp", ".h", ".in", ".inl"}
 
 # libraries a library must never reach, however indirectly, and why
 NEVER_LINKED = {
