@@ -83,6 +83,7 @@ add_subdirectory(worker)
 add_subdirectory(io)
 add_subdirectory(bench)
 add_subdirectory(study)
+add_subdirectory(run)
 add_subdirectory(cli)
 add_subdirectory(launch)
 

@@ -8,33 +8,26 @@ configure_file(builtin_scene.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builti
 
 add_library(springbok_cli STATIC
   run_summary.cpp
-  stop_signal.cpp
   progress_bar.cpp
-  champion_scene.cpp
   tool_input.cpp
-  output_paths.cpp
   memory_available.cpp
   simd_option.cpp
   simulate_command.cpp
   bench_command.cpp
   tool_commands.cpp
   evolve_command.cpp
-  evolve_progress.cpp
-  evolve_summary.cpp
   inspect_command.cpp
   child_process.cpp
   source_tree.cpp
   run_file_arguments.cpp
   report_command.cpp
   replay_command.cpp
-  run_recorder.cpp
-  console_log.cpp
   study_command.cpp
   audit_command.cpp
 )
 target_include_directories(springbok_cli PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench springbok_evolution
+target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok_bench springbok_evolution springbok_run
   springbok_study springbok_master springbok_worker CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # view / render / plot run the scripts in viewer/, study its plot script in study/, report its script in

@@ -10,9 +10,9 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/number_checks.hpp"
-#include "cli/output_paths.hpp"
 #include "core/error_text.hpp"
 #include "core/scene.hpp"
+#include "io/output_paths.hpp"
 #include "study/audit.hpp"
 #include "study/study_report.hpp"
 

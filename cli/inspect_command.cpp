@@ -12,14 +12,14 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/fmt/ranges.h>
 
-#include "cli/evolve_progress.hpp"
-#include "cli/evolve_summary.hpp"
 #include "cli/run_file_arguments.hpp"
 #include "core/error_text.hpp"
 #include "evolution/merge_groups.hpp"
 #include "io/file_text.hpp"
 #include "io/run_file.hpp"
 #include "io/run_lock.hpp"
+#include "run/evolve_progress.hpp"
+#include "run/evolve_summary.hpp"
 
 namespace springbok {
 

@@ -12,13 +12,13 @@
 
 #include "body/evaluator.hpp"
 #include "body/genome_space.hpp"
-#include "cli/champion_scene.hpp"
 #include "cli/number_checks.hpp"
-#include "cli/output_paths.hpp"
 #include "cli/simulate_command.hpp"
 #include "core/error_text.hpp"
 #include "io/file_format.hpp"
+#include "io/output_paths.hpp"
 #include "io/run_file.hpp"
+#include "run/champion_scene.hpp"
 
 namespace springbok {
 

@@ -9,10 +9,10 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/child_process.hpp"
-#include "cli/output_paths.hpp"
 #include "cli/run_file_arguments.hpp"
 #include "cli/source_tree.hpp"
 #include "core/error_text.hpp"
+#include "io/output_paths.hpp"
 #include "io/run_file.hpp"
 
 

@@ -17,11 +17,4 @@ void apply_simd_option(const std::string& value) {
   if (!value.empty()) set_default_simd_target(parse_simd_target(value, "--simd"));
 }
 
-std::string describe_simd_target() {
-  const SimdTarget t = default_simd_target();
-  const std::size_t lanes = simd_target_lanes(t);
-  return std::string(simd_target_name(t)) + " (" + std::to_string(lanes) + " double" +
-         (lanes == 1 ? "" : "s") + " per register)";
-}
-
 }  // namespace springbok

@@ -17,7 +17,4 @@ void add_simd_option(CLI::App* command, std::string& value);
 // std::invalid_argument naming --simd and the problem.
 void apply_simd_option(const std::string& value);
 
-// "avx2 (4 doubles per register)": what a run reports of its target.
-std::string describe_simd_target();
-
 }  // namespace springbok

@@ -11,11 +11,9 @@
 #include "builtin_scene.hpp"
 #include "cli/memory_available.hpp"
 #include "cli/number_checks.hpp"
-#include "cli/output_paths.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/run_summary.hpp"
 #include "cli/simd_option.hpp"
-#include "cli/stop_signal.hpp"
 #include "core/error_text.hpp"
 #include "core/model.hpp"
 #include "core/scene.hpp"
@@ -23,8 +21,10 @@
 #include "core/state.hpp"
 #include "core/step.hpp"
 #include "io/file_format.hpp"
+#include "io/output_paths.hpp"
 #include "io/trajectory_writer.hpp"
 #include "io/xdmf_sidecar.hpp"
+#include "run/stop_signal.hpp"
 
 namespace springbok {
 

@@ -14,11 +14,11 @@
 #include "builtin_scene.hpp"
 #include "cli/child_process.hpp"
 #include "cli/number_checks.hpp"
-#include "cli/output_paths.hpp"
 #include "cli/source_tree.hpp"
 #include "core/error_text.hpp"
 #include "core/scene.hpp"
 #include "evolution/config_file.hpp"
+#include "io/output_paths.hpp"
 #include "study/study_plan.hpp"
 #include "study/study_report.hpp"
 

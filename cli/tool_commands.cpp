@@ -15,10 +15,10 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/number_checks.hpp"
-#include "cli/output_paths.hpp"
 #include "cli/source_tree.hpp"
 #include "cli/tool_input.hpp"
 #include "core/error_text.hpp"
+#include "io/output_paths.hpp"
 
 
 namespace springbok {

@@ -6,10 +6,10 @@
 #include <iostream>
 
 #include "body/genome_space.hpp"
-#include "cli/champion_scene.hpp"
 #include "cli/simulate_command.hpp"
 #include "io/file_format.hpp"
 #include "io/run_file.hpp"
+#include "run/champion_scene.hpp"
 
 namespace springbok {
 

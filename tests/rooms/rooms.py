@@ -31,6 +31,7 @@ MAY_INCLUDE = {
     "worker": {"core", "body", "proto", "mpi"},
     "study": {"core", "body"},
     "evolution": {"core", "body", "proto"},
+    "run": {"core", "body", "evolution", "proto", "mpi", "master", "worker", "io"},   # never cli: it parses, the run runs
 }
 MPI_ROOM = "mpi"
 

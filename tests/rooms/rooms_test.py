@@ -48,7 +48,7 @@ BREAKS = [
     ("the worker links the GA", lambda t: append(t / "worker/CMakeLists.txt",
                                                  "\ntarget_link_libraries(springbok_worker PUBLIC springbok_io)\n"),
      "springbok_worker links springbok_evolution"),
-    ("two rooms include each other", lambda t: append(t / "io/run_file.hpp", '\n#include "cli/console_log.hpp"\n'),
+    ("two rooms include each other", lambda t: append(t / "io/run_file.hpp", '\n#include "run/console_log.hpp"\n'),
      "rooms include each other in a cycle"),
 ]
 

@@ -1,4 +1,4 @@
-#include "cli/evolve_progress.hpp"
+#include "run/evolve_progress.hpp"
 
 #include <cmath>
 #include <cstdio>

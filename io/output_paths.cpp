@@ -1,4 +1,4 @@
-#include "cli/output_paths.hpp"
+#include "io/output_paths.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

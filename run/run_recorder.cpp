@@ -1,4 +1,4 @@
-#include "cli/run_recorder.hpp"
+#include "run/run_recorder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "cli/evolve_summary.hpp"
+#include "run/evolve_summary.hpp"
 
 namespace springbok {
 

@@ -1,4 +1,4 @@
-#include "cli/evolve_summary.hpp"
+#include "run/evolve_summary.hpp"
 
 #include <type_traits>
 

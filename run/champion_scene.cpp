@@ -1,11 +1,11 @@
-#include "cli/champion_scene.hpp"
+#include "run/champion_scene.hpp"
 
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
-#include "cli/evolve_progress.hpp"
 #include "core/scene_writer.hpp"
+#include "run/evolve_progress.hpp"
 
 namespace springbok {
 

@@ -1,4 +1,4 @@
-#include "cli/console_log.hpp"
+#include "run/console_log.hpp"
 
 #include <cstdio>
 #include <memory>
