@@ -68,6 +68,7 @@ struct GenomeConfig {
   // materials and morphology
   int materials = 4;               // table size (the notes' four to start)
   bool evolve_table = true;        // false: the table stays the starting one
+  double damping_ratio = 0.0;      // every material's internal damping ratio (body/voxel_body.hpp) [-]
   // morphology
   MorphologyEncoding encoding = MorphologyEncoding::direct;
   std::array<int, 3> grid{6, 6, 6};    // cells along x, y, z

@@ -5,6 +5,8 @@
 #include <map>
 #include <utility>
 
+#include "core/damping.hpp"
+
 namespace springbok {
 
 std::uint64_t grid_site_space(const VoxelGrid& grid) {
@@ -165,6 +167,7 @@ Appended add_voxels(ModelSpec& spec, const VoxelGrid& grid, const MaterialTable&
                             (pb[2] - pa[2]) * (pb[2] - pa[2]));
     spring.amplitude = mat.amplitude;
     spring.phase = mat.phase;
+    spring.dashpot = dashpot_for_damping_ratio(p.damping_ratio, mat.k, 0.5 * p.mass_per_node);
     spec.springs.push_back(spring);
   }
   out.mass_count = spec.masses.size() - out.first_mass;

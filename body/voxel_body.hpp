@@ -35,6 +35,9 @@ VoxelGrid largest_component(const VoxelGrid& grid);
 struct VoxelBodyParams {
   double cell_size = 0.1;      // edge of a cell [m]
   double mass_per_node = 0.1;  // [kg]
+  // every material's internal damping ratio: each spring gets the dashpot
+  // that damps its two nodes at this ratio, 2 zeta sqrt(k m / 2) [-]
+  double damping_ratio = 0.0;
 };
 
 // The material of a spring shared by several cells. One material: that

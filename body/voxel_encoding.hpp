@@ -18,7 +18,7 @@ struct VoxelEncoding {
                 const PhysicsConfig& physics_config)
       : dims(grid), materials(static_cast<std::size_t>(genome.materials)), evolve_table(genome.evolve_table),
         ranges{genome.k, genome.b, genome.c}, omega(genome.omega), sigma(genome.sigma),
-        voxel{body.cell_size, body.mass_per_node}, physics(physics_config) {}
+        voxel{body.cell_size, body.mass_per_node, genome.damping_ratio}, physics(physics_config) {}
 
   std::size_t cells() const { return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2]; }
 

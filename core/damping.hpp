@@ -1,6 +1,7 @@
 // Velocity damping as the notes define it multiplies v by d once per step, so
 // the same d removes more per second at a smaller dt. These conversions hold
-// the damping per second fixed instead.
+// the damping per second fixed instead; the last gives a dashpot its damping
+// ratio.
 #pragma once
 
 #include <cmath>
@@ -15,5 +16,10 @@ inline double damping_for_dt(double d_per_step, double dt_ref, double dt) {
 
 // The per-step factor at dt for a factor `per_second` over one second [-].
 inline double damping_per_step(double per_second, double dt) { return damping_for_dt(per_second, 1.0, dt); }
+
+// The dashpot c [N s/m] that damps a spring of stiffness k [N/m] between
+// masses of reduced mass mu [kg] at damping ratio zeta: c = 2 zeta sqrt(k mu)
+// (a material's internal damping ratio, as in Voxelyze; zeta = 1 is critical).
+inline double dashpot_for_damping_ratio(double zeta, double k, double mu) { return 2.0 * zeta * std::sqrt(k * mu); }
 
 }  // namespace springbok

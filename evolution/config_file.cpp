@@ -1,6 +1,7 @@
 #include "evolution/config_file.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -159,7 +160,7 @@ void read_physics(const Errors& err, const toml::table& root, PhysicsConfig& p) 
 void read_genome(const Errors& err, const toml::table& root, GenomeConfig& g) {
   const TableReader t = top_level_table(err, root, "genome",
                                         {"kind", "k", "b", "c", "omega", "sigma", "materials", "evolve_table",
-                                         "encoding", "grid", "fill", "spheres", "radius", "weight", "hidden_nodes"});
+                                         "damping_ratio", "encoding", "grid", "fill", "spheres", "radius", "weight", "hidden_nodes"});
   if (!t.present()) err.fail(kStartOfFile, "genome", "missing required table [genome] (it needs kind)");
   if (!t.has("kind")) err.fail(t.position(), "genome.kind", "missing required key (gait, materials or morphology)");
   g.kind = t.choice("kind", g.kind, "value", std::span<const NameTable<GenomeKind>>(kGenomeKindNames));
@@ -171,9 +172,14 @@ void read_genome(const Errors& err, const toml::table& root, GenomeConfig& g) {
 
   if (g.kind == GenomeKind::gait) {
     for (const auto key : {"materials", "evolve_table"}) t.forbid(key, "not used by kind \"gait\"");
+    t.forbid("damping_ratio", "a property of the material table, which kind \"gait\" has not: give the body "
+                              "scene's springs a dashpot");
   }
   g.materials = t.small_integer("materials", g.materials);
   g.evolve_table = t.boolean("evolve_table", g.evolve_table);
+  g.damping_ratio = t.number("damping_ratio", g.damping_ratio);
+  if (!(g.damping_ratio >= 0.0) || !std::isfinite(g.damping_ratio))
+    t.fail("damping_ratio", "must be >= 0 (0: no dashpots), got " + format_number(g.damping_ratio));
 
   if (g.kind != GenomeKind::morphology) {
     for (const auto key : {"encoding", "grid", "fill", "spheres", "radius", "weight", "hidden_nodes"})

@@ -110,7 +110,7 @@ void serialize(Archive& ar, PhysicsConfig& p) {
 template <class Archive>
 void serialize(Archive& ar, GenomeConfig& g) {
   ar(g.kind, g.k, g.b, g.c, g.omega, g.sigma, g.materials, g.evolve_table, g.encoding, g.grid, g.fill,
-     g.min_spheres, g.max_spheres, g.radius, g.weight, g.hidden_nodes);
+     g.min_spheres, g.max_spheres, g.radius, g.weight, g.hidden_nodes, g.damping_ratio);
 }
 
 template <class Archive>

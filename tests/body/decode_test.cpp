@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "../evolution/fixtures.hpp"
 #include "body/gait_space.hpp"
@@ -77,6 +78,29 @@ TEST(Decode, MaterialsColourTheCells) {
   for (const auto& sp : s.springs) {
     EXPECT_EQ(sp.k, 5000.0);
     EXPECT_EQ(sp.amplitude, 0.25);
+  }
+}
+
+// A material table's damping ratio zeta gives every spring of a voxel body
+// the dashpot 2 zeta sqrt(k m / 2) of its own k; 0 gives none.
+TEST(Decode, TheDampingRateGivesEverySpringItsDashpot) {
+  for (const GenomeKind kind : {GenomeKind::materials, GenomeKind::morphology}) {
+    EvolutionConfig c = config_of(kind);
+    const auto plain_space = make_genome_space(c.genome, c.body, c.physics);
+    c.genome.damping_ratio = 0.2;
+    const auto space = make_genome_space(c.genome, c.body, c.physics);
+    Rng rng({5, 0, 0, 1, Stream::initial});
+    const Genome g = space->random(rng);
+    const ModelSpec damped = space->decode(g), plain = plain_space->decode(g);
+    ASSERT_EQ(damped.springs.size(), plain.springs.size());
+    ASSERT_FALSE(damped.springs.empty());
+    for (std::size_t s = 0; s < damped.springs.size(); ++s) {
+      const double k = damped.springs[s].k;
+      EXPECT_EQ(plain.springs[s].dashpot, 0.0);
+      EXPECT_NEAR(damped.springs[s].dashpot, 2.0 * 0.2 * std::sqrt(k * 0.5 * c.body.mass_per_node), 1e-12);
+      EXPECT_EQ(damped.springs[s].k, plain.springs[s].k);
+    }
+    EXPECT_TRUE(build_model(damped).features.dashpots);
   }
 }
 

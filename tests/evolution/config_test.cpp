@@ -109,6 +109,19 @@ TEST(ConfigFile, ValidationPointsAtTheBadField) {
             std::string::npos);
 }
 
+// The material table's damping ratio: read for the kinds with a table,
+// refused for gait (which has none) and below 0.
+TEST(ConfigFile, DampingRatioIsAMaterialTableProperty) {
+  EXPECT_EQ(parse("[genome]\nkind = \"morphology\"\ndamping_ratio = 0.05\n").genome.damping_ratio, 0.05);
+  EXPECT_EQ(parse("[genome]\nkind = \"morphology\"\n").genome.damping_ratio, 0.0);
+  EXPECT_NE(error_of("[genome]\nkind = \"gait\"\ndamping_ratio = 0.05\n").find("genome.damping_ratio"),
+            std::string::npos);
+  EXPECT_NE(error_of("[genome]\nkind = \"materials\"\ndamping_ratio = -0.1\n")
+                .find("run.toml:3:17: genome.damping_ratio: must be >= 0"),
+            std::string::npos)
+      << error_of("[genome]\nkind = \"materials\"\ndamping_ratio = -0.1\n");
+}
+
 TEST(ConfigFile, WorkersTableSetsTheHangRule) {
   const EvolutionConfig c = parse("[genome]\nkind = \"gait\"\n[workers]\nhang_after = 5\nhang_floor = 2.5\n");
   EXPECT_EQ(c.workers.hang_after, 5.0);
