@@ -89,13 +89,13 @@ add_subdirectory(launch)
 
 # `cmake --install build --prefix PREFIX`: PREFIX/bin/springbok and, under
 # PREFIX/share/springbok/, what its commands run or read (as in the source
-# tree: viewer/, study/, evolution/*.py, launch/, scenes/); the binary finds
+# tree: viewer/, study/, run/*.py, launch/, scenes/); the binary finds
 # them beside itself (cli/source_tree.cpp)
 install(TARGETS springbok RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY viewer DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok
   PATTERN node_modules EXCLUDE PATTERN __pycache__ EXCLUDE)
 install(FILES study/plot_study.py DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok/study)
-install(DIRECTORY evolution/ DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok/evolution
+install(DIRECTORY run/ DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok/run
   FILES_MATCHING PATTERN "*.py" PATTERN __pycache__ EXCLUDE)
 install(DIRECTORY scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/springbok)
 

@@ -31,7 +31,7 @@ target_link_libraries(springbok_cli PUBLIC springbok_core springbok_io springbok
   springbok_study springbok_master springbok_worker CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # view / render / plot run the scripts in viewer/, study its plot script in study/, report its script in
-# evolution/, of this source tree, or of the install this binary is part of (cli/source_tree.hpp)
+# run/, of this source tree, or of the install this binary is part of (cli/source_tree.hpp)
 file(RELATIVE_PATH SPRINGBOK_PREFIX_FROM_BIN /${CMAKE_INSTALL_BINDIR} /)
 set_source_files_properties(source_tree.cpp PROPERTIES
   COMPILE_DEFINITIONS "SPRINGBOK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";SPRINGBOK_PREFIX_FROM_BIN=\"${SPRINGBOK_PREFIX_FROM_BIN}\";SPRINGBOK_DATA_FROM_PREFIX=\"${CMAKE_INSTALL_DATADIR}/springbok\"")

@@ -71,7 +71,7 @@ int report(const ReportOptions& o) {
   const fs::path dir(o.out);
   const std::string video = o.video ? champion_video(champion_file(runs, records), dir) : "";
   std::vector<std::string> words{"/usr/bin/python3",
-                                 (source_tree() / "evolution" / "report_runs.py").string(),
+                                 (source_tree() / "run" / "report_runs.py").string(),
                                  "--out", dir.string()};
   if (!video.empty()) words.insert(words.end(), {"--video", video});
   words.insert(words.end(), runs.begin(), runs.end());

@@ -1,5 +1,5 @@
 // `springbok report RUN.h5... --out DIR`: PNG charts and an index.html of one
-// or more runs (evolution/report_runs.py draws them: best and mean fitness
+// or more runs (run/report_runs.py draws them: best and mean fitness
 // against evaluations, runs of one algorithm as mean +- standard error and
 // algorithms side by side, every evaluation as a dot, diversity per island,
 // migrations), and the champion's video when `render` works here.

@@ -1,5 +1,5 @@
 // Where the files the commands hand work to live (viewer/, study/,
-// evolution/*.py, launch/configs/, scenes/): PREFIX/share/springbok/ when this
+// run/*.py, launch/configs/, scenes/): PREFIX/share/springbok/ when this
 // binary is an installed PREFIX/bin/springbok (cmake --install), else the
 // source tree this binary was built from.
 #pragma once

@@ -10,7 +10,7 @@
 # simulate` keeps a frame every 10 ms, `springbok render` turns them into
 # OUT_DIR/NAME.gif (default docs/img/gallery/; 480 x 270 at 12 frames/s,
 # springs coloured by stiffness) and `springbok audit` writes
-# OUT_DIR/NAME.audit.csv; then evolution/gallery_page.py writes the page from
+# OUT_DIR/NAME.audit.csv; then run/gallery_page.py writes the page from
 # the scenes and the audits. SPRINGBOK (default build/springbok) comes from
 # the environment; rendering needs the viewer (viewer/install.sh).
 set -euo pipefail
@@ -34,5 +34,5 @@ for scene in "$champions"/*.toml; do
   [ "$status" -eq 0 ] || [ "$status" -eq 4 ] || { cat "$work/$name.audit" >&2; exit "$status"; }
   echo "gallery: $name: $(du -h "$out/$name.gif" | cut -f1) GIF; audit $(grep '^verdict' "$work/$name.audit")"
 done
-/usr/bin/python3 "$root/evolution/gallery_page.py" "$champions" "$out" --root "$root" >"$root/docs/GALLERY.md"
+/usr/bin/python3 "$root/run/gallery_page.py" "$champions" "$out" --root "$root" >"$root/docs/GALLERY.md"
 echo "gallery: wrote $root/docs/GALLERY.md"

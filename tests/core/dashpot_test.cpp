@@ -14,6 +14,7 @@
 #include "core/state.hpp"
 #include "core/step.hpp"
 #include "tests/core/integrators.hpp"
+#include "tests/core/extension_log.hpp"
 #include "tests/core/test_models.hpp"
 
 namespace springbok {
@@ -39,17 +40,10 @@ double analytic_extension(double c, double t) {
          (std::cos(omega_d * t) + 0.5 * gamma / omega_d * std::sin(omega_d * t));
 }
 
-class ExtensionLog final : public FrameObserver {
- public:
-  std::vector<double> t, extension;
-  void on_frame(const Model&, const State& s, const LedgerSample&) override {
-    t.push_back(s.t);
-    extension.push_back(std::hypot(s.x[1] - s.x[0], s.y[1] - s.y[0], s.z[1] - s.z[0]) - rest);
-  }
-};
+using testing::ExtensionLog;
 
 ExtensionLog extension_log(const ModelSpec& spec, RunOptions options = {}) {
-  ExtensionLog log;
+  ExtensionLog log(rest);
   options.observer = &log;
   options.frame_every = 1;
   const auto run = testing::simulate(spec, options);

@@ -8,6 +8,7 @@
 
 #include "core/step.hpp"
 #include "tests/core/measured.hpp"
+#include "tests/core/extension_log.hpp"
 #include "tests/core/test_models.hpp"
 
 namespace springbok {
@@ -17,22 +18,14 @@ constexpr double m1 = 0.1, m2 = 0.3, k = 100.0, rest = 0.1, stretch = 0.01;
 const double mu = m1 * m2 / (m1 + m2);
 const double omega = std::sqrt(k / mu);
 
-// Records the spring's extension L - L0 at every step.
-class ExtensionLog final : public FrameObserver {
- public:
-  std::vector<double> t, extension;
-  void on_frame(const Model&, const State& s, const LedgerSample&) override {
-    t.push_back(s.t);
-    extension.push_back(std::hypot(s.x[1] - s.x[0], s.y[1] - s.y[0], s.z[1] - s.z[0]) - rest);
-  }
-};
+using testing::ExtensionLog;
 
 ExtensionLog simulate_log(Integrator integrator, double dt, double duration) {
   ModelSpec spec = testing::two_masses(m1, m2, k, rest, stretch);
   spec.sim.integrator = integrator;
   spec.sim.dt = dt;
   spec.sim.duration = duration;
-  ExtensionLog log;
+  ExtensionLog log(rest);
   RunOptions options;
   options.observer = &log;
   options.frame_every = 1;

@@ -20,7 +20,7 @@ add_test(NAME reliability_catalogue
     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reliability)
 set_tests_properties(reliability_catalogue PROPERTIES LABELS docs TIMEOUT 900)
 
-# evolution/gallery_page.py, which writes docs/GALLERY.md, on hand-made champions
+# run/gallery_page.py, which writes docs/GALLERY.md, on hand-made champions
 add_test(NAME gallery_page
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gallery_page_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(gallery_page PROPERTIES LABELS docs TIMEOUT 60)

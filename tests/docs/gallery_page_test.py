@@ -1,4 +1,4 @@
-"""evolution/gallery_page.py on two hand-made champions: the audit table's
+"""run/gallery_page.py on two hand-made champions: the audit table's
 figures are the audit's distances in body lengths per second, a failed check
 fails the champion, and the materials are counted per spring.
 
@@ -57,7 +57,7 @@ class GalleryPage(unittest.TestCase):
         holds = dict.fromkeys(checks, "yes") | {"verlet": "no"}
         (out / "cube.audit.csv").write_text(audit(0.6, checks | {"verlet": -0.2}, holds))
         cls.page = subprocess.run(
-            ["/usr/bin/python3", str(SOURCE / "evolution" / "gallery_page.py"), str(champions), str(out),
+            ["/usr/bin/python3", str(SOURCE / "run" / "gallery_page.py"), str(champions), str(out),
              "--root", str(root)], check=True, capture_output=True, text=True).stdout
 
     @classmethod

@@ -17,7 +17,7 @@ share=$prefix/share/springbok
 for f in bin/springbok share/springbok/launch/slurm.sbatch share/springbok/launch/slurm_array.sbatch \
   share/springbok/launch/slurm_run.sh share/springbok/launch/configs/gait.toml share/springbok/viewer/launch.sh \
   share/springbok/viewer/package-lock.json share/springbok/study/plot_study.py \
-  share/springbok/evolution/report_runs.py share/springbok/evolution/plot_learning_curves.py \
+  share/springbok/run/report_runs.py share/springbok/run/plot_learning_curves.py \
   share/springbok/scenes/walking_cube.toml; do
   [ -f "$prefix/$f" ] || fail "$f was not installed"
 done

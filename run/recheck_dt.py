@@ -2,7 +2,7 @@
 """Re-simulates an evolved champion at a finer time step, damping per second held fixed.
 
     build/springbok evolve --config launch/configs/gait.toml ... --champion-scene champ.toml
-    /usr/bin/python3 evolution/recheck_dt.py champ.toml --factor 4 [--springbok build/springbok]
+    /usr/bin/python3 run/recheck_dt.py champ.toml --factor 4 [--springbok build/springbok]
 
 The scene's damping d is applied once per step, so `simulate --dt` alone
 would change the damping per second; at dt / n the scene gets d^(1/n) per

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Turns `springbok evolve --summary` JSONs into one learning-curve CSV.
 
-    /usr/bin/python3 evolution/learning_curves_csv.py curves/gait/*.json > docs/data/curves_gait.csv
-    /usr/bin/python3 evolution/learning_curves_csv.py --name ga_elitism4 curves/variant/ga-*.json > variant.csv
+    /usr/bin/python3 run/learning_curves_csv.py curves/gait/*.json > docs/data/curves_gait.csv
+    /usr/bin/python3 run/learning_curves_csv.py --name ga_elitism4 curves/variant/ga-*.json > variant.csv
 
 One row per run per generation where the best so far changed, and one for
 the run's last generation (the curve is a step function, so nothing is lost):

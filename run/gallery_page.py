@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Writes the gallery page (Markdown, to stdout) from champions and their audits.
 
-    /usr/bin/python3 evolution/gallery_page.py docs/data/gallery docs/img/gallery --root . > docs/GALLERY.md
+    /usr/bin/python3 run/gallery_page.py docs/data/gallery docs/img/gallery --root . > docs/GALLERY.md
 
 launch/gallery.sh makes what this reads: for each champion NAME, the scene
 CHAMPIONS/NAME.toml and CHAMPIONS/NAME.txt (a short title, a line on what the

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Charts and an index.html of one or more run files (`springbok evolve --out`).
 
-    /usr/bin/python3 evolution/report_runs.py --out DIR RUN.h5 [RUN.h5 ...] [--video champion.mp4]
+    /usr/bin/python3 run/report_runs.py --out DIR RUN.h5 [RUN.h5 ...] [--video champion.mp4]
 
 What `springbok report` runs (which checks the files first and renders the
 champion's video). Reads each run through its checkpoint's share of the

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Draws learning curves from a CSV of evolution/learning_curves_csv.py.
+"""Draws learning curves from a CSV of run/learning_curves_csv.py.
 
-    /usr/bin/python3 evolution/plot_learning_curves.py docs/data/curves_gait.csv [MORE.csv ...] \\
+    /usr/bin/python3 run/plot_learning_curves.py docs/data/curves_gait.csv [MORE.csv ...] \\
         --title "Gait" --out docs/img/curves_gait.png --line 1.03 "published GA" > table.md
 
 x: evaluations; y: best fitness so far in body lengths per second of measured
