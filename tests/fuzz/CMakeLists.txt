@@ -14,7 +14,7 @@ add_custom_target(springbok_fuzzers)
 
 springbok_add_fuzzer(scene_fuzzer SOURCES scene_fuzzer.cpp LIBS springbok_core springbok_proto)
 springbok_add_fuzzer(config_fuzzer SOURCES config_fuzzer.cpp LIBS springbok_evolution springbok_proto)
-springbok_add_fuzzer(message_fuzzer SOURCES message_fuzzer.cpp LIBS springbok_proto)
+springbok_add_fuzzer(message_fuzzer SOURCES message_fuzzer.cpp LIBS springbok_evolution springbok_proto)
 springbok_add_fuzzer(genome_fuzzer SOURCES genome_fuzzer.cpp LIBS springbok_evolution springbok_proto)
 springbok_add_fuzzer(run_file_fuzzer SOURCES run_file_fuzzer.cpp LIBS springbok_io springbok_proto HDF5::HDF5)
 springbok_add_fuzzer(run_history_fuzzer SOURCES run_history_fuzzer.cpp LIBS springbok_io HDF5::HDF5)

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "evolution/serialize.hpp"
 #include "fuzz_support.hpp"
 #include "proto/codec.hpp"
 #include "proto/messages.hpp"
