@@ -1,6 +1,5 @@
 #include "cli/audit_command.hpp"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -37,11 +36,7 @@ int run_audit_command(const AuditOptions& o) {
   ModelSpec robot;
   study::AuditConfig config = o.config;
   try {
-    std::ifstream in(o.scene, std::ios::binary);
-    if (!in) throw SceneError(o.scene + ": cannot open the scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    robot = parse_scene(text.str(), o.scene).spec;
+    robot = load_scene_file(o.scene).spec;
     // a champion scene holds the settle and the measured phase in one run,
     // with breathing ramped in over the settle
     config.settle = o.settle ? *o.settle : robot.sim.breathing_ramp;

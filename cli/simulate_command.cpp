@@ -1,9 +1,7 @@
 #include "cli/simulate_command.hpp"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
@@ -30,38 +28,12 @@ namespace springbok {
 
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // the time step is resolved after the overrides: --dt and --integrator change the check
 Scene load_scene(const SimulateOptions& o) {
   const SceneOptions deferred{.resolve_time_step = false, .memory_available = memory_available()};
   if (o.scene_path.empty())
     return parse_scene(builtin::walking_cube_text, builtin::walking_cube_source, deferred);
-  return parse_scene(read_file(o.scene_path), o.scene_path, deferred);
-}
-
-void apply_overrides(const SimulateOptions& o, Scene& scene) {
-  ModelSpec& spec = scene.spec;
-  if (o.dt) {
-    if (!(*o.dt > 0.0)) throw SceneError("--dt: must be > 0");
-    spec.sim.dt = *o.dt;
-    scene.time_step.automatic = false;
-    scene.time_step.dt_origin = "--dt";
-  }
-  if (o.allow_unstable_dt) scene.time_step.allow_unstable = true;
-  if (o.duration) spec.sim.duration = *o.duration;
-  if (!o.integrator.empty()) {
-    auto integrator = integrator_from_name(o.integrator);
-    if (!integrator)
-      throw SceneError("--integrator: unknown integrator '" + o.integrator + "' (" + names_in(kIntegratorNames) + ")");
-    spec.sim.integrator = *integrator;
-  }
+  return load_scene_file(o.scene_path, deferred);
 }
 
 }  // namespace
@@ -72,7 +44,8 @@ int run_simulate(const SimulateOptions& o) {
   try {
     apply_simd_option(o.simd);
     scene = load_scene(o);
-    apply_overrides(o, scene);
+    apply_overrides(scene, {.dt = o.dt, .duration = o.duration, .integrator = o.integrator,
+                            .allow_unstable_dt = o.allow_unstable_dt}, "--");
     resolve_time_step(scene);
     for (const std::string& warning : scene.warnings) std::cerr << "springbok simulate: warning: " << warning << "\n";
     check_output_path({"--out", o.out, kTrajectoryFormat});

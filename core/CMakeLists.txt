@@ -24,6 +24,7 @@ add_library(springbok_core
   batch.cpp
   strict_toml.cpp
   scene.cpp
+  file_text.cpp
   scene_time_step.cpp
   scene_writer.cpp
   build_info.cpp

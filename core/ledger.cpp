@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/lane_kernel.hpp"
 #include "core/lane_view.hpp"
@@ -69,8 +70,9 @@ void RunLedger::before_step(const State& st, StepScratch& s) {
 }
 
 std::string RunLedger::after_step(const State&, const StepScratch& s) {
-  std::string cause;
-  // the state the step started from, unless a frame closed it already
+  // why the state the step started from is a divergence: found now, or when a
+  // frame closed it (a run's end does not depend on its frames)
+  std::string cause = std::exchange(frame_cause_, {});
   if (start_.t > last_.t) {
     if (!start_.springs_measured) {
       // a model without springs has no spring terms, and no pass measures them
@@ -88,7 +90,7 @@ std::string RunLedger::after_step(const State&, const StepScratch& s) {
 }
 
 const LedgerSample& RunLedger::sample_now(const State& st, StepScratch& s) {
-  if (st.t > last_.t) close(sums_of(st, s));
+  if (st.t > last_.t) frame_cause_ = close(sums_of(st, s));
   return last_;
 }
 

@@ -59,6 +59,7 @@ class RunLedger {
   double p0_[3] = {0.0, 0.0, 0.0};
   double momentum_scale_ = 0.0, momentum_deviation_ = 0.0;
   Pending start_;          // the state the current step started from
+  std::string frame_cause_;  // a divergence found closing a frame's state, for the next after_step
   LedgerSample last_;      // the last closed sample
 };
 

@@ -16,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/file_text.hpp"
 #include "core/primitives.hpp"
 #include "core/strict_toml.hpp"
 
@@ -452,6 +453,13 @@ Scene parse_scene(std::string_view text, std::string_view source, const SceneOpt
   if (auto problem = validate(spec); !problem.empty()) throw SceneError(err.source() + ": " + problem);
   if (options.resolve_time_step) resolve_time_step(scene);
   return scene;
+}
+
+Scene load_scene_file(const std::string& path, const SceneOptions& options) {
+  const FileText file = read_file_text(path);
+  if (file.error)
+    throw SceneFileError(path + ": cannot open the scene file (" + open_problem(file.error) + ")", file.error);
+  return parse_scene(file.text, path, options);
 }
 
 }  // namespace springbok

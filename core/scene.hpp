@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/file_text.hpp"
 #include "core/model_spec.hpp"
 
 namespace springbok {
@@ -15,6 +16,13 @@ namespace springbok {
 class SceneError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// A scene file that cannot be read at all (missing, a folder, no permission):
+// "path: cannot open the scene file (reason)".
+class SceneFileError : public SceneError, public UnopenedFile {
+ public:
+  SceneFileError(const std::string& message, int error_number) : SceneError(message), UnopenedFile(error_number) {}
 };
 
 // How a scene chose its time step and damping, kept apart from the spec so that
@@ -54,6 +62,23 @@ struct SceneOptions {
 // mass, a zero-length spring, m <= 0, dt <= 0, and every other invalid value;
 // and (unless deferred) a dt above the integrator's stability limit.
 Scene parse_scene(std::string_view text, std::string_view source, const SceneOptions& options = {});
+
+// Reads and parses the scene file at `path`; throws SceneFileError when it
+// cannot be read, SceneError as parse_scene does.
+Scene load_scene_file(const std::string& path, const SceneOptions& options = {});
+
+// What a caller changes of a scene before its time step is resolved:
+// `springbok simulate`'s --dt, --duration, --integrator and
+// --allow-unstable-dt, and the same keywords of the Python module's simulate().
+struct SceneOverrides {
+  std::optional<double> dt, duration;  // [s]
+  std::string integrator;              // empty: the scene's
+  bool allow_unstable_dt = false;
+};
+
+// Applies them to the scene; a message names the override as `prefix` + its
+// name ("--dt" on the command line, "dt" in Python). Throws SceneError.
+void apply_overrides(Scene& scene, const SceneOverrides& overrides, std::string_view prefix);
 
 // Applies scene.time_step to scene.spec: dt = "auto" becomes dt_fraction times
 // the stability limit, an explicit dt above the limit is refused (SceneError

@@ -23,6 +23,28 @@ std::string seconds(double v) {
 
 }  // namespace
 
+void apply_overrides(Scene& scene, const SceneOverrides& o, std::string_view prefix) {
+  const std::string at(prefix);
+  ModelSpec& spec = scene.spec;
+  if (o.dt) {
+    if (!(*o.dt > 0.0)) throw SceneError(at + "dt: must be > 0");
+    spec.sim.dt = *o.dt;
+    scene.time_step.automatic = false;
+    scene.time_step.dt_origin = at + "dt";
+  }
+  if (o.allow_unstable_dt) scene.time_step.allow_unstable = true;
+  if (o.duration) {
+    if (!(*o.duration >= 0.0)) throw SceneError(at + "duration: must be >= 0");
+    spec.sim.duration = *o.duration;
+  }
+  if (!o.integrator.empty()) {
+    const auto integrator = integrator_from_name(o.integrator);
+    if (!integrator)
+      throw SceneError(at + "integrator: unknown integrator '" + o.integrator + "' (" + names_in(kIntegratorNames) + ")");
+    spec.sim.integrator = *integrator;
+  }
+}
+
 void resolve_time_step(Scene& scene) {
   ModelSpec& spec = scene.spec;
   TimeStepRule& rule = scene.time_step;

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/damping.hpp"
+#include "core/file_text.hpp"
 #include "core/scene.hpp"
 #include "core/strict_toml.hpp"
 #include "evolution/toml_reader.hpp"
@@ -16,11 +15,9 @@ namespace {
 
 std::string read_text(const std::filesystem::path& path, const Errors& err, Position at,
                       std::string_view key) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) err.fail(at, key, "cannot open " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  FileText file = read_file_text(path);
+  if (file.error) err.fail(at, key, "cannot open " + path.string() + " (" + open_problem(file.error) + ")");
+  return std::move(file.text);
 }
 
 constexpr std::string_view kTables[] = {"meta",       "run",    "workers", "algorithm", "migration",
@@ -279,9 +276,11 @@ EvolutionConfig parse_config(std::string_view text, std::string_view source, con
 }
 
 EvolutionConfig load_config(const std::filesystem::path& path) {
-  const ErrorsAs<ConfigError> err(path.string());
-  const std::string text = read_text(path, err, kStartOfFile, "");
-  return parse_config(text, path.string(), path.parent_path());
+  const FileText file = read_file_text(path);
+  if (file.error)
+    throw ConfigFileError(path.string() + ": cannot open the config file (" + open_problem(file.error) + ")",
+                          file.error);
+  return parse_config(file.text, path.string(), path.parent_path());
 }
 
 }  // namespace springbok

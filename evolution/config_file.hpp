@@ -6,8 +6,10 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
+#include "core/file_text.hpp"
 #include "evolution/config.hpp"
 
 namespace springbok {
@@ -15,6 +17,12 @@ namespace springbok {
 class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// A config file that cannot be read at all: "path: cannot open the config file (reason)".
+class ConfigFileError : public ConfigError, public UnopenedFile {
+ public:
+  ConfigFileError(const std::string& message, int error_number) : ConfigError(message), UnopenedFile(error_number) {}
 };
 
 // Parses a config; a body.scene path is read relative to base_dir. Starts

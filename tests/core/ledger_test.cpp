@@ -85,6 +85,30 @@ TEST_P(Ledger, SameBitsOnEveryTargetThreadCountAndWithFrames) {
   expect_same_ledger_everywhere(lattice(GetParam()));
 }
 
+// A run the ledger ends (energy made by too large a dt) ends at the same step
+// for the same reason whether a frame sampled the state that gave it away or not.
+TEST(Ledger, ItsVerdictDoesNotDependOnTheFrames) {
+  ModelSpec spec = testing::notes_cube(0.05, 2.0, 5e-3);
+  spec.sim.damping = 1.0;
+  const Model model = build_model(spec);
+  RunResult reference;
+  for (const std::uint64_t every : {0, 1, 2, 7}) {
+    SCOPED_TRACE("frames every " + std::to_string(every));
+    State state = initial_state(spec);
+    Frames frames;
+    RunOptions o;
+    o.observer = every > 0 ? &frames : nullptr;
+    o.frame_every = every;
+    const RunResult r = run(model, state, o);
+    ASSERT_EQ(r.status, RunStatus::diverged);
+    ASSERT_NE(r.cause.find("the integrator made"), std::string::npos) << r.cause;
+    if (every == 0) reference = r;
+    EXPECT_EQ(r.cause, reference.cause);
+    EXPECT_EQ(r.steps, reference.steps);
+    EXPECT_EQ(bits(r.energy.max_created), bits(reference.energy.max_created));
+  }
+}
+
 // The lattice in free flight: nothing dissipates and momentum is conserved.
 ModelSpec free_lattice(Integrator integrator) {
   ModelSpec spec = lattice(integrator);
