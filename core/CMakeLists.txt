@@ -19,6 +19,7 @@ add_library(springbok_core
   step_team.cpp
   energy.cpp
   simulation.cpp
+  stepper.cpp
   lane_group.cpp
   lane_schedule.cpp
   batch.cpp

@@ -106,6 +106,7 @@ std::string RunLedger::close(const Pending& state) {
   next.terms = {m.kinetic, m.gravity, springs.energy, m.ground};
   next.dissipated = stepped_ + dragged_ + dashpotted_;
   next.actuation = last_.actuation + half_dt * (actuation_power_ + springs.power);
+  if (pending_work_ != 0.0) next.actuation += pending_work_, pending_work_ = 0.0;  // no work: the same bits
   drag_power_ = m.drag_power;
   actuation_power_ = springs.power;
   dashpot_power_ = springs.dashpot_power;

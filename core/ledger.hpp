@@ -32,6 +32,10 @@ class RunLedger {
   std::string after_step(const State& state, const StepScratch& scratch);
   // The current state's sample, complete (for a frame or the end of the run).
   const LedgerSample& sample_now(const State& state, StepScratch& scratch);
+  // Work done on the springs between two steps by changing their rest lengths
+  // or breathing (core/stepper.hpp): their energy's jump at the current state,
+  // counted as actuation from the next sample on [J].
+  void add_work(double joules) { pending_work_ += joules; }
 
   EnergyReport report() const;
   // RunResult::momentum_drift: NaN where momentum is not conserved.
@@ -53,6 +57,7 @@ class RunLedger {
   const RunOptions& options_;
   double e0_ = 0.0, e_scale_ = 0.0, max_drift_ = 0.0, max_created_ = 0.0;
   double drag_power_ = 0.0, actuation_power_ = 0.0, dashpot_power_ = 0.0;  // of the last closed sample [W]
+  double pending_work_ = 0.0;  // add_work's since the last closed sample [J]
   double stepped_ = 0.0;   // removed by friction and damping in the steps so far [J]
   double dragged_ = 0.0;   // removed by drag up to the last closed sample [J]
   double dashpotted_ = 0.0;  // removed by the springs' dashpots up to the last closed sample [J]

@@ -25,6 +25,24 @@ bool finite3(const Vec3& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
+// What is wrong with a spring's own values (not its ends), if anything.
+std::string parameter_problem(const SpringSpec& sp) {
+  if (!(sp.k >= 0.0) || !std::isfinite(sp.k)) return "k must be >= 0";
+  if (!(sp.rest > 0.0) || !std::isfinite(sp.rest)) return "rest length must be > 0";
+  if (!std::isfinite(sp.amplitude) || std::abs(sp.amplitude) >= 1.0)
+    return "breathing amplitude b must satisfy |b| < 1";
+  if (!std::isfinite(sp.phase)) return "phase c must be finite";
+  if (!(sp.dashpot >= 0.0) || !std::isfinite(sp.dashpot)) return "dashpot c must be >= 0";
+  return {};
+}
+
+// The spring physics the kernels specialise on (Features), as the springs have it.
+void set_spring_features(Features& f, const std::vector<SpringSpec>& springs) {
+  f.breathing = std::any_of(springs.begin(), springs.end(), [](const SpringSpec& s) { return s.amplitude != 0.0; });
+  f.cables = std::any_of(springs.begin(), springs.end(), [](const SpringSpec& s) { return s.cable; });
+  f.dashpots = std::any_of(springs.begin(), springs.end(), [](const SpringSpec& s) { return s.dashpot != 0.0; });
+}
+
 }  // namespace
 
 std::string step_count_problem(double duration, double dt) {
@@ -76,14 +94,9 @@ std::string validate(const ModelSpec& spec) {
       return who + ": ends [" + std::to_string(sp.a) + ", " + std::to_string(sp.b) +
              "] name a missing mass (there are " + std::to_string(n) + ")";
     if (sp.a == sp.b) return who + ": both ends are mass " + std::to_string(sp.a);
-    if (!(sp.k >= 0.0) || !std::isfinite(sp.k)) return who + ": k must be >= 0";
-    if (!(sp.rest > 0.0) || !std::isfinite(sp.rest)) return who + ": rest length must be > 0";
+    if (const std::string problem = parameter_problem(sp); !problem.empty()) return who + ": " + problem;
     if (distance(spec.masses[sp.a].position, spec.masses[sp.b].position) == 0.0)
       return who + ": zero length (its ends coincide)";
-    if (!std::isfinite(sp.amplitude) || std::abs(sp.amplitude) >= 1.0)
-      return who + ": breathing amplitude b must satisfy |b| < 1";
-    if (!std::isfinite(sp.phase)) return who + ": phase c must be finite";
-    if (!(sp.dashpot >= 0.0) || !std::isfinite(sp.dashpot)) return who + ": dashpot c must be >= 0";
   }
   return {};
 }
@@ -133,16 +146,12 @@ Model build_model(const ModelSpec& spec) {
   m.spring_a.resize(ns);
   m.spring_b.resize(ns);
   for_each_parameter([&](std::vector<double>& values) { values.resize(ns); }, m.spring);
-  bool breathing = false, cables = false, dashpots = false;
   for (std::size_t s = 0; s < ns; ++s) {
     const auto& sp = spec.springs[s];
     m.spring_a[s] = sp.a;
     m.spring_b[s] = sp.b;
     for_each_parameter([&](std::vector<double>& values, double value) { values[s] = value; }, m.spring,
                        kernel_parameters(sp));
-    breathing = breathing || sp.amplitude != 0.0;
-    cables = cables || sp.cable;
-    dashpots = dashpots || sp.dashpot != 0.0;
   }
 
   // CSR: count, prefix-sum, then fill each mass's "as a" part before its "as b"
@@ -186,15 +195,36 @@ Model build_model(const ModelSpec& spec) {
   f.friction = f.ground && (spec.ground.mu_s > 0.0 || spec.ground.mu_k > 0.0);
   f.drag = spec.sim.drag > 0.0;
   f.damping = spec.sim.damping != 1.0;
-  f.breathing = breathing;
-  f.cables = cables;
-  f.dashpots = dashpots;
+  set_spring_features(f, spec.springs);
   const bool anchored = std::any_of(spec.masses.begin(), spec.masses.end(), [](const MassSpec& ms) {
     return ms.fixed || ms.locked_axes[0] || ms.locked_axes[1] || ms.locked_axes[2];
   });
   f.conserves_momentum = !f.ground && !f.drag && !f.damping && !anchored &&
                          spec.sim.gravity == Vec3{0.0, 0.0, 0.0};
   return m;
+}
+
+void set_springs(Model& m, const std::vector<SpringSpec>& springs, std::span<const std::size_t> changed) {
+  if (springs.size() != m.n_springs)
+    throw std::invalid_argument("springs: " + std::to_string(springs.size()) + " given, the model has " +
+                                std::to_string(m.n_springs));
+  // every change is checked before any is made: a refused call leaves the model as it was
+  for (const std::size_t s : changed) {
+    const std::string who = "spring " + std::to_string(s);
+    if (s >= m.n_springs)
+      throw std::invalid_argument(who + ": no such spring (there are " + std::to_string(m.n_springs) + ")");
+    if (springs[s].a != m.spring_a[s] || springs[s].b != m.spring_b[s])
+      throw std::invalid_argument(who + ": its ends cannot change (the model is compiled for them)");
+    if (const std::string problem = parameter_problem(springs[s]); !problem.empty())
+      throw std::invalid_argument(who + ": " + problem);
+  }
+  for (const std::size_t s : changed) {
+    const std::size_t p = static_cast<std::size_t>(m.spring_slot[s]);
+    for_each_parameter([&](std::vector<double>& by_spring, std::vector<double>& by_slot, double value) {
+      by_spring[s] = by_slot[p] = value;
+    }, m.spring, m.slot, kernel_parameters(springs[s]));
+  }
+  set_spring_features(m.features, springs);
 }
 
 bool same_topology(const Model& a, const Model& b) {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -100,5 +101,13 @@ bool same_topology(const Model& a, const Model& b);
 
 // Compiles a validated spec; throws std::invalid_argument naming the problem otherwise.
 Model build_model(const ModelSpec& spec);
+
+// Gives the springs `changed` the parameters of springs[s] (k, rest, breathing,
+// cable, dashpot; not their ends), in spring and in slot order, and the model
+// the spring features (breathing, cables, dashpots) all of `springs`, the
+// model's every spring, have: what build_model would make of them. Between
+// steps only (a step reads both each time). Throws std::invalid_argument
+// naming the spring before changing anything.
+void set_springs(Model& model, const std::vector<SpringSpec>& springs, std::span<const std::size_t> changed);
 
 }  // namespace springbok

@@ -4,18 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <omp.h>
-#include <optional>
 #include <sstream>
+#include <utility>
 
-#include "core/lane_kernel.hpp"
-#include "core/lane_view.hpp"
 #include "core/ledger.hpp"
 #include "core/model.hpp"
 #include "core/scratch.hpp"
 #include "core/state.hpp"
-#include "core/step.hpp"
-#include "core/thread_choice.hpp"
+#include "core/stepper.hpp"
 
 namespace springbok {
 
@@ -90,55 +86,20 @@ std::string_view run_status_name(RunStatus status) {
 
 RunResult run(const Model& m, State& st, const RunOptions& o) {
   RunResult r;
-  const LaneView view = lanes_of(m);
-  const LaneKernels& kernels = lane_kernels(o.simd ? *o.simd : default_simd_target());
-  StepScratch scratch = make_scratch(view, kernels, {.ledger = o.track_energy});
-  // a large model's threads: as many as asked, or by default whichever of one
-  // and all is stepping faster (core/thread_choice.hpp); a small model's: one
-  const bool large = m.n_springs >= o.parallel_min_springs, adaptive = large && o.threads <= 0;
-  ThreadChoice choice(adaptive ? omp_get_max_threads() : 1);
-  const int fixed_threads = large && o.threads > 0 ? o.threads : 1;
-  std::uint64_t steps_on_more = 0;  // steps on more than one thread
-  r.simd = kernels.target;
-
+  r.com_start = center_of_mass(m, st);
+  StepLoop loop(m, st, o);
+  r.simd = loop.simd();
   const auto wall_start = std::chrono::steady_clock::now();
   const std::uint64_t total_steps = run_steps(m);
-  const RunBounds bounds = run_bounds(m, st, o);
-  set_bounds(scratch, 0, bounds);
-  r.com_start = center_of_mass(m, st);
+  if (o.observer) o.observer->on_frame(m, st, loop.sample());
 
-  std::optional<RunLedger> ledger;
-  if (o.track_energy) ledger.emplace(m, st, o, scratch);
-  const LedgerSample no_ledger;
-  const auto sample = [&]() -> const LedgerSample& {
-    return ledger ? ledger->sample_now(st, scratch) : no_ledger;
-  };
-  if (o.observer) o.observer->on_frame(m, st, sample());
-
-  std::uint64_t steps = 0;
-  auto step_start = std::chrono::steady_clock::now();
   for (std::uint64_t k = 1; k <= total_steps; ++k) {
-    if (ledger) ledger->before_step(st, scratch);
-    scratch.threads = adaptive ? choice.threads() : fixed_threads;
-    r.force_evaluations += step(view, st, scratch, o.track_energy);
-    ++steps;
-    if (scratch.threads > 1) ++steps_on_more;
-    if (adaptive) {
-      const auto now = std::chrono::steady_clock::now();
-      choice.stepped(std::chrono::duration<double>(now - step_start).count());
-      step_start = now;
-    }
-
-    // a step that checked its own bounds is only looked at closely when it failed
-    std::string cause;
-    if (!scratch.checked || scratch.insane_lanes != 0) cause = check_bounds(m, st, bounds);
-    if (ledger && cause.empty()) cause = ledger->after_step(st, scratch);
-    if (!cause.empty()) {
+    if (std::string cause = loop.step(); !cause.empty()) {
       r.status = RunStatus::diverged;
-      r.cause = cause;
+      r.cause = std::move(cause);
       break;
     }
-    if (o.observer && o.frame_every > 0 && k % o.frame_every == 0) o.observer->on_frame(m, st, sample());
+    if (o.observer && o.frame_every > 0 && k % o.frame_every == 0) o.observer->on_frame(m, st, loop.sample());
     if (o.progress && k % kProgressSteps == 0) o.progress(st.t);
     if (o.stop && o.stop->load(std::memory_order_relaxed) && k < total_steps) {
       r.status = RunStatus::interrupted;
@@ -149,13 +110,14 @@ RunResult run(const Model& m, State& st, const RunOptions& o) {
     }
   }
 
-  r.threads = !adaptive ? fixed_threads : 2 * steps_on_more > steps ? omp_get_max_threads() : 1;
-  if (ledger) {
-    ledger->sample_now(st, scratch);
+  r.threads = loop.threads();
+  r.force_evaluations = loop.force_evaluations();
+  if (const RunLedger* ledger = loop.ledger()) {
+    loop.sample();
     r.energy = ledger->report();
     r.momentum_drift = ledger->momentum_drift();
   }
-  finish_result(m, st, steps,
+  finish_result(m, st, loop.steps(),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(), r);
   return r;
 }

@@ -15,3 +15,4 @@ springbok_add_test(lane_group_test SOURCES lane_group_test.cpp LIBS springbok_co
 springbok_add_test(pinned_hash_test SOURCES pinned_hash_test.cpp LIBS springbok_core)
 springbok_add_test(ledger_test SOURCES ledger_test.cpp LIBS springbok_core)
 springbok_add_test(threads_test SOURCES threads_test.cpp LIBS springbok_core)
+springbok_add_test(stepper_test SOURCES stepper_test.cpp LIBS springbok_core)
