@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <utility>
 
@@ -16,6 +17,12 @@ Fitness Fitness::invalid(std::string cause) {
   Fitness f;
   f.cause = std::move(cause);
   return f;
+}
+
+std::string fitness_text(const Fitness& f, const char* unit) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.4f %s", f.value, unit);
+  return f.valid ? buffer : "invalid";
 }
 
 double body_length(const ModelSpec& spec) {

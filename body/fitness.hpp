@@ -57,6 +57,9 @@ struct Fitness {
   static Fitness invalid(std::string cause);
 };
 
+// "1.2345 m" (four decimals, the unit), or "invalid": how logs and summaries print one.
+std::string fitness_text(const Fitness& f, const char* unit);
+
 // What one evaluation cost: time steps over both phases and the wall time of
 // its runs (not part of the fitness: timings differ from run to run).
 struct EvaluationCost {

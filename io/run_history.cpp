@@ -27,6 +27,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <thread>
@@ -49,7 +50,6 @@ using namespace h5;
 
 constexpr const char* kFormat = kRunHistoryFormat;
 constexpr std::int32_t kFormatVersion = 1;
-constexpr IndividualId kNoParent = std::numeric_limits<IndividualId>::max();
 
 struct TableSpec {
   const char* name;
@@ -152,13 +152,17 @@ Hid open_history(const std::string& path, unsigned flags, bool reading = true) {
   // append and a reader of it (`springbok inspect`) meet so, each holding the
   // file for the moment it reads or appends. Each waits the other out
   // (before, an inspect could end the run it read); a holder that keeps it
-  // open (a Python session) is still an error, after kWaitSteps.
+  // open (a Python session) is still an error, after kWaitSteps. A failed
+  // flock says so itself (EWOULDBLOCK): a holder that let go between it and
+  // the probe would otherwise pass for a file that cannot be opened at all.
   constexpr int kWaitSteps = 3000;   // of 10 ms
+  const std::string lock_failed = std::strerror(EWOULDBLOCK);
   for (int step = 0;; ++step) {
     Hid file(H5Fopen(path.c_str(), flags, H5P_DEFAULT), H5Fclose);
     if (file.get() >= 0) return file;
     const std::string reason = hdf5_reason();
-    if (step == kWaitSteps || !held_the_other_way(path, flags))
+    const bool locked = reason.find(lock_failed) != std::string::npos || held_the_other_way(path, flags);
+    if (step == kWaitSteps || !locked)
       throw RunFileError("run history " + path + ": cannot be opened (" + reason + ")");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -419,16 +423,33 @@ void read_migrations(hid_t file, hsize_t M, std::vector<GenerationReport>& repor
   }
 }
 
-// The bytes [offset, offset + size) of the byte table `name` of `g`, which
-// holds `bytes` bytes for the checkpoint: refused when they lie past them, so
-// that a damaged size is not allocated.
-std::vector<std::uint8_t> read_text(hid_t g, const char* name, std::uint64_t offset, std::uint32_t size,
-                                    std::uint64_t bytes, const char* what, IndividualId id, const std::string& path) {
+// Refuses a text [offset, offset + size) lying past the `bytes` bytes of the
+// byte table `name` the checkpoint goes with, so that a damaged size is not
+// allocated or read.
+void check_text_span(const char* name, std::uint64_t offset, std::uint32_t size, std::uint64_t bytes,
+                     const char* what, IndividualId id, const std::string& path) {
   if (size > bytes || offset > bytes - size)
     throw RunFileError("run history " + path + ": the " + what + " of " + id_name(id) + " (" + std::to_string(size) +
                        " bytes at " + std::to_string(offset) + ") lies past the " + std::to_string(bytes) +
                        " bytes of " + name + " the checkpoint goes with");
+}
+
+// The bytes [offset, offset + size) of the byte table `name` of `g`.
+std::vector<std::uint8_t> read_text(hid_t g, const char* name, std::uint64_t offset, std::uint32_t size,
+                                    std::uint64_t bytes, const char* what, IndividualId id, const std::string& path) {
+  check_text_span(name, offset, size, bytes, what, id, path);
   return read_rows<std::uint8_t>(g, name, offset, size, 0, path);
+}
+
+Genome decode_genome(std::string_view bytes, IndividualId id, const std::string& path) {
+  Genome genome;
+  try {
+    proto::read_portable_bytes(bytes, genome);
+  } catch (const std::exception& error) {
+    throw RunFileError("run history " + path + ": the genome of " + id_name(id) + " does not decode (" +
+                       error.what() + ")");
+  }
+  return genome;
 }
 
 // The evaluation in row `row` of the evaluations group `g`, its genome decoded.
@@ -452,13 +473,47 @@ EvaluationRecord read_evaluation(hid_t g, hsize_t row, const HistoryLength& leng
   e.cost.steps = value("steps", std::uint64_t{});
   const auto bytes = read_text(g, "genomes", value("genome_offset", std::uint64_t{}),
                                value("genome_size", std::uint32_t{}), length.genome_bytes, "genome", ind.id, path);
-  try {
-    proto::read_portable_bytes(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), ind.genome);
-  } catch (const std::exception& error) {
-    throw RunFileError("run history " + path + ": the genome of " + id_name(ind.id) + " does not decode (" +
-                       error.what() + ")");
-  }
+  ind.genome = decode_genome(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), ind.id, path);
   return e;
+}
+
+// Every text of the byte table `name` (`bytes` long) that the offset and size
+// columns `offsets` and `sizes` of the first `rows` rows index.
+std::vector<std::string> read_texts(hid_t g, const char* name, const char* offsets, const char* sizes, hsize_t rows,
+                                    std::uint64_t bytes, const char* what, const std::vector<IndividualId>& id,
+                                    const std::string& path) {
+  const auto offset = read_rows<std::uint64_t>(g, offsets, 0, rows, 0, path);
+  const auto size = read_rows<std::uint32_t>(g, sizes, 0, rows, 0, path);
+  for (hsize_t r = 0; r < rows; ++r) check_text_span(name, offset[r], size[r], bytes, what, id[r], path);
+  const auto all = read_rows<std::uint8_t>(g, name, 0, bytes, 0, path);
+  std::vector<std::string> texts(rows);
+  for (hsize_t r = 0; r < rows; ++r)
+    texts[r].assign(reinterpret_cast<const char*>(all.data()) + offset[r], size[r]);
+  return texts;
+}
+
+EvaluationColumns read_evaluation_columns(hid_t g, const HistoryLength& length, const std::string& path) {
+  const hsize_t E = length.evaluations;
+  const auto column = [&]<class T>(const char* name, T, hsize_t columns = 0) {
+    return read_rows<T>(g, name, 0, E, columns, path);
+  };
+  EvaluationColumns c;
+  c.id = column("id", std::uint64_t{});
+  c.parents = column("parents", std::uint64_t{}, 2);
+  c.generation = column("generation", std::uint32_t{}), c.island = column("island", std::uint32_t{});
+  c.age = column("age", std::uint32_t{});
+  c.valid = column("valid", std::uint8_t{});
+  c.fitness = column("fitness", 0.0), c.distance = column("distance", 0.0);
+  c.body_length = column("body_length", 0.0);
+  c.worker = column("worker", std::uint32_t{});
+  c.thread_s = column("thread_s", 0.0);
+  c.steps = column("steps", std::uint64_t{});
+  c.cause = read_texts(g, "causes", "cause_offset", "cause_size", E, length.cause_bytes, "cause", c.id, path);
+  const std::vector<std::string> genomes =
+      read_texts(g, "genomes", "genome_offset", "genome_size", E, length.genome_bytes, "genome", c.id, path);
+  c.genome.reserve(E);
+  for (hsize_t r = 0; r < E; ++r) c.genome.push_back(decode_genome(genomes[r], c.id[r], path));
+  return c;
 }
 
 }  // namespace
@@ -489,6 +544,13 @@ std::optional<EvaluationRecord> find_evaluation(const std::string& path, std::ui
     const auto found = std::find(ids.begin(), ids.end(), id);
     if (found == ids.end()) return std::nullopt;
     return read_evaluation(g.get(), static_cast<hsize_t>(found - ids.begin()), length, path);
+  });
+}
+
+EvaluationColumns read_evaluations(const std::string& path, std::uint64_t run_id, const HistoryLength& length) {
+  return read_checked(path, run_id, length, [&](hid_t file) {
+    Hid g = checked(H5Gopen2(file, "evaluations", H5P_DEFAULT), H5Gclose, path, "has no group evaluations");
+    return read_evaluation_columns(g.get(), length, path);
   });
 }
 

@@ -69,6 +69,29 @@ std::vector<GenerationReport> read_history(const std::string& path, std::uint64_
 // so); NaN when the history does not say. Throws RunFileError.
 double last_record_s(const std::string& path, std::uint64_t run_id, const HistoryLength& length);
 
+// The evaluations table column by column, row i of every column being
+// evaluation i (in the order recorded: generation by generation, each in id
+// order), its genomes decoded.
+inline constexpr IndividualId kNoParent = ~IndividualId{0};   // a parents entry naming none
+struct EvaluationColumns {
+  std::vector<IndividualId> id;
+  std::vector<IndividualId> parents;                 // (rows x 2): kNoParent where none
+  std::vector<std::uint32_t> generation, island, age;
+  std::vector<std::uint8_t> valid;                   // 1: valid; 0: invalid, `cause` says why
+  std::vector<double> fitness;                       // -inf when invalid [m or body lengths]
+  std::vector<double> distance, body_length;         // [m]
+  std::vector<std::uint32_t> worker;                 // the rank that simulated it; 0: the master's process
+  std::vector<double> thread_s;                      // thread-seconds it cost [s]
+  std::vector<std::uint64_t> steps;                  // time steps, both phases, perturbed copies included
+  std::vector<std::string> cause;                    // "" when valid
+  std::vector<Genome> genome;
+  std::size_t size() const { return id.size(); }
+};
+
+// The first `length.evaluations` rows of the evaluations table, a column
+// (not a row) per read. Throws RunFileError.
+EvaluationColumns read_evaluations(const std::string& path, std::uint64_t run_id, const HistoryLength& length);
+
 // The evaluation of individual `id` among the first `length.evaluations`;
 // nullopt when it is not there. Throws RunFileError.
 std::optional<EvaluationRecord> find_evaluation(const std::string& path, std::uint64_t run_id,

@@ -7,12 +7,6 @@
 
 namespace springbok {
 
-std::string fitness_text(const Fitness& f, const char* unit) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4f %s", f.value, unit);
-  return f.valid ? buffer : "invalid";
-}
-
 std::string duration_text(double seconds) {
   const long s = std::lround(seconds);
   char buffer[32];

@@ -27,7 +27,6 @@ class ProgressLog final : public GenerationObserver {
   std::uint32_t stepped_ = 0;
 };
 
-std::string fitness_text(const Fitness& f, const char* unit);
 std::string duration_text(double seconds);   // h:mm:ss
 
 }  // namespace springbok

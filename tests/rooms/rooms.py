@@ -21,6 +21,7 @@ NEVER_LINKED = {
     "springbok_worker": {"springbok_evolution", "springbok_master", "springbok_run"},   # a worker decodes and scores
     "springbok_proto": {"springbok_evolution", "springbok_master", "springbok_run"},    # plain wire types
     "springbok_body": {"springbok_evolution"},                                          # the GA uses bodies, not the reverse
+    "springbok_run_files": {"springbok_master", "springbok_worker", "springbok_mpi"},   # reads runs, never runs one
 }
 # rooms a room may include; a room not listed here may include any room (cycles are checked apart)
 MAY_INCLUDE = {
@@ -32,6 +33,7 @@ MAY_INCLUDE = {
     "study": {"core", "body"},
     "evolution": {"core", "body", "proto"},
     "run": {"core", "body", "evolution", "proto", "mpi", "master", "worker", "io"},   # never cli: it parses, the run runs
+    "python": {"core", "body", "evolution", "proto", "io", "run"},   # the engine, genomes and run files; no MPI
 }
 MPI_ROOM = "mpi"
 
