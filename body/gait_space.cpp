@@ -57,7 +57,7 @@ std::string GaitSpace::check(const Genome& genome) const {
     const std::string who = "spring " + std::to_string(s);
     if (!k_.contains(g->k[s])) return out_of_range(who + ": k", g->k[s], k_);
     if (!b_.contains(g->b[s])) return out_of_range(who + ": b", g->b[s], b_);
-    if (!contains_periodic(c_, g->c[s])) return out_of_range(who + ": c", g->c[s], c_);
+    if (!contains_periodic(c_, g->c[s])) return out_of_periodic_range(who + ": c", g->c[s], c_);
   }
   if (!omega_.contains(g->omega)) return out_of_range("omega", g->omega, omega_);
   return {};

@@ -1,6 +1,7 @@
 #include "body/gene_operators.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace springbok {
@@ -38,10 +39,21 @@ bool contains_periodic(const Range& r, double v) {
   return r.fixed() ? v == r.lo : (v >= r.lo && v < r.hi);
 }
 
-std::string out_of_range(const std::string& what, double v, const Range& r) {
+namespace {
+
+// enough digits that a value just past a bound does not print as the bound
+std::string range_problem(const std::string& what, double v, const Range& r, const char* close) {
   std::ostringstream out;
-  out << what << ": " << v << " outside [" << r.lo << ", " << r.hi << "]";
+  out << std::setprecision(12) << what << ": " << v << " outside [" << r.lo << ", " << r.hi << close;
   return out.str();
+}
+
+}  // namespace
+
+std::string out_of_range(const std::string& what, double v, const Range& r) { return range_problem(what, v, r, "]"); }
+
+std::string out_of_periodic_range(const std::string& what, double v, const Range& r) {
+  return range_problem(what, v, r, ") (a phase: the upper end is the lower one)");
 }
 
 }  // namespace springbok

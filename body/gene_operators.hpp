@@ -37,6 +37,8 @@ bool contains_periodic(const Range& r, double v);
 
 // "what: v outside [lo, hi]"
 std::string out_of_range(const std::string& what, double v, const Range& r);
+// The same for a periodic gene (contains_periodic): [lo, hi).
+std::string out_of_periodic_range(const std::string& what, double v, const Range& r);
 
 // The genes to mutate: each of n with probability rate, and always at least
 // one (a copy that no mutation touched would only be evaluated twice).

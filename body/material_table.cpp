@@ -45,7 +45,7 @@ std::string check_table(const MaterialTable& t, std::size_t size, const Material
     const std::string who = "table[" + std::to_string(m) + "]";
     if (!r.k.contains(t.k[m])) return out_of_range(who + ".k", t.k[m], r.k);
     if (!r.b.contains(t.b[m])) return out_of_range(who + ".b", t.b[m], r.b);
-    if (!contains_periodic(r.c, t.c[m])) return out_of_range(who + ".c", t.c[m], r.c);
+    if (!contains_periodic(r.c, t.c[m])) return out_of_periodic_range(who + ".c", t.c[m], r.c);
   }
   return {};
 }

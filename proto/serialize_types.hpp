@@ -17,6 +17,7 @@
 #include "body/evaluation_config.hpp"
 #include "body/fitness.hpp"
 #include "body/genome.hpp"
+#include "body/genome_fields.hpp"
 #include "body/genome_config.hpp"
 #include "core/model_spec.hpp"
 
@@ -59,30 +60,12 @@ void serialize(Archive& ar, MaterialTable& t) {
   ar(t.k, t.b, t.c);
 }
 
-template <class Archive>
-void serialize(Archive& ar, GaitGenome& g) {
-  ar(g.k, g.b, g.c, g.omega);
-}
-
-template <class Archive>
-void serialize(Archive& ar, MaterialGenome& g) {
-  ar(g.table, g.cell_material, g.omega);
-}
-
-template <class Archive>
-void serialize(Archive& ar, VoxelGenome& g) {
-  ar(g.table, g.cells, g.omega);
-}
-
-template <class Archive>
-void serialize(Archive& ar, SphereGenome& g) {
-  ar(g.table, g.x, g.y, g.z, g.radius, g.material, g.omega);
-}
-
-template <class Archive>
-void serialize(Archive& ar, CppnGenome& g) {
-  ar(g.table, g.node_id, g.node_activation, g.link_innovation, g.link_from, g.link_to, g.link_weight,
-     g.link_enabled, g.omega);
+// a genome's fields in body/genome_fields.hpp's order, the material table's
+// columns flattened (the same bytes as the table written whole)
+template <class Archive, class G>
+  requires requires(G& g) { genome_fields(g, [](const char*, auto&) {}); }
+void serialize(Archive& ar, G& g) {
+  genome_fields(g, [&ar](const char*, auto& member) { ar(member); });
 }
 
 template <class Archive>
