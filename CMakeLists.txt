@@ -6,6 +6,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# the libraries link into the Python module (python/) as well as the binary
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -85,6 +87,10 @@ add_subdirectory(bench)
 add_subdirectory(study)
 add_subdirectory(run)
 add_subdirectory(cli)
+option(SPRINGBOK_PYTHON "Build the Python module (python/, docs/PYTHON.md)" ON)
+if(SPRINGBOK_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(launch)
 
 # `cmake --install build --prefix PREFIX`: PREFIX/bin/springbok and, under

@@ -8,15 +8,23 @@
 //                                          the energy ledger on or off
 //   fixed_run lattice TARGET THREADS SECONDS the bench's 10x10x10 lattice through run(), without
 //                                          the ledger, on THREADS threads
+//   fixed_run scenes FOLDER               writes that batch as scene files robot_NN.toml, for
+//                                          the Python module's comparison (bench/python_batch.py)
 // e.g. valgrind --tool=callgrind build/bench/fixed_run batch avx2 4 0.01
+// Each prints its spring evaluations per second too (the wall time of the run
+// alone, model building excluded).
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bench/bench_scenes.hpp"
 #include "core/batch.hpp"
+#include "core/scene_writer.hpp"
 #include "core/model.hpp"
 #include "core/simd_target.hpp"
 #include "core/simulation.hpp"
@@ -25,6 +33,12 @@
 namespace {
 
 using namespace springbok;
+
+double rate = 0.0;  // of the last run: spring evaluations per second
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 double batch(SimdTarget target, std::size_t lanes, double seconds) {
   BatchOptions o;
@@ -39,7 +53,25 @@ double batch(SimdTarget target, std::size_t lanes, double seconds) {
     models.push_back(build_model(spec));
     states.push_back(initial_state(spec));
   }
-  return evaluate_batch(models, states, o)[0].displacement;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<Evaluation> e = evaluate_batch(models, states, o);
+  const double wall = seconds_since(start);
+  double evaluations = 0.0;
+  for (std::size_t i = 0; i < e.size(); ++i) evaluations += static_cast<double>(e[i].steps * models[i].n_springs);
+  rate = evaluations / wall;
+  return e[0].displacement;
+}
+
+int write_scenes(const std::string& folder) {
+  const std::vector<ModelSpec> specs = bench::batch_3(64);
+  for (std::size_t r = 0; r < specs.size(); ++r) {
+    const std::string path = folder + "/robot_" + (r < 10 ? "0" : "") + std::to_string(r) + ".toml";
+    std::ofstream out(path);
+    out << write_scene(specs[r], "bench batch robot", "the same-shape batch of springbok bench");
+    if (!out) throw std::runtime_error("cannot write " + path);
+  }
+  std::printf("wrote %zu scenes to %s\n", specs.size(), folder.c_str());
+  return 0;
 }
 
 // A lattice through run(), for `seconds` of simulated time.
@@ -51,21 +83,24 @@ double lattice(ModelSpec spec, SimdTarget target, int threads, double seconds, b
   o.threads = threads;
   o.simd = target;
   o.track_energy = ledger;
-  return run(model, state, o).displacement;
+  const RunResult r = run(model, state, o);
+  rate = r.spring_evals_per_s;
+  return r.displacement;
 }
 
 int usage() {
   std::fprintf(stderr,
                "usage: fixed_run batch TARGET LANES SECONDS | fixed_run ledger TARGET SECONDS on|off |"
-               " fixed_run lattice TARGET THREADS SECONDS\n");
+               " fixed_run lattice TARGET THREADS SECONDS | fixed_run scenes FOLDER\n");
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 5) return usage();
   try {
+    if (argc == 3 && std::string(argv[1]) == "scenes") return write_scenes(argv[2]);
+    if (argc != 5) return usage();
     const std::string what = argv[1];
     const SimdTarget target = parse_simd_target(argv[2], "TARGET");
     double moved = 0.0;
@@ -75,7 +110,7 @@ int main(int argc, char** argv) {
     else if (what == "lattice")
       moved = lattice(bench::lattice_10(), target, std::atoi(argv[3]), std::atof(argv[4]), false);
     else return usage();
-    std::printf("%s: robot 0 moved %.17g m\n", what.c_str(), moved);
+    std::printf("%s: robot 0 moved %.17g m; %.6g spring evaluations/s\n", what.c_str(), moved, rate);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fixed_run: %s\n", e.what());
     return 2;

@@ -30,7 +30,7 @@ start=$SECONDS
 echo "== building the tests and fuzz targets under ASan + UBSan in $build (log: $log)" >&2
 if ! { cmake -S "$root" -B "$build" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
          -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-         -DSPRINGBOK_FUZZ=ON -DSPRINGBOK_SIMD_THIS_CPU_ONLY=ON &&
+         -DSPRINGBOK_FUZZ=ON -DSPRINGBOK_SIMD_THIS_CPU_ONLY=ON -DSPRINGBOK_PYTHON=OFF &&
        cmake --build "$build" -j"$(nproc)" --target springbok_tests springbok_fuzzers
      } >"$log" 2>&1; then
   tail -n 60 "$log" >&2

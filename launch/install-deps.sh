@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libopenmpi-dev openmpi-bin libeigen3-dev libcereal-dev libspdlog-dev libhdf5-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev libhwy-dev
+  python3-dev pybind11-dev python3-numpy   # the Python module, python/
 )
 [ $# -gt 0 ] && packages=("$@")
 

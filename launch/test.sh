@@ -10,9 +10,11 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/viewer/install.sh"   # Chromium, ffmpeg, matplotlib, npm packages for the viewer tests
 # the XDMF sidecar's tests read it as meshio and ParaView do; the Slurm tests
 # start a one-node cluster of Debian's Slurm (tests/slurm/); the docs' commands
-# (doc_commands) use jq and valgrind too, and would skip those without them
+# (doc_commands) use jq and valgrind too, and would skip those without them;
+# the Python module's tests (tests/python/) run pytest, and its examples
+# (docs/PYTHON.md) read run files with h5py and optimise with scipy
 "$root/launch/install-deps.sh" python3-meshio paraview python3-paraview \
-  slurmctld slurmd slurm-client munge jq valgrind
+  slurmctld slurmd slurm-client munge jq valgrind python3-pytest python3-h5py python3-scipy
 "$root/launch/build.sh"
 status=0
 # The Slurm tests (tests/slurm/) spend most of their time waiting in Slurm's

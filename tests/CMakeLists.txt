@@ -13,6 +13,7 @@ add_subdirectory(slurm)
 add_subdirectory(study)
 add_subdirectory(docs)
 add_subdirectory(rooms)
+add_subdirectory(python)
 
 # how launch/test_fuzz.sh tells HDF5's own findings from springbok's
 add_test(NAME fuzz_report_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/report_rules_test.sh)

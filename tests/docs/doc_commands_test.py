@@ -93,6 +93,7 @@ COMMANDS = [
      "cross-builds the core for aarch64 and runs its tests under QEMU (minutes)"),
     (r"^build/springbok bench( --json)?\b", "slow", "a benchmark (~90 s; one target ~50 s)"),
     (r"^build/springbok_benchmarks", "slow", "Google Benchmark over every row (minutes)"),
+    (r"bench/python_(batch|control_overhead)\.py", "slow", "the Python module against C++, in turn (~30 s each)"),
     (r"bench/dispatch_islands\.sh", "slow", "nine dispatch-bench runs a worker count (~1 min each)"),
     (r"^bench/morphology_grids\.sh", "slow", "64 evaluations of each encoding on six grids, up to 10 x 10 x 10 (~1 min)"),
     (r"\bbench\.json\b", "slow", "reads bench.json of `build/springbok bench --json`"),
