@@ -151,14 +151,15 @@ class BatchResult(TypedDict, total=False):
     spring_evals_per_s: float
     positions: list[Float]
     velocities: list[Float]
+    trajectories: list[Result]
+    """one per robot, a frame every `every` steps (its ledger arrays zero)"""
 
 def simulate_batch(scenes: Sequence[Scene], *, duration: float | None = None, dt: float | None = None,
                    integrator: str = "", allow_unstable_dt: bool = False, threads: int = 0, simd: str = "",
-                   share_lanes: bool = True, final_state: bool = False,
+                   share_lanes: bool = True, final_state: bool = False, every: int | None = None,
                    raise_on_divergence: bool = False) -> BatchResult:
-    """Runs every scene side by side in SIMD lanes with the GIL released; each to its bits alone."""
-
-
+    """Runs every scene side by side in SIMD lanes with the GIL released; each to its bits alone.
+    every: also keep each robot's frames (trajectories), each robot then running alone."""
 
 class Simulation:
     """A scene stepped a few steps at a time, for a controller in the loop.

@@ -56,3 +56,16 @@ def test_a_bad_scene_in_a_batch_is_named_by_its_index(source):
         springbok.simulate_batch([walker], dt=5e-2)
     with pytest.raises(TypeError):
         springbok.simulate_batch([walker, "not a scene"])
+
+
+def test_trajectories_are_each_robots_frames_run_alone():
+    robots = lattice_robots(5, seed=3)
+    batch = springbok.simulate_batch(robots, threads=2, every=500)
+    assert len(batch["trajectories"]) == 5
+    for i, robot in enumerate(robots):
+        alone = springbok.simulate(robot, energy=False, every=500)
+        frames = batch["trajectories"][i]
+        assert np.array_equal(frames.positions, alone.positions) and np.array_equal(frames.times, alone.times)
+        assert frames.displacement == alone.displacement == batch["displacement"][i]
+    with pytest.raises(ValueError, match="every: must be >= 1"):
+        springbok.simulate_batch(robots, every=0)

@@ -146,3 +146,16 @@ def test_the_scenes_warnings_are_python_warnings(source):
     scene = springbok.Scene.from_file(str(source / "scenes/walking_cube.toml"))
     with pytest.warns(UserWarning, match="explicit_euler gains energy at every dt"):
         springbok.simulate(scene, integrator="explicit_euler", duration=0.01)
+
+
+def test_to_toml_writes_a_file_the_command_line_runs_to_the_same_bits(cli, tmp_path):
+    rng = np.random.default_rng(5)
+    nodes = np.array([[x, y, z] for z in (0.0, 0.1) for y in (0.0, 0.1) for x in (0.0, 0.1)]) + rng.normal(0, 1e-3, (8, 3))
+    ends = np.array([(i, j) for i in range(8) for j in range(i + 1, 8)])
+    scene = springbok.Scene.from_arrays(nodes, rng.uniform(0.05, 0.15, 8), ends, k=rng.uniform(5e3, 2e4, 28),
+                                        b=rng.uniform(0, 0.1, 28), c=rng.uniform(0, 6, 28), dashpot=0.5,
+                                        dt="auto", duration=0.5, damping=0.999, ground=True)
+    (tmp_path / "arrays.toml").write_text(scene.to_toml())
+    expected = cli_json(cli, tmp_path / "arrays.toml")
+    r = springbok.simulate(scene)
+    assert r.dt == expected["dt"] and list(r.com_end) == expected["com_end"] and r.energy == expected["energy"]
