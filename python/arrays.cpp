@@ -85,10 +85,11 @@ BoolArray bool_array(py::handle value, std::string_view argument, std::initializ
   return BoolArray::ensure(raw);
 }
 
-py::array_t<double> take_array(std::vector<double>&& values, std::vector<py::ssize_t> shape) {
-  auto* owned = new std::vector<double>(std::move(values));
-  py::capsule free_when_done(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
-  return py::array_t<double>(shape, owned->data(), free_when_done);
+py::array_t<double> interleaved(const std::vector<double>& x, const std::vector<double>& y,
+                                const std::vector<double>& z) {
+  std::vector<double> xyz(3 * x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) xyz[3 * i] = x[i], xyz[3 * i + 1] = y[i], xyz[3 * i + 2] = z[i];
+  return take_array(std::move(xyz), {static_cast<py::ssize_t>(x.size()), 3});
 }
 
 }  // namespace springbok::python

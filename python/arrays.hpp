@@ -30,10 +30,11 @@ IndexArray index_array(py::handle value, std::string_view argument, std::initial
 // `value` as a bool array of `shape`: only bool (or 0/1 integer) arrays.
 BoolArray bool_array(py::handle value, std::string_view argument, std::initializer_list<py::ssize_t> shape);
 
-// A numpy array of `shape` over `values`, which it takes over.
-py::array_t<double> take_array(std::vector<double>&& values, std::vector<py::ssize_t> shape);
+// An (n, 3) copy of three vectors of n: a state's x, y, z as positions.
+py::array_t<double> interleaved(const std::vector<double>& x, const std::vector<double>& y,
+                                const std::vector<double>& z);
 
-// The same for integer columns (ids, counts, ranks).
+// A numpy array of `shape` over `values`, which it takes over (no copy).
 template <class T>
 py::array_t<T> take_array(std::vector<T>&& values, std::vector<py::ssize_t> shape) {
   auto* owned = new std::vector<T>(std::move(values));

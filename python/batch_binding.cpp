@@ -61,12 +61,7 @@ Batch prepare_batch(const std::vector<Scene>& scenes, const RunSettings& setting
 
 py::list final_states(const std::vector<State>& states, bool velocities) {
   py::list out;
-  for (const State& s : states) {
-    std::vector<double> v;
-    for (std::size_t i = 0; i < s.size(); ++i)
-      velocities ? v.insert(v.end(), {s.vx[i], s.vy[i], s.vz[i]}) : v.insert(v.end(), {s.x[i], s.y[i], s.z[i]});
-    out.append(take_array(std::move(v), {static_cast<py::ssize_t>(s.size()), 3}));
-  }
+  for (const State& s : states) out.append(velocities ? interleaved(s.vx, s.vy, s.vz) : interleaved(s.x, s.y, s.z));
   return out;
 }
 
@@ -103,7 +98,8 @@ struct BatchRequest {
 
 // What a batch returns of its runs, robot by robot.
 py::dict report(const Batch& b, const std::vector<RunResult>& results, double wall, bool raise_on_divergence) {
-  std::vector<double> displacement, steps, lanes;
+  std::vector<double> displacement;
+  std::vector<std::int64_t> steps, lanes;
   py::list status, cause;
   double spring_steps = 0.0;
   for (std::size_t i = 0; i < results.size(); ++i) {
@@ -111,8 +107,8 @@ py::dict report(const Batch& b, const std::vector<RunResult>& results, double wa
     const bool diverged = r.status == RunStatus::diverged;
     if (diverged && raise_on_divergence) throw Diverged("scenes[" + std::to_string(i) + "]: " + r.cause, r.t_end);
     displacement.push_back(diverged ? std::numeric_limits<double>::quiet_NaN() : r.displacement);
-    steps.push_back(static_cast<double>(r.steps));
-    lanes.push_back(static_cast<double>(r.lanes));
+    steps.push_back(static_cast<std::int64_t>(r.steps));
+    lanes.push_back(static_cast<std::int64_t>(r.lanes));
     status.append(std::string(run_status_name(r.status)));
     cause.append(r.cause);
     spring_steps += static_cast<double>(b.models[i].n_springs) * static_cast<double>(r.steps);
@@ -122,8 +118,8 @@ py::dict report(const Batch& b, const std::vector<RunResult>& results, double wa
   out["displacement"] = take_array(std::move(displacement), {n});
   out["status"] = status;
   out["cause"] = cause;
-  out["steps"] = take_array(std::move(steps), {n}).attr("astype")("int64");
-  out["lanes"] = take_array(std::move(lanes), {n}).attr("astype")("int64");
+  out["steps"] = take_array(std::move(steps), {n});
+  out["lanes"] = take_array(std::move(lanes), {n});
   out["wall_s"] = wall;
   out["spring_evals_per_s"] = wall > 0 ? spring_steps / wall : 0.0;
   return out;

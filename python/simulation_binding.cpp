@@ -95,14 +95,6 @@ py::array view_of(const std::vector<double>& values, py::handle owner) {
   return a;
 }
 
-// (n_masses, 3) copy of three of the state's vectors
-py::array_t<double> interleaved(const std::vector<double>& x, const std::vector<double>& y,
-                                const std::vector<double>& z) {
-  std::vector<double> xyz(3 * x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) xyz[3 * i] = x[i], xyz[3 * i + 1] = y[i], xyz[3 * i + 2] = z[i];
-  return take_array(std::move(xyz), {static_cast<py::ssize_t>(x.size()), 3});
-}
-
 py::dict energy(Simulation& sim) {
   Stepper& s = sim.use("energy");
   const LedgerSample e = s.energy();
@@ -236,7 +228,7 @@ void bind_state(py::class_<Simulation>& c) {
   }, "velocities [m/s] (n_masses, 3): a copy of the current state (vx, vy, vz are views)");
   c.def_property_readonly("com", [](const Simulation& s) {
     const Vec3 com = center_of_mass(s.stepper->model(), s.stepper->state());
-    return take_array({com[0], com[1], com[2]}, {3});
+    return take_array(std::vector<double>{com[0], com[1], com[2]}, {3});
   }, "centre of mass [m] (3,)");
   c.def_property_readonly("t", [](const Simulation& s) { return s.stepper->state().t; }, "simulated time [s]");
   c.def("energy", &energy,
