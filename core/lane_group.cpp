@@ -1,6 +1,7 @@
 #include "core/lane_group.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <functional>
 #include <limits>
@@ -126,7 +127,7 @@ std::optional<LaneGroup> LaneGroup::make(std::span<const Model* const> robots, s
     return same_topology(*robots[0], *m);
   });
   if (one_topology) g.share_topology();
-  else if (!g.merge_topologies()) return std::nullopt;
+  else g.merge_topologies();
   g.shape_.features = union_features(robots);
 
   // the robots' parameters side by side; lanes beyond them copy the first
@@ -161,7 +162,7 @@ void LaneGroup::share_topology() {
 }
 
 // Robots of different topologies: the union of their sites and springs.
-bool LaneGroup::merge_topologies() {
+void LaneGroup::merge_topologies() {
   const std::span<const Model* const> robots(robots_);
   LaneGroup& g = *this;
 
@@ -200,31 +201,125 @@ bool LaneGroup::merge_topologies() {
     u.slot_a.push_back(std::get<0>(key));
     u.slot_b.push_back(std::get<1>(key));
   }
-  std::vector<std::vector<std::vector<std::int32_t>>> as_a(u.n_masses), as_b(u.n_masses);
+  Chains as_a(u.n_masses, std::vector<std::vector<std::int32_t>>(robots.size()));
+  Chains as_b = as_a;
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const Model& m = *robots[r];
-    std::vector<std::vector<std::int32_t>> a(m.n_masses), b(m.n_masses);
     for (std::size_t s = 0; s < m.n_springs; ++s) {
-      a[m.spring_a[s]].push_back(g.slot_at_[r][s]);
-      b[m.spring_b[s]].push_back(g.slot_at_[r][s]);
-    }
-    for (std::size_t i = 0; i < m.n_masses; ++i) {
-      as_a[g.mass_at_[r][i]].push_back(std::move(a[i]));
-      as_b[g.mass_at_[r][i]].push_back(std::move(b[i]));
+      as_a[g.mass_at_[r][m.spring_a[s]]][r].push_back(g.slot_at_[r][s]);
+      as_b[g.mass_at_[r][m.spring_b[s]]][r].push_back(g.slot_at_[r][s]);
     }
   }
+  std::vector<bool> conflicts(u.n_masses, false);
   u.node_spring_start.push_back(0);
   for (std::size_t i = 0; i < u.n_masses; ++i) {
-    for (const auto* part : {&as_a[i], &as_b[i]}) {
-      const std::vector<std::int32_t> order = merge_chains(*part);
-      const bool empty = std::all_of(part->begin(), part->end(), [](const auto& c) { return c.empty(); });
-      if (order.empty() && !empty) return false;  // two robots sum this mass's springs in conflicting orders
+    for (const Chains* parts : {&as_a, &as_b}) {
+      const std::vector<std::vector<std::int32_t>>& part = (*parts)[i];
+      std::vector<std::int32_t> order = merge_chains(part);
+      if (order.empty() && std::any_of(part.begin(), part.end(), [](const auto& c) { return !c.empty(); })) {
+        conflicts[i] = true;  // two robots sum this mass's springs in conflicting orders
+        for (const auto& c : part) order.insert(order.end(), c.begin(), c.end());
+        std::sort(order.begin(), order.end());
+        order.erase(std::unique(order.begin(), order.end()), order.end());
+      }
       u.node_spring.insert(u.node_spring.end(), order.begin(), order.end());
-      if (part == &as_a[i]) u.node_spring_split.push_back(static_cast<std::int32_t>(u.node_spring.size()));
+      if (parts == &as_a) u.node_spring_split.push_back(static_cast<std::int32_t>(u.node_spring.size()));
     }
     u.node_spring_start.push_back(static_cast<std::int32_t>(u.node_spring.size()));
   }
-  return true;
+  if (std::find(conflicts.begin(), conflicts.end(), true) != conflicts.end())
+    list_own_orders(as_a, as_b, conflicts);
+}
+
+namespace {
+
+// The slots every lane takes at one part of one mass, entry by entry
+// ([entry][lane]): its robot's own, then, where it has fewer than the longest
+// lane, slots it lacks (whose force is zero), one another lane takes at that
+// entry where it can, so that an entry reads as few slots as can be.
+std::vector<std::vector<std::int32_t>> own_entries(const std::vector<const std::vector<std::int32_t>*>& own,
+                                                   const std::vector<std::vector<std::int32_t>>& has,
+                                                   const std::vector<std::int32_t>& slots_here) {
+  const std::size_t w = own.size();
+  std::size_t longest = 0;
+  for (const auto* c : own) longest = std::max(longest, c->size());
+  std::vector<std::vector<std::int32_t>> entries(longest, std::vector<std::int32_t>(w, -1));
+  for (std::size_t lane = 0; lane < w; ++lane)
+    for (std::size_t j = 0; j < own[lane]->size(); ++j) entries[j][lane] = (*own[lane])[j];
+  for (std::size_t lane = 0; lane < w; ++lane) {
+    const auto lacks = [&](std::int32_t p) {
+      return p >= 0 && !std::binary_search(has[lane].begin(), has[lane].end(), p);
+    };
+    for (std::size_t j = own[lane]->size(); j < longest; ++j) {
+      auto taken = std::find_if(entries[j].begin(), entries[j].end(), lacks);
+      if (taken != entries[j].end()) {
+        entries[j][lane] = *taken;
+        continue;
+      }
+      const auto lacked = std::find_if(slots_here.begin(), slots_here.end(), lacks);
+      if (lacked == slots_here.end())
+        throw std::logic_error("lane group: a lane short of springs at a mass lacks none of its slots");
+      entries[j][lane] = *lacked;
+    }
+  }
+  return entries;
+}
+
+}  // namespace
+
+// Each lane's own order (LaneView::own_start) at the masses where the robots'
+// orders conflict: every lane's "end a" slots padded to the longest lane's,
+// then its "end b" slots likewise. The other masses take the merged lists.
+void LaneGroup::list_own_orders(const Chains& as_a, const Chains& as_b, const std::vector<bool>& conflicts) {
+  const std::size_t w = width_, n_robots = robots_.size();
+  const auto robot_of = [&](std::size_t lane) { return lane < n_robots ? lane : 0; };
+  own_start_.assign(1, 0);
+  own_split_.clear();
+  own_row_start_.assign(1, 0);
+  own_row_.clear();
+  own_lanes_.clear();
+  std::vector<std::vector<std::int32_t>> has(w);
+  std::vector<const std::vector<std::int32_t>*> own(w);
+  std::vector<std::int32_t> slots_here;
+  for (std::size_t i = 0; i < shape_.n_masses; ++i) {
+    slots_here.assign(shape_.node_spring.begin() + shape_.node_spring_start[i],
+                      shape_.node_spring.begin() + shape_.node_spring_start[i + 1]);
+    for (std::size_t lane = 0; lane < w; ++lane) {
+      const std::size_t r = robot_of(lane);
+      has[lane] = as_a[i][r];
+      has[lane].insert(has[lane].end(), as_b[i][r].begin(), as_b[i][r].end());
+      std::sort(has[lane].begin(), has[lane].end());
+    }
+    for (const Chains* parts : {&as_a, &as_b}) {
+      for (std::size_t lane = 0; lane < w; ++lane) own[lane] = &(*parts)[i][robot_of(lane)];
+      if (conflicts[i])
+        for (const std::vector<std::int32_t>& entry : own_entries(own, has, slots_here)) add_own_entry(entry);
+      (parts == &as_a ? own_split_ : own_start_).push_back(static_cast<std::int32_t>(own_row_start_.size() - 1));
+    }
+  }
+  own_lanes_.resize(own_lanes_.size() + 8, 0);  // a mask's load may read a few bytes on
+}
+
+// One entry of the lanes' own orders, `slots` by lane, as rows: the slot most
+// lanes take, then each other slot with the lanes that take it.
+void LaneGroup::add_own_entry(const std::vector<std::int32_t>& slots) {
+  std::vector<std::int32_t> rows = slots;
+  std::sort(rows.begin(), rows.end());
+  rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+  const auto lanes_of = [&](std::int32_t p) {
+    unsigned bits = 0;
+    for (std::size_t lane = 0; lane < slots.size(); ++lane)
+      if (slots[lane] == p) bits |= 1u << lane;
+    return bits;
+  };
+  std::stable_sort(rows.begin(), rows.end(), [&](std::int32_t x, std::int32_t y) {
+    return std::popcount(lanes_of(x)) > std::popcount(lanes_of(y));
+  });
+  for (const std::int32_t p : rows) {
+    own_row_.push_back(p);
+    own_lanes_.push_back(static_cast<std::uint8_t>(lanes_of(p)));
+  }
+  own_row_start_.push_back(static_cast<std::int32_t>(own_row_.size()));
 }
 
 void LaneGroup::place(std::size_t lane, const Model& m) {
@@ -274,6 +369,13 @@ LaneView LaneGroup::view() const {
   v.free_z = free_z_.data();
   for_each_parameter([](const double*& view, const std::vector<double>& lanes) { view = lanes.data(); }, v.slot,
                      slot_);
+  if (own_orders()) {
+    v.own_start = own_start_.data();
+    v.own_split = own_split_.data();
+    v.own_row_start = own_row_start_.data();
+    v.own_row = own_row_.data();
+    v.own_lanes = own_lanes_.data();
+  }
   return v;
 }
 

@@ -8,9 +8,11 @@
 // reaches it); lacking a spring, the spring pulls with exactly zero (a cable
 // that is always slack), and a sum plus or minus zero is that sum. Each mass
 // adds its springs in an order that keeps every robot's own order (spring
-// order), so every sum is the one the robot alone computes; robots whose
-// orders cannot be merged do not share a group. A gait population's robots all
-// have one shape, which is then the union itself.
+// order), so every sum is the one the robot alone computes. Where the robots'
+// orders cannot be merged (a body missing an early cell numbers the springs of
+// a shared corner otherwise), each lane sums that mass's springs in its own
+// robot's order (LaneView::own_start). A gait population's robots
+// all have one shape, which is then the union itself.
 #pragma once
 
 #include <cstddef>
@@ -37,7 +39,7 @@ class LaneGroup {
  public:
   // The union of the robots' shapes, `width` lanes (1, 2, 4 or 8, at least as
   // many as robots; lanes beyond them run copies of the first robot). Empty
-  // when the robots' settings differ or their spring orders cannot be merged.
+  // when the robots' settings differ.
   static std::optional<LaneGroup> make(std::span<const Model* const> robots, std::size_t width);
 
   std::size_t width() const { return width_; }
@@ -46,6 +48,8 @@ class LaneGroup {
   std::size_t union_springs() const { return shape_.n_springs; }
   // How full the lanes are: the robots' springs over width x union springs.
   double fill() const;
+  // Whether each lane sums its springs in its own order (LaneView::own_start).
+  bool own_orders() const { return !own_row_.empty(); }
 
   LaneView view() const;
 
@@ -58,8 +62,11 @@ class LaneGroup {
 
  private:
   LaneGroup() = default;
+  using Chains = std::vector<std::vector<std::vector<std::int32_t>>>;  // [mass][robot]: slots in order
   void share_topology();
-  bool merge_topologies();
+  void merge_topologies();
+  void list_own_orders(const Chains& as_a, const Chains& as_b, const std::vector<bool>& conflicts);
+  void add_own_entry(const std::vector<std::int32_t>& slots);
   void place(std::size_t lane, const Model& robot);
   void freeze(std::size_t lane, State& together);
 
@@ -71,6 +78,9 @@ class LaneGroup {
   // the robots' parameters side by side (core/lane_view.hpp)
   std::vector<double> mass_, inv_mass_, free_x_, free_y_, free_z_;
   SpringParameters<std::vector<double>> slot_;
+  // LaneView::own_start and the rest, when orders conflict
+  std::vector<std::int32_t> own_start_, own_split_, own_row_start_, own_row_;
+  std::vector<std::uint8_t> own_lanes_;
   std::vector<double> frozen_x_, frozen_y_, frozen_z_;  // where absent masses sit
 };
 

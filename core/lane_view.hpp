@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "core/spring_attributes.hpp"
 
@@ -26,6 +27,18 @@ struct LaneView {
   const double *free_x = nullptr, *free_y = nullptr, *free_z = nullptr;
   // per robot, side by side: slots (n_springs W)
   SpringParameters<const double*> slot;
+
+  // Set when the robots' spring orders cannot be merged into the shape's
+  // lists at some masses (core/lane_group.hpp): each lane then sums those
+  // masses' springs in its own robot's order. Mass i adds entries
+  // [own_start[i], own_split[i]) and subtracts [own_split[i], own_start[i + 1]);
+  // a mass without entries takes the shape's list. Entry j reads rows
+  // [own_row_start[j], own_row_start[j + 1]): row q is slot own_row[q], for
+  // the lanes whose bits are set in own_lanes[q] (the first row: every lane
+  // the later ones leave).
+  const std::int32_t *own_start = nullptr, *own_split = nullptr;
+  const std::int32_t *own_row_start = nullptr, *own_row = nullptr;
+  const std::uint8_t* own_lanes = nullptr;
 };
 
 // The model alone: width 1, its own arrays.

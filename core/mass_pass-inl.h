@@ -8,6 +8,9 @@
 // What the mass passes read, as plain pointers (see SpringPass).
 struct MassPass {
   const std::int32_t *start, *split, *list;       // CSR (core/model.hpp)
+  // each lane's own order, or null (core/lane_view.hpp)
+  const std::int32_t *own_start, *own_split, *own_row_start, *own_row;
+  const std::uint8_t* own_lanes;
   const double *sfx, *sfy, *sfz;                  // each slot's force on its end a
   const double *mass, *inv_mass, *free_x, *free_y, *free_z;  // per mass, side by side
 };
@@ -16,6 +19,8 @@ template <class Scratch>
 HWY_INLINE MassPass mass_pass_of(const LaneView& v, Scratch& s) {
   const Model& m = *v.shape;
   return {m.node_spring_start.data(), m.node_spring_split.data(), m.node_spring.data(),
+          v.own_start,                v.own_split,                v.own_row_start,
+          v.own_row,                  v.own_lanes,
           s.spring_fx.data(),         s.spring_fy.data(),         s.spring_fz.data(),
           v.mass,                     v.inv_mass,                 v.free_x,
           v.free_y,                   v.free_z};
@@ -36,10 +41,52 @@ HWY_INLINE V<D> LoadLanes(D d, const double* p) {
   return hn::LoadU(d, p);
 }
 
+// The springs' forces of entry j of W robots that each sum in their own
+// order (core/lane_view.hpp): each lane's from the row it takes.
+template <std::size_t W, class D>
+HWY_INLINE Vec3Of<V<D>> own_entry(D d, const MassPass& in, std::int32_t j) {
+  const std::int32_t first = in.own_row_start[j], last = in.own_row_start[j + 1];
+  std::size_t at = W * static_cast<std::size_t>(in.own_row[first]);
+  Vec3Of<V<D>> f{hn::LoadU(d, in.sfx + at), hn::LoadU(d, in.sfy + at), hn::LoadU(d, in.sfz + at)};
+  for (std::int32_t q = first + 1; q < last; ++q) {
+    const M<D> lanes = hn::LoadMaskBits(d, in.own_lanes + q);
+    at = W * static_cast<std::size_t>(in.own_row[q]);
+    f.x = hn::IfThenElse(lanes, hn::LoadU(d, in.sfx + at), f.x);
+    f.y = hn::IfThenElse(lanes, hn::LoadU(d, in.sfy + at), f.y);
+    f.z = hn::IfThenElse(lanes, hn::LoadU(d, in.sfz + at), f.z);
+  }
+  return f;
+}
+
+// The springs' force on mass i of W robots that each sum in their own order.
+// A lane with fewer springs at mass i than another takes, for the rest, slots
+// its robot lacks, whose force is exactly zero: a sum that starts at +0 is
+// never -0, and adding or subtracting a zero leaves any other sum as it is.
+template <std::size_t W, class D>
+HWY_INLINE Vec3Of<V<D>> gather_own_orders(D d, const MassPass& in, std::size_t i) {
+  const std::int32_t first = in.own_start[i], split = in.own_split[i], last = in.own_start[i + 1];
+  Vec3Of<V<D>> f{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
+  for (std::int32_t j = first; j < split; ++j) {
+    const Vec3Of<V<D>> e = own_entry<W>(d, in, j);
+    f.x = hn::Add(f.x, e.x);
+    f.y = hn::Add(f.y, e.y);
+    f.z = hn::Add(f.z, e.z);
+  }
+  for (std::int32_t j = split; j < last; ++j) {
+    const Vec3Of<V<D>> e = own_entry<W>(d, in, j);
+    f.x = hn::Sub(f.x, e.x);
+    f.y = hn::Sub(f.y, e.y);
+    f.z = hn::Sub(f.z, e.z);
+  }
+  return f;
+}
+
 // The springs' force on mass i of every robot: its "end a" springs added, its
 // "end b" springs subtracted, each list in spring order.
 template <std::size_t W, class D>
 HWY_INLINE auto gather(D d, const MassPass& in, std::size_t i) {
+  if constexpr (W > 1)
+    if (in.own_start != nullptr && in.own_start[i] != in.own_start[i + 1]) return gather_own_orders<W>(d, in, i);
   using Lanes = decltype(ZeroLanes(d));
   const std::int32_t first = in.start[i], split = in.split[i], last = in.start[i + 1];
   Vec3Of<Lanes> f{ZeroLanes(d), ZeroLanes(d), ZeroLanes(d)};

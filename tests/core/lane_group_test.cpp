@@ -1,11 +1,12 @@
 // Robots stepped side by side in the lanes of a register end bit for bit where
 // run() takes each alone: on every SIMD target the CPU runs, at every width,
 // with every feature, robots of one shape and robots of different shapes cut
-// from one grid; a diverging robot is reported as run() reports it; a batch's
+// from one grid, in one merged spring order or each in its own; a diverging robot is reported as run() reports it; a batch's
 // results do not depend on who shares lanes, the order, the threads or the target.
 #include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -136,39 +137,6 @@ INSTANTIATE_TEST_SUITE_P(FeaturesTargetsWidths, SameShape, ::testing::ValuesIn(c
                                   std::to_string(std::get<2>(info.param));
                          });
 
-// Every integrator that steps side by side, every feature on, at every width.
-using IntegratorCase = std::tuple<Integrator, SimdTarget, std::size_t>;
-
-std::vector<IntegratorCase> integrator_cases() {
-  std::vector<IntegratorCase> out;
-  for (const Integrator i : testing::kAllIntegrators)
-    if (steps_side_by_side(i))
-      for (const auto& [t, w] : targets_and_widths()) out.emplace_back(i, t, w);
-  return out;
-}
-
-class EveryIntegrator : public ::testing::TestWithParam<IntegratorCase> {};
-
-TEST_P(EveryIntegrator, EachRobotAsAlone) {
-  const auto& [integrator, target, width] = GetParam();
-  SKIP_UNLESS_AVAILABLE(target);
-  std::vector<ModelSpec> specs;
-  for (std::size_t r = 0; r < width; ++r) {
-    specs.push_back(testing::robot(r + 1, 0.1));
-    specs.back().sim.integrator = integrator;
-    specs.back().sim.drag = 0.2;
-    for (std::size_t s = r; s < specs.back().springs.size(); s += 4) specs.back().springs[s].cable = true;
-  }
-  expect_group_matches_alone(specs, width, target);
-}
-
-INSTANTIATE_TEST_SUITE_P(IntegratorsTargetsWidths, EveryIntegrator, ::testing::ValuesIn(integrator_cases()),
-                         [](const ::testing::TestParamInfo<IntegratorCase>& info) {
-                           return std::string(integrator_name(std::get<0>(info.param))) + "_" +
-                                  std::string(simd_target_name(std::get<1>(info.param))) + "_" +
-                                  std::to_string(std::get<2>(info.param));
-                         });
-
 // A grid's lattice and bodies cut from it: cell c of a 4 x 3 x 2 grid is kept
 // when bit c of `cells` is set; masses keep the grid's corner numbers as sites
 // and the springs the grid's order, as a body cut by a decoder would.
@@ -226,7 +194,97 @@ INSTANTIATE_TEST_SUITE_P(Targets, DifferentShapes, ::testing::ValuesIn(wide_targ
                            return std::string(simd_target_name(info.param));
                          });
 
-TEST(LaneGroup, RobotsWhoseSpringOrdersConflictDoNotShare) {
+// A body whose springs are listed in an order of its own (shuffled by
+// `seed`): at most masses no list keeps both its sums and another body's, so
+// each lane of their group sums in its own robot's order.
+ModelSpec reordered(ModelSpec body, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::shuffle(body.springs.begin(), body.springs.end(), rng);
+  return body;
+}
+
+// `robots` bodies cut from one grid, each in its own spring order.
+std::vector<ModelSpec> own_order_bodies(std::size_t robots, double duration) {
+  const std::uint32_t cells[] = {0xFFF, 0x0F3, 0xA5F, 0x3C3, 0xFF0, 0x7E7, 0xCCF, 0x99F};
+  std::vector<ModelSpec> out;
+  for (std::size_t r = 0; r < robots; ++r) {
+    out.push_back(reordered(cut(cells[r], r + 1), 100 + r));
+    out.back().sim.duration = duration;
+  }
+  return out;
+}
+
+bool sums_in_own_orders(const std::vector<ModelSpec>& specs, std::size_t width) {
+  std::vector<Model> models;
+  for (const ModelSpec& s : specs) models.push_back(build_model(s));
+  std::vector<const Model*> robots;
+  for (const Model& m : models) robots.push_back(&m);
+  const std::optional<LaneGroup> group = LaneGroup::make(robots, width);
+  return group.has_value() && group->own_orders();
+}
+
+class OwnOrders : public ::testing::TestWithParam<Case> {};
+
+TEST_P(OwnOrders, EachRobotAsAlone) {
+  const auto& [features, target, width] = GetParam();
+  SKIP_UNLESS_AVAILABLE(target);
+  for (const std::size_t robots : {width, width - 1}) {
+    std::vector<ModelSpec> specs = own_order_bodies(robots, 0.2);
+    for (std::size_t r = 0; r < robots; ++r) features.change(specs[r], static_cast<int>(r));
+    SCOPED_TRACE(std::to_string(robots) + " robots");
+    if (robots > 1) EXPECT_TRUE(sums_in_own_orders(specs, width));
+    expect_group_matches_alone(specs, width, target);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(FeaturesTargetsWidths, OwnOrders, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::get<0>(info.param).name + "_" +
+                                  std::string(simd_target_name(std::get<1>(info.param))) + "_" +
+                                  std::to_string(std::get<2>(info.param));
+                         });
+
+// Every integrator that steps side by side, every feature on, at every width.
+using IntegratorCase = std::tuple<Integrator, SimdTarget, std::size_t>;
+
+std::vector<IntegratorCase> integrator_cases() {
+  std::vector<IntegratorCase> out;
+  for (const Integrator i : testing::kAllIntegrators)
+    if (steps_side_by_side(i))
+      for (const auto& [t, w] : targets_and_widths()) out.emplace_back(i, t, w);
+  return out;
+}
+
+class EveryIntegrator : public ::testing::TestWithParam<IntegratorCase> {};
+
+TEST_P(EveryIntegrator, EachRobotAsAlone) {
+  const auto& [integrator, target, width] = GetParam();
+  SKIP_UNLESS_AVAILABLE(target);
+  std::vector<ModelSpec> specs;
+  for (std::size_t r = 0; r < width; ++r) {
+    specs.push_back(testing::robot(r + 1, 0.1));
+    specs.back().sim.integrator = integrator;
+    specs.back().sim.drag = 0.2;
+    for (std::size_t s = r; s < specs.back().springs.size(); s += 4) specs.back().springs[s].cable = true;
+  }
+  expect_group_matches_alone(specs, width, target);
+  SCOPED_TRACE("bodies each in its own spring order");
+  std::vector<ModelSpec> own = own_order_bodies(width, 0.1);
+  for (ModelSpec& spec : own) {
+    spec.sim.integrator = integrator;
+    spec.sim.drag = 0.2;
+  }
+  expect_group_matches_alone(own, width, target);
+}
+
+INSTANTIATE_TEST_SUITE_P(IntegratorsTargetsWidths, EveryIntegrator, ::testing::ValuesIn(integrator_cases()),
+                         [](const ::testing::TestParamInfo<IntegratorCase>& info) {
+                           return std::string(integrator_name(std::get<0>(info.param))) + "_" +
+                                  std::string(simd_target_name(std::get<1>(info.param))) + "_" +
+                                  std::to_string(std::get<2>(info.param));
+                         });
+
+TEST(LaneGroup, RobotsWhoseSpringOrdersConflictSumEachInItsOwnOrder) {
   const ModelSpec a = cut(0xFFF, 1);
   ModelSpec b = a;
   // two springs of mass 0 (both with end a = 0) in the other order: no order of
@@ -236,11 +294,14 @@ TEST(LaneGroup, RobotsWhoseSpringOrdersConflictDoNotShare) {
     if (b.springs[s].a == 0) of_mass_0.push_back(s);
   ASSERT_GE(of_mass_0.size(), 2u);
   std::swap(b.springs[of_mass_0[0]], b.springs[of_mass_0[1]]);
-  const Model ma = build_model(a), mb = build_model(b);
-  const std::vector<const Model*> robots{&ma, &mb};
-  EXPECT_FALSE(LaneGroup::make(robots, 2).has_value());
-  const std::vector<const Model*> same{&ma, &ma};
-  EXPECT_TRUE(LaneGroup::make(same, 2).has_value());
+  EXPECT_TRUE(sums_in_own_orders({a, b}, 2));
+  EXPECT_FALSE(sums_in_own_orders({a, a}, 2));
+  EXPECT_FALSE(sums_in_own_orders({a, cut(0x0F3, 2)}, 2));  // cut in the grid's order: one merged list
+  for (const SimdTarget target : wide_targets()) {
+    if (!simd_target_available(target)) continue;
+    SCOPED_TRACE(simd_target_name(target));
+    expect_group_matches_alone({a, b}, 2, target);
+  }
 }
 
 TEST(LaneGroup, DifferentSettingsDoNotShare) {
@@ -322,11 +383,12 @@ void expect_same(const Evaluation& a, const Evaluation& b) {
 }
 
 TEST(LaneGroup, BatchResultsDoNotDependOnLanesOrderThreadsOrTarget) {
-  // one shape several times, bodies cut from a grid, a cube, odd counts and a
-  // diverging robot among them
+  // one shape several times, bodies cut from a grid (two in spring orders of
+  // their own), a cube, odd counts and a diverging robot among them
   std::vector<ModelSpec> specs;
   for (std::uint64_t seed = 1; seed <= 7; ++seed) specs.push_back(seed == 4 ? diverging(seed) : testing::robot(seed, 0.2));
   for (const std::uint32_t cells : {0xFFFu, 0x0F3u, 0xA5Fu}) specs.push_back(cut(cells, cells));
+  for (const std::uint32_t cells : {0xFF0u, 0x7E7u}) specs.push_back(reordered(cut(cells, cells), cells));
   ModelSpec cube;
   cube.sim = specs[0].sim;
   cube.ground = specs[0].ground;
