@@ -99,7 +99,8 @@ std::vector<RunResult> run_batch(std::span<const Model> models, std::span<State>
       options.share_lanes ? (options.max_lanes > 0 ? std::min(options.max_lanes, kernels.max_width)
                                                    : kernels.max_width)
                           : 1;
-  std::vector<LaneUnit> units = plan_lanes(models, states, small, width, options.min_fill);
+  std::vector<LaneUnit> units =
+      plan_lanes(models, states, small, width, options.min_fill, options.min_own_fill);
   order_largest_first(units, models);
   const auto n_units = static_cast<std::int64_t>(units.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)

@@ -45,6 +45,11 @@ struct BatchOptions {
   // full of real springs (core/lane_schedule.hpp): four robots side by side
   // cost about 1.2 times one alone on AVX2, so 0.4 leaves a margin
   double min_fill = 0.4;
+  // robots whose spring orders conflict (each lane then sums some masses in
+  // its own order, core/lane_group.hpp) share lanes while their union is this
+  // full: below it, on default.toml's bodies, they cost more instructions than
+  // alone (docs/PERFORMANCE.md)
+  double min_own_fill = 0.9;
 };
 
 // What a step of a body costs, roughly, in units of one spring's force: its

@@ -140,21 +140,23 @@ void node_masses(const LaneView& v, const PositionsVelocities& pv, const ForceOu
   const MassPass in = mass_pass_of(v, s);
   const PositionsVelocities p = pv;
   const ForceOut out = out_ref;
-  for (std::size_t i = first; i < last; ++i) {
-    const std::size_t at = W * i;
-    Vec3Of<V<Tag<W>>> f = gather<W>(d, in, i);
-    const V<Tag<W>> mass = hn::LoadU(d, in.mass + at);
-    const Vec3Of<V<Tag<W>>> u{hn::LoadU(d, p.vx + at), hn::LoadU(d, p.vy + at), hn::LoadU(d, p.vz + at)};
-    const V<Tag<W>> normal = add_external_forces<Ground, Normal, Drag>(f, mass, u, hn::LoadU(d, p.z + at), law);
-    if constexpr (Normal) {
-      hn::StoreU(normal, d, out.normal + at);
-      hn::StoreU(hn::IfThenElseZero(hn::And(hn::Eq(u.x, law.zero), hn::Eq(u.y, law.zero)), law.one),
-                 d, out.at_rest + at);
+  with_flag(in.own_start != nullptr, [&](auto own) {
+    for (std::size_t i = first; i < last; ++i) {
+      const std::size_t at = W * i;
+      Vec3Of<V<Tag<W>>> f = gather<W, decltype(own)::value>(d, in, i);
+      const V<Tag<W>> mass = hn::LoadU(d, in.mass + at);
+      const Vec3Of<V<Tag<W>>> u{hn::LoadU(d, p.vx + at), hn::LoadU(d, p.vy + at), hn::LoadU(d, p.vz + at)};
+      const V<Tag<W>> normal = add_external_forces<Ground, Normal, Drag>(f, mass, u, hn::LoadU(d, p.z + at), law);
+      if constexpr (Normal) {
+        hn::StoreU(normal, d, out.normal + at);
+        hn::StoreU(hn::IfThenElseZero(hn::And(hn::Eq(u.x, law.zero), hn::Eq(u.y, law.zero)), law.one),
+                   d, out.at_rest + at);
+      }
+      hn::StoreU(f.x, d, out.fx + at);
+      hn::StoreU(f.y, d, out.fy + at);
+      hn::StoreU(f.z, d, out.fz + at);
     }
-    hn::StoreU(f.x, d, out.fx + at);
-    hn::StoreU(f.y, d, out.fy + at);
-    hn::StoreU(f.z, d, out.fz + at);
-  }
+  });
 }
 
 template <std::size_t W>

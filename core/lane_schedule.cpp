@@ -41,7 +41,7 @@ std::optional<LaneGroup> try_group(std::span<const Model> models, const std::vec
 
 std::vector<LaneUnit> plan_lanes(std::span<const Model> models, std::span<const State> states,
                                  const std::vector<std::size_t>& which, std::size_t max_width,
-                                 double min_fill) {
+                                 double min_fill, double min_own_fill) {
   std::vector<LaneUnit> units;
   // robots that may share lanes: same settings and start time, each class in
   // the order of its first robot
@@ -74,7 +74,7 @@ std::vector<LaneUnit> plan_lanes(std::span<const Model> models, std::span<const 
         const bool same = same_topology(models[open.robots[0]], models[i]);
         std::optional<LaneGroup> g;
         if (same || mass_density(models, robots) >= min_fill) g = try_group(models, robots);
-        if (g && density(*g) >= min_fill) {
+        if (g && density(*g) >= (g->own_orders() ? std::max(min_fill, min_own_fill) : min_fill)) {
           open.robots = std::move(robots);
           open.group = std::move(g);
           continue;

@@ -82,11 +82,13 @@ HWY_INLINE Vec3Of<V<D>> gather_own_orders(D d, const MassPass& in, std::size_t i
 }
 
 // The springs' force on mass i of every robot: its "end a" springs added, its
-// "end b" springs subtracted, each list in spring order.
-template <std::size_t W, class D>
+// "end b" springs subtracted, each list in spring order. Own: the view has
+// lanes that sum some masses in their own orders (the callers choose once per
+// pass, so that the common case pays no test per mass).
+template <std::size_t W, bool Own = false, class D>
 HWY_INLINE auto gather(D d, const MassPass& in, std::size_t i) {
-  if constexpr (W > 1)
-    if (in.own_start != nullptr && in.own_start[i] != in.own_start[i + 1]) return gather_own_orders<W>(d, in, i);
+  if constexpr (Own && W > 1)
+    if (in.own_start[i] != in.own_start[i + 1]) return gather_own_orders<W>(d, in, i);
   using Lanes = decltype(ZeroLanes(d));
   const std::int32_t first = in.start[i], split = in.split[i], last = in.start[i + 1];
   Vec3Of<Lanes> f{ZeroLanes(d), ZeroLanes(d), ZeroLanes(d)};
@@ -262,9 +264,11 @@ unsigned symplectic_robots(const LaneView& v, State& st, StepScratch& s, std::si
                                   hn::LoadU(d, s.bound_speed2.data())};
   MassSums<V<Tag<W>>> unused;
   M<Tag<W>> sane = hn::FirstN(d, W);
-  for (std::size_t i = first; i < last; ++i)
-    sane = hn::And(sane, symplectic_lanes<Ground, Friction, Drag, Damping, false, false>(
-                             d, gather<W>(d, in, i), a, W * i, law, bounds, unused));
+  with_flag(in.own_start != nullptr, [&](auto own) {
+    for (std::size_t i = first; i < last; ++i)
+      sane = hn::And(sane, symplectic_lanes<Ground, Friction, Drag, Damping, false, false>(
+                               d, gather<W, decltype(own)::value>(d, in, i), a, W * i, law, bounds, unused));
+  });
   if (hn::AllTrue(d, sane)) return 0;
   std::uint8_t bits[8] = {};
   hn::StoreMaskBits(d, hn::Not(sane), bits);

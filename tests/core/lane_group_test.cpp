@@ -382,6 +382,20 @@ void expect_same(const Evaluation& a, const Evaluation& b) {
   EXPECT_EQ(a.steps, b.steps);
 }
 
+TEST(LaneGroup, ABatchSharesLanesBetweenFullBodiesWhoseOrdersConflictOnly) {
+  // one body in two spring orders: a union as full as can be, shared; a body
+  // and a small piece of it in conflicting orders: too empty a union, alone
+  const ModelSpec body = cut(0xFFF, 1);
+  const std::vector<ModelSpec> full = {body, reordered(body, 7)};
+  const std::vector<ModelSpec> sparse = {body, reordered(cut(0x001, 2), 7)};
+  BatchOptions o;
+  o.max_lanes = 2;
+  o.threads = 1;
+  if (lane_kernels(default_simd_target()).max_width < 2) GTEST_SKIP() << "no SIMD target wider than one double";
+  for (const Evaluation& e : evaluate(full, o)) EXPECT_EQ(e.lanes, 2u);
+  for (const Evaluation& e : evaluate(sparse, o)) EXPECT_EQ(e.lanes, 1u);
+}
+
 TEST(LaneGroup, BatchResultsDoNotDependOnLanesOrderThreadsOrTarget) {
   // one shape several times, bodies cut from a grid (two in spring orders of
   // their own), a cube, odd counts and a diverging robot among them
@@ -411,7 +425,7 @@ TEST(LaneGroup, BatchResultsDoNotDependOnLanesOrderThreadsOrTarget) {
         o.simd = target;
         o.max_lanes = lanes;
         o.threads = threads;
-        o.min_fill = 0.0;  // every robot that can share does
+        o.min_fill = o.min_own_fill = 0.0;  // every robot that can share does
         const std::vector<Evaluation> got = evaluate(specs, o);
         for (std::size_t i = 0; i < specs.size(); ++i) {
           SCOPED_TRACE(std::string(simd_target_name(target)) + ", " + std::to_string(lanes) +
