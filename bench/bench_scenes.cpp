@@ -97,22 +97,26 @@ std::vector<ModelSpec> batch_3(std::size_t robots) {
   return out;
 }
 
-std::vector<ModelSpec> morphologies_3(std::size_t robots) {
-  SplitMix64 rng(27);
+std::vector<ModelSpec> morphologies(int side, std::size_t robots) {
+  if (side < 1) throw std::invalid_argument("morphologies: side must be >= 1");
+  const auto cells = static_cast<std::size_t>(side) * static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+  SplitMix64 rng(side == 3 ? 27 : 27 + static_cast<std::uint64_t>(side));
   VoxelGrid parent;
-  parent.dims = {3, 3, 3};
-  parent.cells.assign(27, 0);
-  for (std::size_t c = 0; c < 27; ++c) parent.cells[c] = 1 + static_cast<std::int32_t>(rng.next() % 4);
-  for (int empty = 0; empty < 5;) {
-    const std::size_t c = rng.next() % 27;
+  parent.dims = {side, side, side};
+  parent.cells.assign(cells, 0);
+  for (std::size_t c = 0; c < cells; ++c) parent.cells[c] = 1 + static_cast<std::int32_t>(rng.next() % 4);
+  // 5 of every 27 cells empty and up to 2 of every 27 flipped, as on the 3x3x3 grid
+  for (std::size_t empty = 0; empty < 5 * cells / 27;) {
+    const std::size_t c = rng.next() % cells;
     if (parent.cells[c] != 0) parent.cells[c] = 0, ++empty;
   }
+  const std::uint64_t most_flips = 2 * cells / 27;
   const MaterialTable table = notes_materials();
   std::vector<ModelSpec> out;
   for (std::size_t r = 0; r < robots; ++r) {
     VoxelGrid body = parent;
-    for (std::uint64_t flips = rng.next() % 3; flips > 0; --flips) {
-      const std::size_t c = rng.next() % 27;
+    for (std::uint64_t flips = rng.next() % (most_flips + 1); flips > 0; --flips) {
+      const std::size_t c = rng.next() % cells;
       body.cells[c] = body.cells[c] != 0 ? 0 : 1 + static_cast<std::int32_t>(rng.next() % 4);
     }
     ModelSpec spec = notes_physics();

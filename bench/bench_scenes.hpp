@@ -66,12 +66,12 @@ ModelSpec lattice_20();                    // 9,261 masses, 108,860 springs
 // c in [0, 2 pi), each robot its own seed.
 std::vector<ModelSpec> batch_3(std::size_t robots = 64);
 
-// 64 bodies cut from one 3x3x3 grid, as a morphology population has them some
-// generations in: a parent with 22 of the 27 cells filled, each body the
-// parent with up to two cells flipped, each cell one of the notes' four
-// materials (the largest face-connected piece is the body, as the decoder
-// keeps it; body/voxel_body.hpp).
-std::vector<ModelSpec> morphologies_3(std::size_t robots = 64);
+// Bodies cut from one side x side x side grid, as a morphology population has
+// them some generations in: a parent with 22 of every 27 cells filled, each
+// body the parent with up to 2 of every 27 cells flipped, each cell one of the
+// notes' four materials (the largest face-connected piece is the body, as the
+// decoder keeps it; body/voxel_body.hpp). On 3x3x3: 22 cells, up to two flipped.
+std::vector<ModelSpec> morphologies(int side, std::size_t robots = 64);
 
 // The cube of scenes/bouncing_cube.toml: dropped from 0.3 m, no breathing, no
 // damping, default friction (used by the baseline's trajectory check).

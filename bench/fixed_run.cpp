@@ -4,6 +4,8 @@
 // their counts cancel the start-up:
 //   fixed_run batch TARGET LANES SECONDS   the same-shape batch of `springbok bench`
 //                                          (64 3x3x3 robots), 1 thread, LANES robots per register
+//   fixed_run morphologies TARGET LANES SECONDS  its batch of 64 morphologies of one 3x3x3 grid
+//   fixed_run morphologies6 TARGET LANES SECONDS its batch of 64 morphologies of one 6x6x6 grid
 //   fixed_run ledger TARGET SECONDS on|off the bench's 3x3x3 lattice through run(), with
 //                                          the energy ledger on or off
 //   fixed_run lattice TARGET THREADS SECONDS the bench's 10x10x10 lattice through run(), without
@@ -13,6 +15,7 @@
 // e.g. valgrind --tool=callgrind build/bench/fixed_run batch avx2 4 0.01
 // Each prints its spring evaluations per second too (the wall time of the run
 // alone, model building excluded).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -40,7 +43,9 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double batch(SimdTarget target, std::size_t lanes, double seconds) {
+double shared = 0.0;  // of the last batch: the share of its robots that ran side by side
+
+double batch(std::vector<ModelSpec> specs, SimdTarget target, std::size_t lanes, double seconds) {
   BatchOptions o;
   o.threads = 1;
   o.simd = target;
@@ -48,7 +53,7 @@ double batch(SimdTarget target, std::size_t lanes, double seconds) {
   o.share_lanes = lanes != 1;
   std::vector<Model> models;
   std::vector<State> states;
-  for (ModelSpec& spec : bench::batch_3(64)) {
+  for (ModelSpec& spec : specs) {
     spec.sim.duration = seconds;
     models.push_back(build_model(spec));
     states.push_back(initial_state(spec));
@@ -59,6 +64,8 @@ double batch(SimdTarget target, std::size_t lanes, double seconds) {
   double evaluations = 0.0;
   for (std::size_t i = 0; i < e.size(); ++i) evaluations += static_cast<double>(e[i].steps * models[i].n_springs);
   rate = evaluations / wall;
+  shared = static_cast<double>(std::count_if(e.begin(), e.end(), [](const Evaluation& r) { return r.lanes > 1; })) /
+           static_cast<double>(e.size());
   return e[0].displacement;
 }
 
@@ -90,7 +97,7 @@ double lattice(ModelSpec spec, SimdTarget target, int threads, double seconds, b
 
 int usage() {
   std::fprintf(stderr,
-               "usage: fixed_run batch TARGET LANES SECONDS | fixed_run ledger TARGET SECONDS on|off |"
+               "usage: fixed_run batch|morphologies|morphologies6 TARGET LANES SECONDS | fixed_run ledger TARGET SECONDS on|off |"
                " fixed_run lattice TARGET THREADS SECONDS | fixed_run scenes FOLDER\n");
   return 2;
 }
@@ -104,13 +111,18 @@ int main(int argc, char** argv) {
     const std::string what = argv[1];
     const SimdTarget target = parse_simd_target(argv[2], "TARGET");
     double moved = 0.0;
-    if (what == "batch") moved = batch(target, std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]));
+    const bool batches = what == "batch" || what == "morphologies" || what == "morphologies6";
+    if (batches)
+      moved = batch(what == "batch" ? bench::batch_3(64) : bench::morphologies(what == "morphologies" ? 3 : 6, 64),
+                    target, std::strtoul(argv[3], nullptr, 10), std::atof(argv[4]));
     else if (what == "ledger" && (std::string(argv[4]) == "on" || std::string(argv[4]) == "off"))
       moved = lattice(bench::lattice_3(), target, 1, std::atof(argv[3]), std::string(argv[4]) == "on");
     else if (what == "lattice")
       moved = lattice(bench::lattice_10(), target, std::atoi(argv[3]), std::atof(argv[4]), false);
     else return usage();
-    std::printf("%s: robot 0 moved %.17g m; %.6g spring evaluations/s\n", what.c_str(), moved, rate);
+    std::printf("%s: robot 0 moved %.17g m; %.6g spring evaluations/s", what.c_str(), moved, rate);
+    if (batches) std::printf("; %.0f%% side by side", 100.0 * shared);
+    std::printf("\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fixed_run: %s\n", e.what());
     return 2;

@@ -32,7 +32,8 @@ std::size_t masses_of(const std::vector<ModelSpec>& specs) {
 // The scenes every table measures, and the naive scene each compares with.
 struct Scenes {
   ModelSpec cube = single_cube(), l3 = lattice_3(), l10 = lattice_10(), l20 = lattice_20();
-  std::vector<ModelSpec> same_shape = batch_3(64), morphologies = morphologies_3(64);
+  std::vector<ModelSpec> same_shape = batch_3(64), morphologies = bench::morphologies(3, 64);
+  std::vector<ModelSpec> morphologies_6 = bench::morphologies(6, 64);
 };
 
 // A row's ratio to the naive baseline comes from naive trials run in turn with
@@ -69,10 +70,12 @@ TargetTable measure_target(SimdTarget t, const Scenes& s, const MeasureOptions& 
        springbok_batch("same shape, 2 threads", s.same_shape, batch_two),
        springbok_batch("morphologies, 1 thread", s.morphologies, batch_one),
        springbok_batch("morphologies, 2 threads", s.morphologies, batch_two),
+       springbok_batch("6x6x6 morphologies, 1 thread", s.morphologies_6, batch_one),
+       springbok_batch("6x6x6 morphologies, 2 threads", s.morphologies_6, batch_two),
        naive_run("single cube", s.cube), naive_run("3x3x3 lattice", s.l3),
        naive_run("10x10x10 lattice", s.l10)},
       o);
-  const Measurement *naive_cube = &m[10], *naive_l3 = &m[11], *naive_l10 = &m[12];
+  const Measurement *naive_cube = &m[12], *naive_l3 = &m[13], *naive_l10 = &m[14];
   TargetTable table;
   table.simd = t;
   table.lanes = simd_target_lanes(t);
@@ -84,6 +87,8 @@ TargetTable measure_target(SimdTarget t, const Scenes& s, const MeasureOptions& 
                            s.same_shape.size(), m[6], &m[7], naive_l3));
   table.rows.push_back(row("batch of 64 morphologies of one 3x3x3 grid", m[8].springs,
                            masses_of(s.morphologies), s.morphologies.size(), m[8], &m[9], naive_l3));
+  table.rows.push_back(row("batch of 64 morphologies of one 6x6x6 grid", m[10].springs,
+                           masses_of(s.morphologies_6), s.morphologies_6.size(), m[10], &m[11], nullptr));
   return table;
 }
 
@@ -196,6 +201,18 @@ void add_goals(Report& r) {
       g.verdict = "not on this CPU: it has no AVX2";
     }
     r.goals.push_back(g);
+  }
+  // different bodies at the same-shape batch's pace, on every target with lanes
+  for (const TargetTable& table : r.tables) {
+    if (table.lanes < 2) continue;
+    const TableRow* same = find_row(r, table.simd, "batch of 64 same-shape 3x3x3 robots");
+    const TableRow* different = find_row(r, table.simd, "batch of 64 morphologies of one 3x3x3 grid");
+    if (!same || !different || same->one_thread.median <= 0.0) continue;
+    const double share = different->one_thread.median / same->one_thread.median;
+    r.goals.push_back({"batch of 64 morphologies of one 3x3x3 grid, 1 thread, " + name_of(table.simd),
+                       rate(different->one_thread.median) + ", " + fmt("%.0f%%", 100.0 * share) +
+                           " of the same-shape batch",
+                       ">= 75% of the same-shape batch", share >= 0.75 ? "met" : "missed"});
   }
   // one 10x10x10 lattice on AVX-512
   {
