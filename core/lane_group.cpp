@@ -116,7 +116,8 @@ bool same_lane_settings(const Model& a, const Model& b) {
          ga.mu_k == gb.mu_k && ga.normal == gb.normal && a.site_space == b.site_space;
 }
 
-std::optional<LaneGroup> LaneGroup::make(std::span<const Model* const> robots, std::size_t width) {
+std::optional<LaneGroup> LaneGroup::make(std::span<const Model* const> robots, std::size_t width,
+                                         double min_own_density) {
   if (robots.empty() || robots.size() > width) return std::nullopt;
   for (const Model* m : robots)
     if (!same_lane_settings(*robots[0], *m)) return std::nullopt;
@@ -127,7 +128,7 @@ std::optional<LaneGroup> LaneGroup::make(std::span<const Model* const> robots, s
     return same_topology(*robots[0], *m);
   });
   if (one_topology) g.share_topology();
-  else g.merge_topologies();
+  else if (!g.merge_topologies(min_own_density)) return std::nullopt;
   g.shape_.features = union_features(robots);
 
   // the robots' parameters side by side; lanes beyond them copy the first
@@ -162,7 +163,7 @@ void LaneGroup::share_topology() {
 }
 
 // Robots of different topologies: the union of their sites and springs.
-void LaneGroup::merge_topologies() {
+bool LaneGroup::merge_topologies(double min_own_density) {
   const std::span<const Model* const> robots(robots_);
   LaneGroup& g = *this;
 
@@ -227,8 +228,12 @@ void LaneGroup::merge_topologies() {
     }
     u.node_spring_start.push_back(static_cast<std::int32_t>(u.node_spring.size()));
   }
-  if (std::find(conflicts.begin(), conflicts.end(), true) != conflicts.end())
-    list_own_orders(as_a, as_b, conflicts);
+  if (std::find(conflicts.begin(), conflicts.end(), true) == conflicts.end()) return true;
+  double springs = 0.0;
+  for (const Model* m : robots) springs += static_cast<double>(m->n_springs);
+  if (springs < min_own_density * static_cast<double>(robots.size() * u.n_springs)) return false;
+  list_own_orders(as_a, as_b, conflicts);
+  return true;
 }
 
 namespace {

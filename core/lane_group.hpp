@@ -39,8 +39,11 @@ class LaneGroup {
  public:
   // The union of the robots' shapes, `width` lanes (1, 2, 4 or 8, at least as
   // many as robots; lanes beyond them run copies of the first robot). Empty
-  // when the robots' settings differ.
-  static std::optional<LaneGroup> make(std::span<const Model* const> robots, std::size_t width);
+  // when the robots' settings differ, or when their spring orders conflict
+  // and their springs fill less than `min_own_density` of robots x union
+  // springs (checked before the own orders are listed, which costs).
+  static std::optional<LaneGroup> make(std::span<const Model* const> robots, std::size_t width,
+                                       double min_own_density = 0.0);
 
   std::size_t width() const { return width_; }
   std::size_t robots() const { return robots_.size(); }
@@ -64,7 +67,7 @@ class LaneGroup {
   LaneGroup() = default;
   using Chains = std::vector<std::vector<std::vector<std::int32_t>>>;  // [mass][robot]: slots in order
   void share_topology();
-  void merge_topologies();
+  bool merge_topologies(double min_own_density);
   void list_own_orders(const Chains& as_a, const Chains& as_b, const std::vector<bool>& conflicts);
   void add_own_entry(const std::vector<std::int32_t>& slots);
   void place(std::size_t lane, const Model& robot);

@@ -31,10 +31,11 @@ double mass_density(std::span<const Model> models, const std::vector<std::size_t
   return static_cast<double>(masses) / static_cast<double>(robots.size() * distinct);
 }
 
-std::optional<LaneGroup> try_group(std::span<const Model> models, const std::vector<std::size_t>& robots) {
+std::optional<LaneGroup> try_group(std::span<const Model> models, const std::vector<std::size_t>& robots,
+                                   double min_own_density) {
   std::vector<const Model*> members;
   for (std::size_t i : robots) members.push_back(&models[i]);
-  return LaneGroup::make(members, std::bit_ceil(robots.size()));
+  return LaneGroup::make(members, std::bit_ceil(robots.size()), min_own_density);
 }
 
 }  // namespace
@@ -73,8 +74,9 @@ std::vector<LaneUnit> plan_lanes(std::span<const Model> models, std::span<const 
         robots.push_back(i);
         const bool same = same_topology(models[open.robots[0]], models[i]);
         std::optional<LaneGroup> g;
-        if (same || mass_density(models, robots) >= min_fill) g = try_group(models, robots);
-        if (g && density(*g) >= (g->own_orders() ? std::max(min_fill, min_own_fill) : min_fill)) {
+        const double own_fill = std::max(min_fill, min_own_fill);
+        if (same || mass_density(models, robots) >= min_fill) g = try_group(models, robots, own_fill);
+        if (g && density(*g) >= (g->own_orders() ? own_fill : min_fill)) {
           open.robots = std::move(robots);
           open.group = std::move(g);
           continue;
