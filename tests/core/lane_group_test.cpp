@@ -107,6 +107,11 @@ std::vector<Case> cases() {
   return out;
 }
 
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  return std::get<0>(info.param).name + "_" + std::string(simd_target_name(std::get<1>(info.param))) + "_" +
+         std::to_string(std::get<2>(info.param));
+}
+
 // GTEST_SKIP returns from the function it is in: the test's own body.
 #define SKIP_UNLESS_AVAILABLE(target)                                                  \
   if (!simd_target_available(target))                                                 \
@@ -130,12 +135,7 @@ TEST_P(SameShape, EachRobotAsAlone) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FeaturesTargetsWidths, SameShape, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::get<0>(info.param).name + "_" +
-                                  std::string(simd_target_name(std::get<1>(info.param))) + "_" +
-                                  std::to_string(std::get<2>(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(FeaturesTargetsWidths, SameShape, ::testing::ValuesIn(cases()), case_name);
 
 // A grid's lattice and bodies cut from it: cell c of a 4 x 3 x 2 grid is kept
 // when bit c of `cells` is set; masses keep the grid's corner numbers as sites
@@ -237,12 +237,7 @@ TEST_P(OwnOrders, EachRobotAsAlone) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FeaturesTargetsWidths, OwnOrders, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::get<0>(info.param).name + "_" +
-                                  std::string(simd_target_name(std::get<1>(info.param))) + "_" +
-                                  std::to_string(std::get<2>(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(FeaturesTargetsWidths, OwnOrders, ::testing::ValuesIn(cases()), case_name);
 
 // Every integrator that steps side by side, every feature on, at every width.
 using IntegratorCase = std::tuple<Integrator, SimdTarget, std::size_t>;
