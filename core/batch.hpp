@@ -47,8 +47,8 @@ struct BatchOptions {
   double min_fill = 0.4;
   // robots whose spring orders conflict (each lane then sums some masses in
   // its own order, core/lane_group.hpp) share lanes while their union is this
-  // full: below it, on default.toml's bodies, they cost more instructions than
-  // alone (docs/PERFORMANCE.md)
+  // full: at 75%, default.toml's spheres bodies took 14% more instructions
+  // than alone (callgrind, generations 0 and 1, AVX2); at 90%, as many
   double min_own_fill = 0.9;
 };
 

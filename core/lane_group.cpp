@@ -287,6 +287,12 @@ void LaneGroup::list_own_orders(const Chains& as_a, const Chains& as_b, const st
   std::vector<const std::vector<std::int32_t>*> own(w);
   std::vector<std::int32_t> slots_here;
   for (std::size_t i = 0; i < shape_.n_masses; ++i) {
+    const auto entries = [&] { return static_cast<std::int32_t>(own_row_start_.size() - 1); };
+    if (!conflicts[i]) {  // the merged list: no entries
+      own_split_.push_back(entries());
+      own_start_.push_back(entries());
+      continue;
+    }
     slots_here.assign(shape_.node_spring.begin() + shape_.node_spring_start[i],
                       shape_.node_spring.begin() + shape_.node_spring_start[i + 1]);
     for (std::size_t lane = 0; lane < w; ++lane) {
@@ -297,9 +303,8 @@ void LaneGroup::list_own_orders(const Chains& as_a, const Chains& as_b, const st
     }
     for (const Chains* parts : {&as_a, &as_b}) {
       for (std::size_t lane = 0; lane < w; ++lane) own[lane] = &(*parts)[i][robot_of(lane)];
-      if (conflicts[i])
-        for (const std::vector<std::int32_t>& entry : own_entries(own, has, slots_here)) add_own_entry(entry);
-      (parts == &as_a ? own_split_ : own_start_).push_back(static_cast<std::int32_t>(own_row_start_.size() - 1));
+      for (const std::vector<std::int32_t>& entry : own_entries(own, has, slots_here)) add_own_entry(entry);
+      (parts == &as_a ? own_split_ : own_start_).push_back(entries());
     }
   }
   own_lanes_.resize(own_lanes_.size() + 8, 0);  // a mask's load may read a few bytes on
